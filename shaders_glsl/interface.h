@@ -1,0 +1,137 @@
+// The one definition of everything GLSL and C++ must agree on: descriptor sets and bindings,
+// vertex attribute locations, limits, and the std140 uniform blocks. Included by the shaders
+// (GL_GOOGLE_include_directive) and by C++, where static_asserts pin the std140 offsets.
+// std140 rule kept throughout: no bare vec3 members; vec4s carry an extra scalar in w.
+#ifndef VKPHONG_INTERFACE_H
+#define VKPHONG_INTERFACE_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace gpu {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+#define VKPHONG_CONST constexpr uint32_t
+#else
+#define VKPHONG_CONST const uint
+#endif
+
+VKPHONG_CONST MAX_POINT_LIGHTS = 16; // a varying per light in tangent space: 16 fits 128 components
+VKPHONG_CONST FRAMES_IN_FLIGHT = 2;
+
+// Set 0: per frame in flight, written once per frame, never re-pointed.
+VKPHONG_CONST SET_FRAME = 0;
+VKPHONG_CONST BINDING_CAMERA = 0;
+VKPHONG_CONST BINDING_DIRECTIONAL = 1;
+VKPHONG_CONST BINDING_POINTS = 2;
+VKPHONG_CONST BINDING_SPOT = 3;
+
+// Set 1: per material.
+VKPHONG_CONST SET_MATERIAL = 1;
+VKPHONG_CONST BINDING_MATERIAL = 0;
+VKPHONG_CONST BINDING_DIFFUSE_MAP = 1;
+VKPHONG_CONST BINDING_SPECULAR_MAP = 2;
+VKPHONG_CONST BINDING_NORMAL_MAP = 3;
+VKPHONG_CONST BINDING_EMISSIVE_MAP = 4;
+
+// Vertex attributes (one interleaved binding, scene::Vertex).
+VKPHONG_CONST ATTR_POSITION = 0;
+VKPHONG_CONST ATTR_NORMAL = 1;
+VKPHONG_CONST ATTR_UV0 = 2;
+VKPHONG_CONST ATTR_UV1 = 3;
+VKPHONG_CONST ATTR_TANGENT = 4; // xyz tangent, w = bitangent sign (glTF convention)
+VKPHONG_CONST ATTR_COLOR = 5;
+
+// Specialization constant ids.
+VKPHONG_CONST SPEC_ALPHA_MASK = 0; // bool: discard below alpha_cutoff (off keeps early depth)
+
+// CameraBlock.options.x
+VKPHONG_CONST SHADING_PHONG = 0;
+VKPHONG_CONST SHADING_BLINN = 1;
+// CameraBlock.options.y
+VKPHONG_CONST DEBUG_NONE = 0;
+VKPHONG_CONST DEBUG_NORMALS = 1;
+VKPHONG_CONST DEBUG_TANGENTS = 2;
+VKPHONG_CONST DEBUG_UV = 3;
+VKPHONG_CONST DEBUG_DIFFUSE = 4;
+VKPHONG_CONST DEBUG_SPECULAR = 5;
+VKPHONG_CONST DEBUG_LIGHTING = 6;
+
+// MaterialBlock.modes.x: what the specular map holds.
+VKPHONG_CONST SPECULAR_MAP_COLOR = 0;              // rgb = Ks (sRGB); a = glossiness when modes.w says so
+VKPHONG_CONST SPECULAR_MAP_METALLIC_ROUGHNESS = 1; // glTF core: g = roughness, b = metallic (linear)
+// MaterialBlock.modes.w bits
+VKPHONG_CONST MATERIAL_GLOSS_IN_SPECULAR_ALPHA = 1;
+VKPHONG_CONST MATERIAL_DOUBLE_SIDED = 2;
+VKPHONG_CONST MATERIAL_UNLIT_NORMALS = 4; // no normal map: skip the sample, use the vertex normal
+
+// Texture slots inside MaterialBlock.uv_transform and the uv-set bits of modes.z.
+VKPHONG_CONST SLOT_DIFFUSE = 0;
+VKPHONG_CONST SLOT_SPECULAR = 1;
+VKPHONG_CONST SLOT_NORMAL = 2;
+VKPHONG_CONST SLOT_EMISSIVE = 3;
+VKPHONG_CONST TEXTURE_SLOTS = 4;
+
+struct CameraBlock {
+    mat4 view;
+    mat4 projection;
+    vec4 position; // xyz world position
+    uvec4 options; // x shading model, y debug view
+};
+
+struct DirectionalBlock {
+    vec4 direction; // xyz towards the scene (as the original); w = 1 when on
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+};
+
+struct PointLight {
+    vec4 position; // xyz world
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    vec4 attenuation; // x Kc, y Kl, z Kq
+};
+
+struct PointLightsBlock {
+    uvec4 count; // x = number of lights in use
+    PointLight lights[MAX_POINT_LIGHTS];
+};
+
+struct SpotBlock {
+    vec4 position;  // xyz world; w = 1 when on
+    vec4 direction; // xyz where it points
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    vec4 attenuation; // x Kc, y Kl, z Kq
+    vec4 cone;        // x cos(inner cutoff), y cos(outer cutoff)
+};
+
+struct MaterialBlock {
+    vec4 diffuse_factor;  // rgba, linear
+    vec4 specular_factor; // rgb Ks factor, w glossiness factor
+    vec4 emissive_factor; // rgb, w normal map scale
+    vec4 params;          // x alpha cutoff, y metallic, z roughness, w shininess override (<= 0: none)
+    uvec4 modes;          // x specular map kind, y unused, z uv set per slot (1 bit each), w flags
+    vec4 uv_transform[TEXTURE_SLOTS * 2]; // per slot two rows of the 2x3 KHR_texture_transform matrix
+};
+
+// Push constants for lit geometry: the model matrix and its normal matrix.
+struct DrawPush {
+    mat4 model;
+    vec4 normal_matrix[3]; // columns of transpose(inverse(mat3(model))); [0].w = sign of det(model)
+};
+
+// Push constants for the unlit light cubes.
+struct CubePush {
+    mat4 model;
+    vec4 color;
+};
+
+#ifdef __cplusplus
+} // namespace gpu
+#endif
+#endif

@@ -1,0 +1,137 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "interface.h"
+#include "frame.glsl"
+
+layout(std140, set = SET_MATERIAL, binding = BINDING_MATERIAL) uniform MaterialUbo { MaterialBlock material; };
+layout(set = SET_MATERIAL, binding = BINDING_DIFFUSE_MAP) uniform sampler2D diffuse_map;
+layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_MAP) uniform sampler2D specular_map;
+layout(set = SET_MATERIAL, binding = BINDING_NORMAL_MAP) uniform sampler2D normal_map;
+layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_MAP) uniform sampler2D emissive_map;
+
+layout(constant_id = SPEC_ALPHA_MASK) const bool ALPHA_MASK = false;
+
+layout(location = 0) in TangentSpace ts;
+layout(location = 5) in vec4 in_uv;
+layout(location = 6) in vec4 in_color;
+layout(location = 7) in mat3 in_tbn;
+layout(location = 10) in vec3 point_pos_ts[MAX_POINT_LIGHTS];
+
+layout(location = 0) out vec4 out_color;
+
+// The material's UV set and KHR_texture_transform for one texture slot.
+vec2 slot_uv(uint slot) {
+    vec2 uv = ((material.modes.z >> slot) & 1u) == 1u ? in_uv.zw : in_uv.xy;
+    vec3 h = vec3(uv, 1.0);
+    return vec2(dot(material.uv_transform[slot * 2].xyz, h), dot(material.uv_transform[slot * 2 + 1].xyz, h));
+}
+
+// Phong shininess from a microfacet roughness: the Blinn-Phong exponent whose lobe matches a
+// Beckmann distribution of slope alpha = roughness^2 (Walter et al. 2007): 2 / alpha^2 - 2.
+float shininess_from_roughness(float roughness) {
+    float alpha = roughness * roughness;
+    return clamp(2.0 / max(alpha * alpha, 1e-4) - 2.0, 1.0, 1024.0);
+}
+
+struct Surface {
+    vec3 n; // tangent space, unit
+    vec3 v; // towards the viewer, tangent space, unit
+    vec3 kd;
+    vec3 ks;
+    float shininess;
+};
+
+// One light's ambient + diffuse + specular, before attenuation (shared/DESIGN.md, shading definition).
+vec3 phong(Surface s, vec3 l, vec3 ambient, vec3 diffuse, vec3 specular, float cone) {
+    float n_dot_l = max(dot(s.n, l), 0.0);
+    float spec;
+    if (camera.options.x == SHADING_BLINN)
+        spec = pow(max(dot(s.n, normalize(l + s.v)), 0.0), s.shininess);
+    else
+        spec = pow(max(dot(s.v, reflect(-l, s.n)), 0.0), s.shininess);
+    return ambient * s.kd + cone * (diffuse * n_dot_l * s.kd + specular * spec * s.ks);
+}
+
+float attenuation(vec4 k, float d) { return 1.0 / (k.x + k.y * d + k.z * d * d); }
+
+vec3 srgb_to_linear(vec3 c) {
+    return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
+}
+
+void main() {
+    vec4 kd = texture(diffuse_map, slot_uv(SLOT_DIFFUSE)) * material.diffuse_factor * in_color;
+    if (ALPHA_MASK && kd.a < material.params.x)
+        discard;
+
+    Surface s;
+    vec4 spec_texel = texture(specular_map, slot_uv(SLOT_SPECULAR));
+    if (material.modes.x == SPECULAR_MAP_METALLIC_ROUGHNESS) {
+        float roughness = material.params.z * spec_texel.g;
+        float metallic = material.params.y * spec_texel.b;
+        // Dielectrics reflect about 4% at normal incidence, metals their own colour.
+        s.ks = mix(vec3(0.04), kd.rgb, metallic);
+        s.shininess = shininess_from_roughness(roughness);
+    } else {
+        s.ks = material.specular_factor.rgb * spec_texel.rgb;
+        bool gloss_in_alpha = (material.modes.w & MATERIAL_GLOSS_IN_SPECULAR_ALPHA) != 0u;
+        float gloss = material.specular_factor.w * (gloss_in_alpha ? spec_texel.a : 1.0);
+        s.shininess = shininess_from_roughness(1.0 - gloss);
+    }
+    if (material.params.w > 0.0)
+        s.shininess = material.params.w; // the scene file's material.shininess
+    s.kd = kd.rgb;
+
+    if ((material.modes.w & MATERIAL_UNLIT_NORMALS) != 0u) {
+        s.n = vec3(0.0, 0.0, 1.0);
+    } else {
+        // n = c * 2 - 1; glTF's green channel points toward image-up, which the tangent
+        // frame (B = cross(N, T) * w) already encodes, so no channel is flipped here.
+        s.n = texture(normal_map, slot_uv(SLOT_NORMAL)).rgb * 2.0 - 1.0;
+        s.n.xy *= material.emissive_factor.w;
+        s.n = normalize(s.n);
+    }
+    if (!gl_FrontFacing)
+        s.n = -s.n; // only double-sided materials reach here with back faces: light the far side
+    s.v = normalize(ts.view_pos - ts.frag_pos);
+
+    uint debug_view = camera.options.y;
+    if (debug_view == DEBUG_LIGHTING) {
+        s.kd = vec3(1.0);
+        s.ks = vec3(1.0);
+    }
+
+    vec3 color = vec3(0.0);
+    if (directional.direction.w > 0.0)
+        color += phong(s, normalize(-ts.directional_dir), directional.ambient.rgb, directional.diffuse.rgb,
+                       directional.specular.rgb, 1.0);
+    for (uint i = 0; i < points.count.x; ++i) {
+        vec3 to_light = point_pos_ts[i] - ts.frag_pos;
+        float d = length(to_light);
+        PointLight p = points.lights[i];
+        color += attenuation(p.attenuation, d) * phong(s, to_light / d, p.ambient.rgb, p.diffuse.rgb, p.specular.rgb, 1.0);
+    }
+    if (spot.position.w > 0.0) {
+        vec3 to_light = ts.spot_pos - ts.frag_pos;
+        float d = length(to_light);
+        vec3 l = to_light / d;
+        float theta = dot(l, normalize(-ts.spot_dir));
+        float cone = clamp((theta - spot.cone.y) / (spot.cone.x - spot.cone.y), 0.0, 1.0);
+        color += attenuation(spot.attenuation, d) * phong(s, l, spot.ambient.rgb, spot.diffuse.rgb, spot.specular.rgb, cone);
+    }
+    if (debug_view != DEBUG_LIGHTING)
+        color += material.emissive_factor.rgb * texture(emissive_map, slot_uv(SLOT_EMISSIVE)).rgb;
+
+    // Data views store their value as the 8-bit code itself (pre-linearised for the sRGB target);
+    // colour views are colours and go through the usual encoding.
+    if (debug_view == DEBUG_NORMALS)
+        color = srgb_to_linear(normalize(in_tbn * s.n) * 0.5 + 0.5);
+    else if (debug_view == DEBUG_TANGENTS)
+        color = srgb_to_linear(normalize(in_tbn[0]) * 0.5 + 0.5);
+    else if (debug_view == DEBUG_UV)
+        color = srgb_to_linear(vec3(fract(slot_uv(SLOT_DIFFUSE)), 0.0));
+    else if (debug_view == DEBUG_DIFFUSE)
+        color = s.kd;
+    else if (debug_view == DEBUG_SPECULAR)
+        color = s.ks;
+    out_color = vec4(color, kd.a);
+}

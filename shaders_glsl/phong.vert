@@ -1,0 +1,44 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "interface.h"
+#include "frame.glsl"
+
+layout(location = ATTR_POSITION) in vec3 in_position;
+layout(location = ATTR_NORMAL) in vec3 in_normal;
+layout(location = ATTR_UV0) in vec2 in_uv0;
+layout(location = ATTR_UV1) in vec2 in_uv1;
+layout(location = ATTR_TANGENT) in vec4 in_tangent;
+layout(location = ATTR_COLOR) in vec4 in_color;
+
+layout(location = 0) out TangentSpace ts;
+layout(location = 5) out vec4 out_uv; // xy TEXCOORD_0, zw TEXCOORD_1
+layout(location = 6) out vec4 out_color;
+layout(location = 7) out mat3 out_tbn; // world-space T, B, N: debug views only
+layout(location = 10) out vec3 point_pos_ts[MAX_POINT_LIGHTS];
+
+void main() {
+    vec4 world = draw.model * vec4(in_position, 1.0);
+    gl_Position = camera.projection * camera.view * world;
+
+    mat3 normal_matrix = mat3(draw.normal_matrix[0].xyz, draw.normal_matrix[1].xyz, draw.normal_matrix[2].xyz);
+    vec3 n = normalize(normal_matrix * in_normal);
+    vec3 t = normalize(mat3(draw.model) * in_tangent.xyz);
+    t = normalize(t - dot(t, n) * n); // Gram-Schmidt: T may have been skewed by a non-uniform scale
+    // glTF: bitangent = cross(N, T) * w. A mirroring model matrix flips the cross product, so
+    // its determinant's sign (normal_matrix[0].w) restores the file's handedness.
+    vec3 b = cross(n, t) * (in_tangent.w * draw.normal_matrix[0].w);
+    mat3 tbn = mat3(t, b, n);
+    mat3 to_tangent = transpose(tbn); // orthonormal basis: the transpose is the inverse
+
+    ts.frag_pos = to_tangent * world.xyz;
+    ts.view_pos = to_tangent * camera.position.xyz;
+    ts.directional_dir = to_tangent * directional.direction.xyz;
+    ts.spot_pos = to_tangent * spot.position.xyz;
+    ts.spot_dir = to_tangent * spot.direction.xyz;
+    for (uint i = 0; i < points.count.x; ++i)
+        point_pos_ts[i] = to_tangent * points.lights[i].position.xyz;
+
+    out_uv = vec4(in_uv0, in_uv1);
+    out_color = in_color;
+    out_tbn = tbn;
+}

@@ -1,0 +1,49 @@
+#include "app/cli.h"
+
+#include <iostream>
+#include <new>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "scene/input_error.h"
+#include "vk/check.h"
+
+namespace app {
+
+int run(int argc, const char* const* argv) {
+    CLI::App root{"vkphong: a Vulkan port of a LearnOpenGL-style Phong renderer for glTF 2.0 models.\n"
+                  "Exit codes: 0 ok, 1 images differ (diff), 2 bad input, 3 validation errors, "
+                  "4 no usable Vulkan device or a Vulkan failure.",
+                  "vkphong"};
+    root.set_version_flag("--version", "vkphong " VKPHONG_VERSION);
+    root.require_subcommand(1);
+    CommandAction selected;
+    register_render_command(root, selected);
+    register_view_command(root, selected);
+    register_bench_command(root, selected);
+    register_info_command(root, selected);
+    register_diff_command(root, selected);
+
+    try {
+        root.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) // --help, --version
+            return root.exit(e);
+        std::cerr << "error: " << e.what() << "\n" << "run 'vkphong --help' for the options\n";
+        return EXIT_BAD_INPUT;
+    }
+    try {
+        return selected();
+    } catch (const scene::InputError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const vk::VulkanError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return EXIT_VULKAN;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "error: out of memory\n";
+        return EXIT_VULKAN;
+    }
+}
+
+} // namespace app

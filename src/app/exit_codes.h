@@ -1,0 +1,12 @@
+// Exit codes of the command-line contract (shared/DESIGN.md).
+#pragma once
+
+namespace app {
+
+constexpr int EXIT_OK = 0;
+constexpr int EXIT_IMAGES_DIFFER = 1; // diff only
+constexpr int EXIT_BAD_INPUT = 2;
+constexpr int EXIT_VALIDATION = 3;
+constexpr int EXIT_VULKAN = 4;
+
+} // namespace app

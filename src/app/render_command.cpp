@@ -1,0 +1,69 @@
+// `vkphong render`: headless frames to PNG files.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <regex>
+
+#include <unistd.h>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/headless.h"
+#include "app/scene_options.h"
+#include "scene/input_error.h"
+
+namespace app {
+namespace {
+
+// With --frames N > 1 the output must hold exactly one printf integer conversion (%d, %04d).
+std::string frame_path(const std::string& pattern, uint32_t frames, uint32_t index) {
+    if (frames == 1)
+        return pattern;
+    static const std::regex one_conversion("([^%]|%%)*%0?[0-9]{0,2}d([^%]|%%)*");
+    if (!std::regex_match(pattern, one_conversion))
+        throw scene::InputError("--output: with --frames " + std::to_string(frames) +
+                                " the path needs one %d-style frame number, e.g. out_%04d.png");
+    std::vector<char> buffer(pattern.size() + 32);
+    std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), index);
+    return buffer.data();
+}
+
+int run_render(const SceneOptions& options) {
+    std::string output = options.output.empty() ? "vkphong.png" : options.output;
+    frame_path(output, options.frames, 0); // reject a bad pattern before any work
+    LoadedScene scene = load_scene(options);
+
+    std::atomic<uint32_t> validation_messages{0};
+    {
+        HeadlessSession session(scene, context_options(options, validation_messages));
+        bool progress = options.frames > 1 && isatty(STDERR_FILENO);
+        image::Rgba8Image frame;
+        for (uint32_t i = 0; i < options.frames; ++i) {
+            session.render_frame(options.time + i / options.fps, frame);
+            std::string path = frame_path(output, options.frames, i);
+            image::write_png(path, frame);
+            if (progress)
+                std::cerr << "\rframe " << (i + 1) << "/" << options.frames << std::flush;
+            else
+                std::cout << "wrote " << path << "\n";
+        }
+        if (progress)
+            std::cerr << "\n";
+    }
+    if (validation_messages > 0) {
+        std::cerr << "error: the validation layer reported " << validation_messages << " message(s)\n";
+        return EXIT_VALIDATION;
+    }
+    return EXIT_OK;
+}
+
+} // namespace
+
+void register_render_command(CLI::App& root, CommandAction& selected) {
+    auto options = std::make_shared<SceneOptions>();
+    CLI::App* command = root.add_subcommand("render", "headless: render frame(s) to PNG, no window system needed");
+    add_scene_options(*command, *options, true);
+    command->callback([&selected, options] { selected = [options] { return run_render(*options); }; });
+}
+
+} // namespace app

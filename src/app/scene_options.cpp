@@ -1,0 +1,115 @@
+#include "app/scene_options.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <regex>
+
+#include "app/assets.h"
+#include "scene/input_error.h"
+
+namespace app {
+namespace {
+
+constexpr uint32_t MAX_TARGET_SIZE = 16384; // Vulkan's guaranteed maxImageDimension2D is 4096; 16384 is common
+
+scene::DebugView parse_debug_view(const std::string& name) {
+    static const std::pair<const char*, scene::DebugView> views[] = {
+        {"normals", scene::DebugView::Normals}, {"tangents", scene::DebugView::Tangents},
+        {"uv", scene::DebugView::Uv},           {"diffuse", scene::DebugView::Diffuse},
+        {"specular", scene::DebugView::Specular}, {"lighting", scene::DebugView::Lighting}};
+    for (const auto& [view_name, view] : views) {
+        if (name == view_name)
+            return view;
+    }
+    throw scene::InputError("--debug: unknown view '" + name +
+                            "' (expected normals, tangents, uv, diffuse, specular or lighting)");
+}
+
+} // namespace
+
+void add_scene_options(CLI::App& command, SceneOptions& options, bool with_output) {
+    command.add_option("model", options.model, "glTF 2.0 model (.gltf or .glb); default: the built-in scene");
+    if (with_output) {
+        command.add_option("-o,--output", options.output,
+                           "PNG to write; with --frames N a pattern such as out_%04d.png");
+        command.add_option("--frames", options.frames, "render a sequence of N frames starting at --time")
+            ->check(CLI::Range(1u, 1000000u));
+        command.add_option("--fps", options.fps, "frames per second of the sequence")
+            ->check(CLI::Range(0.001, 10000.0));
+    }
+    command.add_option("--size", options.size, "WxH target size (default 1280x720)");
+    command.add_option("--time", options.time, "scene time in seconds; drives the orbits (default 0)")
+        ->check(CLI::Range(-1.0e6, 1.0e6));
+    command.add_option("--scene", options.scene_file, "scene file (JSON v1): camera, lights, material overrides");
+    command.add_option("--lights", options.lights, "enable only these light kinds: dir, point, spot (e.g. dir,spot)");
+    command.add_option("--shading", options.shading, "phong (default, as the original) or blinn")
+        ->check(CLI::IsMember({"phong", "blinn"}));
+    command.add_option("--debug", options.debug, "debug view: normals | tangents | uv | diffuse | specular | lighting");
+    command.add_option("--camera", options.camera, "view through the model's glTF camera N");
+    command.add_flag("--recompute-tangents", options.recompute_tangents,
+                     "ignore TANGENT attributes in the file and generate tangents");
+    command.add_flag("--allow-external-uris", options.allow_external_uris,
+                     "let the model reference files outside its own folder");
+    command.add_option("--device", options.device, "physical device: index, or a substring of its name");
+    command.add_flag("--validation", options.validation,
+                     "enable the Khronos validation layer (also VKPHONG_VALIDATION=1); any message makes the "
+                     "command exit 3 after finishing its work");
+    command.add_flag("-v,--verbose", options.verbose, "say which device was chosen and why, and time the stages");
+}
+
+VkExtent2D parse_size(const std::string& text) {
+    static const std::regex pattern("([0-9]{1,6})x([0-9]{1,6})");
+    std::smatch match;
+    if (!std::regex_match(text, match, pattern))
+        throw scene::InputError("--size: expected WxH such as 1280x720, got '" + text + "'");
+    uint32_t width = static_cast<uint32_t>(std::stoul(match[1]));
+    uint32_t height = static_cast<uint32_t>(std::stoul(match[2]));
+    if (width == 0 || height == 0 || width > MAX_TARGET_SIZE || height > MAX_TARGET_SIZE)
+        throw scene::InputError("--size: " + text + " is out of range (1x1 to " + std::to_string(MAX_TARGET_SIZE) +
+                                "x" + std::to_string(MAX_TARGET_SIZE) + ")");
+    return {width, height};
+}
+
+LoadedScene load_scene(const SceneOptions& options) {
+    LoadedScene loaded;
+    loaded.size = parse_size(options.size);
+    loaded.config = options.scene_file.empty() ? scene::default_scene_config()
+                                               : scene::parse_scene_file(options.scene_file);
+    if (!options.debug.empty())
+        loaded.debug = parse_debug_view(options.debug);
+
+    std::filesystem::path model_path = options.model;
+    if (model_path.empty())
+        model_path = loaded.config.model;
+    if (model_path.empty())
+        model_path = default_model_path();
+
+    scene::LoadOptions load_options;
+    load_options.recompute_tangents = options.recompute_tangents;
+    load_options.allow_external_uris = options.allow_external_uris;
+    loaded.model = scene::load_gltf(model_path, load_options, &loaded.load_timings);
+    for (const std::string& warning : loaded.model.warnings)
+        std::cerr << "warning: " << warning << "\n";
+
+    // Command-line options win over the scene file.
+    scene::fit_to_model(loaded.config, loaded.model);
+    if (options.camera)
+        scene::use_model_camera(loaded.config, loaded.model, *options.camera);
+    if (!options.lights.empty())
+        scene::apply_light_filter(loaded.config, options.lights);
+    if (!options.shading.empty())
+        loaded.config.shading = options.shading == "blinn" ? scene::Shading::Blinn : scene::Shading::Phong;
+    return loaded;
+}
+
+vk::ContextOptions context_options(const SceneOptions& options, std::atomic<uint32_t>& validation_messages) {
+    vk::ContextOptions context;
+    const char* env = std::getenv("VKPHONG_VALIDATION");
+    context.validation = options.validation || (env && std::string(env) == "1");
+    context.device_selector = options.device;
+    context.verbose = options.verbose;
+    context.validation_messages = &validation_messages;
+    return context;
+}
+
+} // namespace app

@@ -1,0 +1,59 @@
+// The scene options shared by render, view and bench (shared/DESIGN.md), and turning them into
+// a loaded model plus the scene configuration they describe.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <vulkan/vulkan.h>
+
+#include "scene/gltf_loader.h"
+#include "scene/model.h"
+#include "scene/scene_config.h"
+#include "vk/context.h"
+
+namespace app {
+
+struct SceneOptions {
+    std::string model; // empty: the scene file's model, else the built-in default scene
+    std::string output;
+    std::string size = "1280x720";
+    double time = 0.0;
+    uint32_t frames = 1;
+    double fps = 30.0;
+    std::string scene_file;
+    std::string lights;
+    std::string shading;
+    std::string debug;
+    std::optional<uint32_t> camera;
+    bool recompute_tangents = false;
+    bool allow_external_uris = false;
+    std::string device;
+    bool validation = false;
+    bool verbose = false;
+};
+
+// Adds the shared options to a subcommand; `with_output` adds -o/--output and --frames/--fps.
+void add_scene_options(CLI::App& command, SceneOptions& options, bool with_output);
+
+struct LoadedScene {
+    scene::Model model;
+    scene::SceneConfig config;
+    scene::DebugView debug = scene::DebugView::None;
+    VkExtent2D size{1280, 720};
+    scene::LoadTimings load_timings;
+};
+
+// Parses the scene file and options, loads the model and fits the scene to it. Warnings go to
+// stderr; throws scene::InputError on bad input.
+LoadedScene load_scene(const SceneOptions& options);
+
+// WxH with both in 1..16384; throws scene::InputError naming the option.
+VkExtent2D parse_size(const std::string& text);
+
+// Context options for the shared flags (--device, --validation or VKPHONG_VALIDATION=1, --verbose).
+vk::ContextOptions context_options(const SceneOptions& options, std::atomic<uint32_t>& validation_messages);
+
+} // namespace app

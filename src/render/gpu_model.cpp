@@ -1,0 +1,275 @@
+#include "render/gpu_model.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "interface.h"
+#include "vk/check.h"
+#include "vk/descriptors.h"
+
+namespace render {
+namespace {
+
+VkFilter to_vk(scene::Filter filter) { return filter == scene::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+VkSamplerAddressMode to_vk(scene::Wrap wrap) {
+    switch (wrap) {
+    case scene::Wrap::ClampToEdge:
+        return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case scene::Wrap::MirroredRepeat:
+        return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    default:
+        return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    }
+}
+
+bool same_sampler(const scene::Sampler& a, const scene::Sampler& b) {
+    return a.mag_filter == b.mag_filter && a.min_filter == b.min_filter && a.mip_filter == b.mip_filter &&
+           a.use_mipmaps == b.use_mipmaps && a.wrap_s == b.wrap_s && a.wrap_t == b.wrap_t;
+}
+
+VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) { return (value + alignment - 1) / alignment * alignment; }
+
+// One pending image upload: where its pixels sit in the staging buffer and where they go.
+struct ImageUpload {
+    const vk::Image* image;
+    VkDeviceSize staging_offset;
+};
+
+// Records level 0's copy and the blits that build the rest of the chain, ending every level in
+// SHADER_READ_ONLY_OPTIMAL.
+void record_upload(VkCommandBuffer cmd, VkBuffer staging, const ImageUpload& upload) {
+    const vk::ImageDesc& desc = upload.image->desc();
+    VkImage image = upload.image->handle();
+    vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                   {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                    VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
+    VkBufferImageCopy copy{};
+    copy.bufferOffset = upload.staging_offset;
+    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.imageExtent = {desc.extent.width, desc.extent.height, 1};
+    vkCmdCopyBufferToImage(cmd, staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+
+    int32_t width = static_cast<int32_t>(desc.extent.width);
+    int32_t height = static_cast<int32_t>(desc.extent.height);
+    for (uint32_t level = 1; level < desc.mip_levels; ++level) {
+        vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                       {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT},
+                       level - 1, 1);
+        int32_t next_width = std::max(width / 2, 1);
+        int32_t next_height = std::max(height / 2, 1);
+        VkImageBlit blit{};
+        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
+        blit.srcOffsets[1] = {width, height, 1};
+        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+        blit.dstOffsets[1] = {next_width, next_height, 1};
+        vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                       {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                        VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                       level, 1);
+        vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                       &blit, VK_FILTER_LINEAR);
+        vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                       {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+                       level - 1, 1);
+        width = next_width;
+        height = next_height;
+    }
+    vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                   {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+                   desc.mip_levels - 1, 1);
+}
+
+gpu::vec4 row(const glm::vec3& r) { return {r.x, r.y, r.z, 0.0f}; }
+
+} // namespace
+
+GpuModel::GpuModel(const vk::Context& context, const scene::Model& model, VkDescriptorSetLayout material_layout,
+                   std::optional<float> shininess_override, UploadTimings* timings)
+    : context_(context) {
+    auto start = std::chrono::steady_clock::now();
+    upload_images(model);
+    create_material_sets(model, material_layout, shininess_override);
+    if (timings)
+        timings->upload_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+GpuModel::~GpuModel() {
+    vkDestroyDescriptorPool(context_.device, pool_, nullptr);
+    for (auto& [desc, sampler] : samplers_)
+        vkDestroySampler(context_.device, sampler, nullptr);
+}
+
+void GpuModel::upload_images(const scene::Model& model) {
+    const VkBufferUsageFlags dst = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    VkDeviceSize vertex_bytes = std::max<VkDeviceSize>(model.vertices.size() * sizeof(scene::Vertex), 4);
+    VkDeviceSize index_bytes = std::max<VkDeviceSize>(model.indices.size() * sizeof(uint32_t), 4);
+    vertices_ = vk::Buffer(context_, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | dst,
+                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    indices_ = vk::Buffer(context_, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | dst,
+                          VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+
+    // Lay out one staging buffer: vertices, indices, the two neutral texels, then each image
+    // once per colour space it is used in.
+    static const uint8_t white_texel[4] = {255, 255, 255, 255};
+    static const uint8_t flat_normal_texel[4] = {128, 128, 255, 255};
+    struct Source {
+        const void* bytes;
+        VkDeviceSize size;
+        VkDeviceSize offset;
+    };
+    std::vector<Source> sources;
+    VkDeviceSize staging_size = 0;
+    auto place = [&](const void* bytes, VkDeviceSize size) {
+        staging_size = align_up(staging_size, 16);
+        sources.push_back({bytes, size, staging_size});
+        staging_size += size;
+        return sources.back().offset;
+    };
+    VkDeviceSize vertex_offset = place(model.vertices.data(), model.vertices.size() * sizeof(scene::Vertex));
+    VkDeviceSize index_offset = place(model.indices.data(), model.indices.size() * sizeof(uint32_t));
+
+    const VkImageUsageFlags usage =
+        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    std::vector<ImageUpload> uploads;
+    white_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
+    uploads.push_back({&white_, place(white_texel, 4)});
+    flat_normal_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
+    uploads.push_back({&flat_normal_, place(flat_normal_texel, 4)});
+    for (uint32_t i = 0; i < model.images.size(); ++i) {
+        const scene::Image& source = model.images[i];
+        for (bool srgb : {true, false}) {
+            if (srgb ? !source.used_as_srgb : !source.used_as_linear)
+                continue;
+            VkExtent2D extent{source.width, source.height};
+            vk::ImageDesc desc{extent, srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, usage,
+                               VK_IMAGE_ASPECT_COLOR_BIT, vk::full_mip_count(extent)};
+            auto [it, inserted] = images_.emplace(ImageKey{i, srgb}, vk::Image(context_, desc));
+            uploads.push_back({&it->second, place(source.rgba.data(), source.rgba.size())});
+        }
+    }
+
+    vk::Buffer staging(context_, std::max<VkDeviceSize>(staging_size, 4), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    for (const Source& s : sources) {
+        if (s.size)
+            std::memcpy(static_cast<uint8_t*>(staging.mapped()) + s.offset, s.bytes, s.size);
+    }
+    context_.submit_once([&](VkCommandBuffer cmd) {
+        VkBufferCopy vertex_copy{vertex_offset, 0, model.vertices.size() * sizeof(scene::Vertex)};
+        if (vertex_copy.size)
+            vkCmdCopyBuffer(cmd, staging.handle(), vertices_.handle(), 1, &vertex_copy);
+        VkBufferCopy index_copy{index_offset, 0, model.indices.size() * sizeof(uint32_t)};
+        if (index_copy.size)
+            vkCmdCopyBuffer(cmd, staging.handle(), indices_.handle(), 1, &index_copy);
+        for (const ImageUpload& upload : uploads)
+            record_upload(cmd, staging.handle(), upload);
+        // Vertex and index reads of later frames wait for these copies.
+        VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT;
+        barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
+        VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dependency.memoryBarrierCount = 1;
+        dependency.pMemoryBarriers = &barrier;
+        vkCmdPipelineBarrier2(cmd, &dependency);
+    });
+}
+
+VkSampler GpuModel::sampler_for(const scene::Sampler& desc) {
+    for (auto& [known, sampler] : samplers_) {
+        if (same_sampler(known, desc))
+            return sampler;
+    }
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = to_vk(desc.mag_filter);
+    info.minFilter = to_vk(desc.min_filter);
+    info.mipmapMode =
+        desc.mip_filter == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.addressModeU = to_vk(desc.wrap_s);
+    info.addressModeV = to_vk(desc.wrap_t);
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    info.maxLod = desc.use_mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;
+    VkSampler sampler = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSampler(context_.device, &info, nullptr, &sampler));
+    samplers_.emplace_back(desc, sampler);
+    return sampler;
+}
+
+void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLayout layout,
+                                    std::optional<float> shininess_override) {
+    uint32_t count = static_cast<uint32_t>(std::max<size_t>(model.materials.size(), 1));
+    VkDeviceSize stride =
+        align_up(sizeof(gpu::MaterialBlock), context_.properties.limits.minUniformBufferOffsetAlignment);
+    material_blocks_ = vk::Buffer(context_, stride * count, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+
+    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 4}};
+    VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool_info.maxSets = count;
+    pool_info.poolSizeCount = 2;
+    pool_info.pPoolSizes = sizes;
+    VK_CHECK(vkCreateDescriptorPool(context_.device, &pool_info, nullptr, &pool_));
+
+    scene::Material fallback;
+    vk::DescriptorWriter writer;
+    for (uint32_t m = 0; m < count; ++m) {
+        const scene::Material& material = m < model.materials.size() ? model.materials[m] : fallback;
+        gpu::MaterialBlock block{};
+        block.diffuse_factor = material.diffuse_factor;
+        block.specular_factor = {material.specular_factor, material.glossiness_factor};
+        block.emissive_factor = {material.emissive_factor, material.normal_scale};
+        block.params = {material.alpha_cutoff, material.metallic_factor, material.roughness_factor,
+                        shininess_override.value_or(0.0f)};
+        block.modes.x = material.workflow == scene::SpecularWorkflow::MetallicRoughness
+                            ? gpu::SPECULAR_MAP_METALLIC_ROUGHNESS
+                            : gpu::SPECULAR_MAP_COLOR;
+        block.modes.w = (material.gloss_in_specular_alpha ? gpu::MATERIAL_GLOSS_IN_SPECULAR_ALPHA : 0u) |
+                        (material.double_sided ? gpu::MATERIAL_DOUBLE_SIDED : 0u) |
+                        (material.normal.valid() ? 0u : gpu::MATERIAL_UNLIT_NORMALS);
+
+        VkDescriptorSet set = vk::allocate_set(context_.device, pool_, layout);
+        writer.uniform_buffer(gpu::BINDING_MATERIAL, material_blocks_.handle(), stride * m, sizeof(gpu::MaterialBlock));
+        struct Slot {
+            const scene::TextureRef& ref;
+            uint32_t slot;
+            uint32_t binding;
+            bool srgb;
+            const vk::Image& neutral;
+        };
+        bool specular_srgb = material.workflow != scene::SpecularWorkflow::MetallicRoughness;
+        const Slot slots[] = {
+            {material.diffuse, gpu::SLOT_DIFFUSE, gpu::BINDING_DIFFUSE_MAP, true, white_},
+            {material.specular, gpu::SLOT_SPECULAR, gpu::BINDING_SPECULAR_MAP, specular_srgb, white_},
+            {material.normal, gpu::SLOT_NORMAL, gpu::BINDING_NORMAL_MAP, false, flat_normal_},
+            {material.emissive, gpu::SLOT_EMISSIVE, gpu::BINDING_EMISSIVE_MAP, true, white_},
+        };
+        for (const Slot& slot : slots) {
+            block.uv_transform[slot.slot * 2] = row(slot.ref.transform_row0);
+            block.uv_transform[slot.slot * 2 + 1] = row(slot.ref.transform_row1);
+            block.modes.z |= (slot.ref.texcoord & 1u) << slot.slot;
+            VkImageView view = slot.neutral.view();
+            VkSampler sampler = sampler_for(scene::Sampler{});
+            if (slot.ref.valid()) {
+                const scene::Texture& texture = model.textures[static_cast<size_t>(slot.ref.texture)];
+                view = images_.at({texture.image, slot.srgb}).view();
+                sampler = sampler_for(texture.sampler);
+            }
+            writer.sampled_image(slot.binding, view, sampler);
+        }
+        writer.write(context_.device, set);
+        std::memcpy(static_cast<uint8_t*>(material_blocks_.mapped()) + stride * m, &block, sizeof(block));
+        materials_.push_back({set, material.alpha_mode, material.double_sided});
+    }
+}
+
+} // namespace render

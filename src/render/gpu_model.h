@@ -1,0 +1,59 @@
+// render::GpuModel: a scene::Model's GPU resources: vertex and index buffers, textures with full
+// mip chains, samplers, and one descriptor set (set 1) per material.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "scene/model.h"
+#include "vk/context.h"
+#include "vk/resources.h"
+
+namespace render {
+
+struct GpuMaterial {
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    scene::AlphaMode alpha_mode = scene::AlphaMode::Opaque;
+    bool double_sided = false;
+};
+
+struct UploadTimings {
+    double upload_ms = 0; // staging copies and mip generation, until the GPU has finished
+};
+
+class GpuModel {
+public:
+    // `material_layout` is the renderer's set-1 layout. `shininess_override` > 0 replaces every
+    // material's shininess (the scene file's material.shininess).
+    GpuModel(const vk::Context& context, const scene::Model& model, VkDescriptorSetLayout material_layout,
+             std::optional<float> shininess_override, UploadTimings* timings = nullptr);
+    ~GpuModel();
+    GpuModel(const GpuModel&) = delete;
+    GpuModel& operator=(const GpuModel&) = delete;
+
+    const vk::Buffer& vertices() const { return vertices_; }
+    const vk::Buffer& indices() const { return indices_; }
+    const std::vector<GpuMaterial>& materials() const { return materials_; }
+
+private:
+    // An image's upload in one colour space; key = (image index, srgb).
+    using ImageKey = std::pair<uint32_t, bool>;
+    VkSampler sampler_for(const scene::Sampler& sampler);
+    void upload_images(const scene::Model& model);
+    void create_material_sets(const scene::Model& model, VkDescriptorSetLayout layout,
+                              std::optional<float> shininess_override);
+
+    const vk::Context& context_;
+    vk::Buffer vertices_;
+    vk::Buffer indices_;
+    vk::Buffer material_blocks_;
+    std::map<ImageKey, vk::Image> images_;
+    vk::Image white_;       // neutral diffuse / specular / emissive (1x1, value 1)
+    vk::Image flat_normal_; // neutral normal map (0.5, 0.5, 1)
+    std::vector<std::pair<scene::Sampler, VkSampler>> samplers_;
+    VkDescriptorPool pool_ = VK_NULL_HANDLE;
+    std::vector<GpuMaterial> materials_;
+};
+
+} // namespace render

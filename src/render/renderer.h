@@ -1,0 +1,101 @@
+// render::Renderer: the Phong and light-cube pipelines, the per-frame uniform blocks (set 0) and
+// the recording of one frame into any colour + depth target (window or offscreen: dynamic
+// rendering makes the pipelines depend only on the formats).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "interface.h"
+#include "render/gpu_model.h"
+#include "scene/model.h"
+#include "scene/scene_config.h"
+#include "vk/context.h"
+#include "vk/pipeline.h"
+#include "vk/resources.h"
+
+namespace render {
+
+// Where a frame is drawn. The renderer moves the colour image from `color_layout` to
+// COLOR_ATTACHMENT_OPTIMAL and leaves it there; the caller transitions it for present or copy.
+struct Target {
+    VkImage color_image = VK_NULL_HANDLE;
+    VkImageView color_view = VK_NULL_HANDLE;
+    VkImageLayout color_layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImage depth_image = VK_NULL_HANDLE;
+    VkImageView depth_view = VK_NULL_HANDLE;
+    VkExtent2D extent{};
+};
+
+struct DrawStats {
+    uint32_t draw_calls = 0;
+    uint64_t triangles = 0;
+};
+
+class Renderer {
+public:
+    static constexpr VkFormat DEPTH_FORMAT = VK_FORMAT_D32_SFLOAT;
+
+    Renderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    VkDescriptorSetLayout material_layout() const { return material_layout_; }
+
+    // Prepares the draw order for a model (opaque and masked first, by material; blended ones
+    // sorted back to front each frame) and creates the pipelines it needs.
+    void set_model(const scene::Model& model, const GpuModel& gpu_model);
+
+    // Waits until frame slot `slot` is free, then begins its command buffer.
+    VkCommandBuffer begin_frame(uint32_t slot);
+    // Writes the uniform blocks (one memcpy each) and records the draws into the target.
+    DrawStats record(VkCommandBuffer cmd, uint32_t slot, const Target& target, const scene::FrameState& frame,
+                     bool light_cubes);
+    // Ends and submits the slot's command buffer; semaphores are optional (the viewer's).
+    void submit(uint32_t slot, VkSemaphore wait = VK_NULL_HANDLE, VkSemaphore signal = VK_NULL_HANDLE);
+    // Waits for every frame slot.
+    void wait_idle();
+
+private:
+    enum class Variant { Opaque, Mask, Blend };
+    VkPipeline lit_pipeline(Variant variant);
+    void create_cube();
+
+    struct FrameData {
+        VkCommandBuffer cmd = VK_NULL_HANDLE;
+        VkFence fence = VK_NULL_HANDLE;
+        vk::Buffer uniforms; // camera, directional, points, spot blocks; persistently mapped
+        VkDescriptorSet set = VK_NULL_HANDLE;
+    };
+    struct PreparedDraw {
+        gpu::DrawPush push;
+        uint32_t primitive;
+        uint32_t material;
+        bool mirrored;
+        glm::vec3 center; // world-space centre, for sorting blended draws
+    };
+
+    const vk::Context& context_;
+    vk::PipelineCache& cache_;
+    VkFormat color_format_;
+    VkDescriptorSetLayout frame_layout_ = VK_NULL_HANDLE;
+    VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;
+    VkPipelineLayout lit_layout_ = VK_NULL_HANDLE;
+    VkPipelineLayout cube_layout_ = VK_NULL_HANDLE;
+    std::map<Variant, VkPipeline> lit_pipelines_;
+    VkPipeline cube_pipeline_ = VK_NULL_HANDLE;
+    vk::Buffer cube_vertices_;
+    VkDescriptorPool pool_ = VK_NULL_HANDLE;
+    VkCommandPool command_pool_ = VK_NULL_HANDLE;
+    std::array<VkDeviceSize, 4> block_offsets_{};
+    std::array<FrameData, gpu::FRAMES_IN_FLIGHT> frames_;
+
+    const scene::Model* model_ = nullptr;
+    const GpuModel* gpu_model_ = nullptr;
+    std::vector<PreparedDraw> opaque_draws_;
+    std::vector<PreparedDraw> blend_draws_;
+};
+
+} // namespace render

@@ -1,0 +1,34 @@
+// Loads a glTF 2.0 file (.gltf or .glb) into a scene::Model, validating everything first.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+
+#include "scene/model.h"
+
+namespace scene {
+
+struct LoadLimits {
+    uint64_t max_image_pixels = 16384ull * 16384ull; // per image
+    uint64_t max_total_bytes = 2ull << 30;           // buffers + decoded images together
+    uint32_t max_nodes = 1u << 20;
+};
+
+struct LoadOptions {
+    bool recompute_tangents = false;  // ignore TANGENT and generate (--recompute-tangents)
+    bool allow_external_uris = false; // allow absolute URIs and ones that climb out with ".."
+    LoadLimits limits;
+};
+
+// Milliseconds spent in each stage, for `vkphong bench`.
+struct LoadTimings {
+    double parse_ms = 0;
+    double validate_ms = 0;
+    double tangents_ms = 0;
+    double decode_ms = 0;
+};
+
+// Throws InputError with one line "FILE: JSON.path: problem" for any invalid or unsupported file.
+// Recoverable problems (an image that fails to decode) become Model::warnings with fallbacks.
+Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, LoadTimings* timings = nullptr);
+
+} // namespace scene

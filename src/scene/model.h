@@ -1,0 +1,157 @@
+// scene::Model: what the loader produces and the renderer uploads. Pure CPU data, no Vulkan.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace scene {
+
+// One interleaved vertex; attribute locations are gpu::ATTR_* in shaders_glsl/interface.h.
+struct Vertex {
+    glm::vec3 position{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec2 uv0{0.0f};
+    glm::vec2 uv1{0.0f};
+    // xyz tangent, w = handedness: bitangent = cross(normal, tangent.xyz) * w. glTF convention:
+    // the normal map's +Y (green) points toward image-up, i.e. toward decreasing V.
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};
+    glm::vec4 color{1.0f}; // COLOR_0, multiplies the diffuse
+};
+
+enum class Filter { Nearest, Linear };
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+
+struct Sampler {
+    Filter mag_filter = Filter::Linear;
+    Filter min_filter = Filter::Linear;
+    Filter mip_filter = Filter::Linear;
+    bool use_mipmaps = true; // false for glTF's NEAREST / LINEAR minFilter
+    Wrap wrap_s = Wrap::Repeat;
+    Wrap wrap_t = Wrap::Repeat;
+};
+
+// A decoded image, always RGBA8. The renderer makes an sRGB view and/or a linear one
+// depending on how materials use it.
+struct Image {
+    std::string name;   // glTF name, else the URI, else "image N"
+    std::string source; // "file foo.png", "data: URI", "bufferView 3", "fallback"
+    uint32_t width = 1;
+    uint32_t height = 1;
+    std::vector<uint8_t> rgba; // width * height * 4 bytes
+    bool used_as_srgb = false;
+    bool used_as_linear = false;
+};
+
+struct Texture {
+    uint32_t image = 0;
+    Sampler sampler;
+};
+
+// A material's use of one texture; texture < 0 means "none" (a neutral 1x1 is bound).
+struct TextureRef {
+    int texture = -1;
+    uint32_t texcoord = 0; // 0 or 1
+    // KHR_texture_transform as the 2x3 affine matrix applied to (u, v, 1): rows r0, r1.
+    glm::vec3 transform_row0{1.0f, 0.0f, 0.0f};
+    glm::vec3 transform_row1{0.0f, 1.0f, 0.0f};
+    bool valid() const { return texture >= 0; }
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// Which glTF material model the Phong inputs came from (DESIGN.md, "Where the three maps come from").
+enum class SpecularWorkflow {
+    SpecularGlossiness, // KHR_materials_pbrSpecularGlossiness: specular map rgb = Ks, a = glossiness
+    SpecularExtension,  // KHR_materials_specular: specular map rgb = Ks
+    MetallicRoughness,  // core: specular map = metallicRoughnessTexture (g roughness, b metallic)
+};
+
+struct Material {
+    std::string name;
+    SpecularWorkflow workflow = SpecularWorkflow::MetallicRoughness;
+    glm::vec4 diffuse_factor{1.0f};  // Kd factor, linear RGBA
+    glm::vec3 specular_factor{1.0f}; // Ks factor (spec-gloss and specular extension)
+    float glossiness_factor = 1.0f;  // spec-gloss
+    float metallic_factor = 1.0f;
+    float roughness_factor = 1.0f;
+    glm::vec3 emissive_factor{0.0f};
+    float normal_scale = 1.0f;
+    TextureRef diffuse;  // sRGB
+    TextureRef specular; // sRGB for SpecularGlossiness/SpecularExtension, linear for MetallicRoughness
+    TextureRef normal;   // linear
+    TextureRef emissive; // sRGB
+    bool gloss_in_specular_alpha = false; // spec-gloss texture's alpha is glossiness
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    float alpha_cutoff = 0.5f;
+    bool double_sided = false;
+};
+
+// A triangle list inside the model's shared vertex and index arrays.
+struct Primitive {
+    uint32_t first_index = 0;
+    uint32_t index_count = 0;
+    int32_t vertex_offset = 0; // added to each index (vkCmdDrawIndexed's vertexOffset)
+    uint32_t vertex_count = 0;
+    uint32_t material = 0; // index into Model::materials (the loader adds a default material if needed)
+    bool tangents_generated = false; // false: read from TANGENT (or not needed)
+    bool tangents_from_file = false; // TANGENT was read (and not replaced by generated ones)
+    std::string mesh_name;
+};
+
+// One draw: a primitive placed by its node's world matrix.
+struct Draw {
+    uint32_t primitive = 0;
+    glm::mat4 world{1.0f};
+    bool mirrored = false; // negative determinant: winding flipped (counter-clockwise becomes clockwise)
+    uint32_t node = 0;
+};
+
+enum class LightType { Directional, Point, Spot };
+
+// KHR_lights_punctual, already placed in world space.
+struct Light {
+    LightType type = LightType::Point;
+    std::string name;
+    glm::vec3 color{1.0f}; // color * intensity
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+    float range = 0.0f; // 0: infinite
+    float inner_cone_deg = 0.0f;
+    float outer_cone_deg = 45.0f;
+};
+
+struct Camera {
+    std::string name;
+    glm::mat4 world{1.0f}; // camera looks down its local -Z, +Y up
+    float yfov_deg = 45.0f;
+    float znear = 0.1f;
+    float zfar = 100.0f; // 0 for glTF's infinite projection; evaluated with a large far
+};
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+    float radius() const { return glm::length(max - min) * 0.5f; }
+};
+
+struct Model {
+    std::string path; // as given
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices;
+    std::vector<Primitive> primitives;
+    std::vector<Draw> draws;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    std::vector<Image> images;
+    std::vector<Light> lights;
+    std::vector<Camera> cameras;
+    Bounds bounds; // world-space bounds of all draws
+    uint32_t node_count = 0;
+    uint32_t mesh_count = 0;
+    std::vector<std::string> warnings; // each also printed as "warning: ..." when loading
+};
+
+} // namespace scene

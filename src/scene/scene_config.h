@@ -1,0 +1,126 @@
+// The scene file (JSON v1, shared/DESIGN.md) and its evaluation at time t.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "interface.h"
+#include "scene/model.h"
+
+namespace scene {
+
+// At time t: (sin(speed t) radius, height, cos(speed t) radius) around a centre.
+struct Orbit {
+    float radius = 5.0f;
+    float height = 1.0f;
+    float speed = 0.5f;
+};
+
+struct CameraConfig {
+    glm::vec3 position{0.0f, 1.0f, 5.0f};
+    glm::vec3 target{0.0f};
+    float fov_deg = 45.0f; // vertical, as glm::perspective
+    float near_plane = 0.1f;
+    float far_plane = 100.0f;
+    std::optional<Orbit> orbit; // around target
+    // Not in the scene file (the world's up is +Y); a glTF camera (--camera) keeps its roll.
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+};
+
+struct DirectionalConfig {
+    glm::vec3 direction{-0.2f, -1.0f, -0.3f};
+    glm::vec3 ambient{0.05f};
+    glm::vec3 diffuse{0.4f};
+    glm::vec3 specular{0.5f};
+};
+
+struct Attenuation {
+    float constant = 1.0f;
+    float linear = 0.09f;
+    float quadratic = 0.032f;
+};
+
+struct PointConfig {
+    glm::vec3 position{1.2f, 1.0f, 2.0f};
+    glm::vec3 ambient{0.05f};
+    glm::vec3 diffuse{0.8f};
+    glm::vec3 specular{1.0f};
+    Attenuation attenuation;
+    std::optional<Orbit> orbit;
+    // Not in the scene file, whose lights orbit the origin: fit_to_model moves the default
+    // lights' orbit to the model's centre so that a model away from the origin is still lit.
+    glm::vec3 orbit_center{0.0f};
+};
+
+struct SpotConfig {
+    bool on = true;
+    bool follow_camera = true; // the flashlight: at the camera, pointing where it looks
+    glm::vec3 position{0.0f, 1.0f, 5.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+    glm::vec3 ambient{0.0f};
+    glm::vec3 diffuse{1.0f};
+    glm::vec3 specular{1.0f};
+    Attenuation attenuation;
+    float cutoff_deg = 12.5f;
+    float outer_cutoff_deg = 15.0f;
+};
+
+enum class Shading { Phong, Blinn };
+
+enum class DebugView { None, Normals, Tangents, Uv, Diffuse, Specular, Lighting };
+
+struct SceneConfig {
+    std::filesystem::path model; // empty: the built-in default scene (or MODEL on the command line)
+    glm::vec3 background{0.1f};
+    CameraConfig camera;
+    std::optional<DirectionalConfig> directional = DirectionalConfig{};
+    std::vector<PointConfig> points;
+    std::optional<SpotConfig> spot = SpotConfig{};
+    std::optional<float> shininess; // material.shininess: overrides every material
+    Shading shading = Shading::Phong;
+    bool light_cubes = true;
+
+    // Which parts the file set explicitly. What it leaves unset is framed to the model
+    // (camera, point-light orbits) or taken from the model's KHR_lights_punctual.
+    bool has_camera = false;
+    bool has_lights = false; // any of directional / points / spot given
+};
+
+// Parses a scene file; throws InputError "FILE: key.path: problem" (unknown key, wrong type, bad value).
+SceneConfig parse_scene_file(const std::filesystem::path& file);
+// Same, from JSON text; `name` is used in messages.
+SceneConfig parse_scene_json(const std::string& text, const std::string& name);
+
+// The original program's scene: directional light, one orbiting point light, flashlight on,
+// orbiting camera.
+SceneConfig default_scene_config();
+
+// Fills what the scene file left unset from the model: camera and point-light orbits framed to
+// the model's bounds, and the model's own lights (KHR_lights_punctual) when the file set none.
+void fit_to_model(SceneConfig& config, const Model& model);
+
+// Enables only the light kinds named in a comma-separated list of dir, point, spot (--lights).
+// Throws InputError on an unknown name.
+void apply_light_filter(SceneConfig& config, const std::string& list);
+
+// Everything the shaders need for one frame (the uniform blocks of interface.h).
+struct FrameState {
+    gpu::CameraBlock camera{};
+    gpu::DirectionalBlock directional{};
+    gpu::PointLightsBlock points{};
+    gpu::SpotBlock spot{};
+    glm::vec3 background{0.1f};
+};
+
+// Evaluates camera and lights at time `seconds` for a viewport of the given aspect ratio
+// (Vulkan clip space: y down, depth 0..1).
+FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect, DebugView debug);
+
+// Replaces the camera with the model's glTF camera `index` (--camera N); throws InputError when
+// the model has no such camera.
+void use_model_camera(SceneConfig& config, const Model& model, uint32_t index);
+
+} // namespace scene

@@ -1,0 +1,38 @@
+// Descriptor set layouts and writes, spelled out binding by binding at the call site.
+#pragma once
+#include <cstdint>
+#include <initializer_list>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vk {
+
+struct LayoutBinding {
+    uint32_t binding;
+    VkDescriptorType type;
+    VkShaderStageFlags stages;
+};
+
+VkDescriptorSetLayout create_set_layout(VkDevice device, std::initializer_list<LayoutBinding> bindings);
+
+VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
+
+// Collects buffer and image writes for one set, then applies them in one vkUpdateDescriptorSets.
+class DescriptorWriter {
+public:
+    DescriptorWriter& uniform_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range);
+    DescriptorWriter& sampled_image(uint32_t binding, VkImageView view, VkSampler sampler);
+    void write(VkDevice device, VkDescriptorSet set);
+
+private:
+    struct Entry {
+        uint32_t binding;
+        VkDescriptorType type;
+        VkDescriptorBufferInfo buffer;
+        VkDescriptorImageInfo image;
+    };
+    std::vector<Entry> entries_;
+};
+
+} // namespace vk

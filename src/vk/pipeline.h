@@ -1,0 +1,55 @@
+// Graphics pipelines for dynamic rendering, and the on-disk pipeline cache.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/context.h"
+
+namespace vk {
+
+// A VkPipelineCache loaded from and saved to $XDG_CACHE_HOME/vkphong (else ~/.cache/vkphong),
+// one file per device and driver: lavapipe compiles every pipeline with LLVM, so a warm cache
+// saves most of the start-up time. A missing or stale file simply starts empty.
+class PipelineCache {
+public:
+    explicit PipelineCache(const Context& context);
+    ~PipelineCache(); // saves
+    PipelineCache(const PipelineCache&) = delete;
+    PipelineCache& operator=(const PipelineCache&) = delete;
+    VkPipelineCache handle() const { return cache_; }
+    bool loaded_from_disk() const { return loaded_; }
+
+private:
+    VkDevice device_;
+    VkPipelineCache cache_ = VK_NULL_HANDLE;
+    std::filesystem::path file_;
+    bool loaded_ = false;
+};
+
+struct SpecializationValue {
+    uint32_t id;
+    uint32_t value;
+};
+
+struct GraphicsPipelineDesc {
+    std::span<const uint32_t> vertex_spirv;
+    std::span<const uint32_t> fragment_spirv;
+    std::vector<SpecializationValue> fragment_constants;
+    std::vector<VkVertexInputBindingDescription> vertex_bindings;
+    std::vector<VkVertexInputAttributeDescription> vertex_attributes;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkFormat color_format = VK_FORMAT_UNDEFINED;
+    VkFormat depth_format = VK_FORMAT_UNDEFINED;
+    bool depth_write = true;
+    bool alpha_blend = false; // premultiplied-free "over": src alpha, one minus src alpha
+    // Cull mode and front face are dynamic state (per draw: double-sided and mirrored nodes);
+    // viewport and scissor are dynamic so one pipeline serves every target size.
+};
+
+VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache, const GraphicsPipelineDesc& desc);
+
+} // namespace vk

@@ -1,0 +1,80 @@
+// Buffers and images with their own memory: small move-only owners.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <utility>
+
+#include <vulkan/vulkan.h>
+
+#include "vk/context.h"
+
+namespace vk {
+
+class Buffer {
+public:
+    Buffer() = default;
+    // Host-visible memory is mapped for the buffer's whole life (persistently mapped).
+    Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags memory);
+    ~Buffer() { reset(); }
+    Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+    Buffer& operator=(Buffer&& other) noexcept;
+
+    VkBuffer handle() const { return buffer_; }
+    VkDeviceSize size() const { return size_; }
+    void* mapped() const { return mapped_; } // nullptr unless host-visible
+
+private:
+    void reset();
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkBuffer buffer_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkDeviceSize size_ = 0;
+    void* mapped_ = nullptr;
+};
+
+struct ImageDesc {
+    VkExtent2D extent{1, 1};
+    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+    VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    uint32_t mip_levels = 1;
+};
+
+// A 2D device-local image and a view of all its mip levels.
+class Image {
+public:
+    Image() = default;
+    Image(const Context& context, const ImageDesc& desc);
+    ~Image() { reset(); }
+    Image(Image&& other) noexcept { *this = std::move(other); }
+    Image& operator=(Image&& other) noexcept;
+
+    VkImage handle() const { return image_; }
+    VkImageView view() const { return view_; }
+    const ImageDesc& desc() const { return desc_; }
+
+private:
+    void reset();
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkImage image_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkImageView view_ = VK_NULL_HANDLE;
+    ImageDesc desc_;
+};
+
+// Number of levels in a full mip chain down to 1x1.
+uint32_t full_mip_count(VkExtent2D extent);
+
+// An image layout transition (synchronization2), for the whole image or one mip level.
+struct Transition {
+    VkImageLayout from = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImageLayout to = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags2 src_stage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 src_access = VK_ACCESS_2_NONE;
+    VkPipelineStageFlags2 dst_stage = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 dst_access = VK_ACCESS_2_NONE;
+};
+void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t,
+                uint32_t base_mip = 0, uint32_t mip_count = VK_REMAINING_MIP_LEVELS);
+
+} // namespace vk

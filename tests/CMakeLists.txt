@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: one GoogleTest executable per layer (tests/unit/<layer>/*.cpp), each TEST a CTest
+# test. Layers link only what they test, so scene tests need no Vulkan.
+function(vkphong_unit_tests layer)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${layer}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${layer}_tests ${sources})
+  target_link_libraries(${layer}_tests PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${layer}_tests PRIVATE
+    VKPHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "${layer}."
+    PROPERTIES ENVIRONMENT "VKPHONG_VALIDATION=1")
+endfunction()
+vkphong_unit_tests(scene vkphong_scene)
+vkphong_unit_tests(image vkphong_image)
+vkphong_unit_tests(app vkphong_app)
+
+# Command-line and end-to-end tests: each feature keeps its own tests/cmake/*.cmake.
+set(VKPHONG_EXE $<TARGET_FILE:vkphong>)
+set(VKPHONG_SHARED ${CMAKE_SOURCE_DIR}/../shared)
+file(GLOB FEATURE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
+foreach(f ${FEATURE_TESTS})
+  include(${f})
+endforeach()
