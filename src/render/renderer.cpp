@@ -77,8 +77,10 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
                                                          {gpu::BINDING_NORMAL_MAP, sampled, fragment},
                                                          {gpu::BINDING_EMISSIVE_MAP, sampled, fragment},
                                                      });
-    lit_layout_ = create_pipeline_layout(device, {frame_layout_, material_layout_}, sizeof(gpu::DrawPush));
-    cube_layout_ = create_pipeline_layout(device, {frame_layout_}, sizeof(gpu::CubePush));
+    // One layout for both pipelines, so set 0 stays bound across them (layouts are compatible
+    // only with identical push-constant ranges).
+    static_assert(sizeof(gpu::DrawPush) >= sizeof(gpu::CubePush));
+    layout_ = create_pipeline_layout(device, {frame_layout_, material_layout_}, sizeof(gpu::DrawPush));
 
     // Per frame in flight: one uniform buffer holding the four blocks, and the set pointing at them.
     VkDeviceSize alignment = context.properties.limits.minUniformBufferOffsetAlignment;
@@ -134,8 +136,7 @@ Renderer::~Renderer() {
     for (auto& [variant, pipeline] : lit_pipelines_)
         vkDestroyPipeline(device, pipeline, nullptr);
     vkDestroyPipeline(device, cube_pipeline_, nullptr);
-    vkDestroyPipelineLayout(device, lit_layout_, nullptr);
-    vkDestroyPipelineLayout(device, cube_layout_, nullptr);
+    vkDestroyPipelineLayout(device, layout_, nullptr);
     vkDestroyDescriptorSetLayout(device, frame_layout_, nullptr);
     vkDestroyDescriptorSetLayout(device, material_layout_, nullptr);
 }
@@ -149,7 +150,7 @@ VkPipeline Renderer::lit_pipeline(Variant variant) {
     desc.fragment_constants = {{gpu::SPEC_ALPHA_MASK, variant == Variant::Mask ? 1u : 0u}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_attributes();
-    desc.layout = lit_layout_;
+    desc.layout = layout_;
     desc.color_format = color_format_;
     desc.depth_format = DEPTH_FORMAT;
     desc.alpha_blend = variant == Variant::Blend;
@@ -180,7 +181,7 @@ void Renderer::create_cube() {
     desc.fragment_spirv = spv_light_cube_frag;
     desc.vertex_bindings = {{0, 3 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = {{gpu::ATTR_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
-    desc.layout = cube_layout_;
+    desc.layout = layout_;
     desc.color_format = color_format_;
     desc.depth_format = DEPTH_FORMAT;
     cube_pipeline_ = vk::create_graphics_pipeline(context_, cache_.handle(), desc);
@@ -287,7 +288,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 
     DrawStats stats;
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lit_layout_, gpu::SET_FRAME, 1, &frame.set, 0,
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, gpu::SET_FRAME, 1, &frame.set, 0,
                             nullptr);
     VkDeviceSize zero = 0;
     VkBuffer vertex_buffer = gpu_model_->vertices().handle();
@@ -313,7 +314,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
                 bound = pipeline;
             }
             if (draw.material != bound_material) {
-                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lit_layout_, gpu::SET_MATERIAL, 1,
+                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, gpu::SET_MATERIAL, 1,
                                         &material.set, 0, nullptr);
                 bound_material = draw.material;
             }
@@ -321,7 +322,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
             // glTF front faces are counter-clockwise; the projection's Y flip keeps that true in
             // Vulkan's framebuffer space, and a mirroring world matrix reverses it.
             vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-            vkCmdPushConstants(cmd, lit_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+            vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(draw.push), &draw.push);
             const scene::Primitive& primitive = model_->primitives[draw.primitive];
             vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, primitive.vertex_offset, 0);
@@ -342,7 +343,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
             push.model = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(light.position)),
                                     glm::vec3(LIGHT_CUBE_SIZE));
             push.color = {glm::vec3(light.diffuse), 1.0f};
-            vkCmdPushConstants(cmd, cube_layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+            vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(push), &push);
             vkCmdDraw(cmd, 36, 1, 0, 0);
             ++stats.draw_calls;

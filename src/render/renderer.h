@@ -82,8 +82,7 @@ private:
     VkFormat color_format_;
     VkDescriptorSetLayout frame_layout_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;
-    VkPipelineLayout lit_layout_ = VK_NULL_HANDLE;
-    VkPipelineLayout cube_layout_ = VK_NULL_HANDLE;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE; // lit and light-cube pipelines
     std::map<Variant, VkPipeline> lit_pipelines_;
     VkPipeline cube_pipeline_ = VK_NULL_HANDLE;
     vk::Buffer cube_vertices_;

@@ -1,0 +1,277 @@
+// `vkphong view`: the windowed viewer (GLFW + swapchain), sharing the renderer with `render`.
+#include <chrono>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/scene_options.h"
+#include "app/viewer_input.h"
+#include "image/image_file.h"
+#include "scene/input_error.h"
+#include "render/gpu_model.h"
+#include "render/renderer.h"
+#include "vk/check.h"
+#include "vk/pipeline.h"
+#include "vk/swapchain.h"
+
+namespace app {
+namespace {
+
+struct ViewOptions {
+    SceneOptions scene;
+    std::string present_mode = "fifo";
+    std::optional<uint32_t> frames;   // quit after N presented frames
+    std::string screenshot;           // save the last presented frame here
+    std::vector<std::string> resize_at; // test hook: FRAME:WxH, resize the window at that frame
+    std::optional<uint32_t> iconify_at; // test hook: minimise at that frame, restore 0.5 s later
+    bool time_given = false;
+};
+
+VkPresentModeKHR parse_present_mode(const std::string& name) {
+    if (name == "mailbox")
+        return VK_PRESENT_MODE_MAILBOX_KHR;
+    if (name == "immediate")
+        return VK_PRESENT_MODE_IMMEDIATE_KHR;
+    return VK_PRESENT_MODE_FIFO_KHR;
+}
+
+struct GlfwSession {
+    GlfwSession() {
+        if (!glfwInit())
+            throw vk::VulkanError("vkphong view needs a display (set DISPLAY or WAYLAND_DISPLAY, or run under "
+                                  "xvfb-run); use 'vkphong render' for headless output",
+                                  VK_ERROR_INITIALIZATION_FAILED);
+    }
+    ~GlfwSession() { glfwTerminate(); }
+};
+
+// Copies a presented-to-be swapchain image into a host buffer for a screenshot.
+struct Screenshot {
+    vk::Buffer buffer;
+    bool pending = false;
+    std::string path;
+};
+
+int run_view(ViewOptions& options) {
+    LoadedScene scene = load_scene(options.scene);
+    GlfwSession glfw;
+    if (!glfwVulkanSupported())
+        throw vk::VulkanError("GLFW found no Vulkan loader: apt-get install libvulkan1 mesa-vulkan-drivers",
+                              VK_ERROR_INITIALIZATION_FAILED);
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+    std::string title_base = "vkphong - " + scene.model.path;
+    GLFWwindow* window = glfwCreateWindow(int(scene.size.width), int(scene.size.height), title_base.c_str(), nullptr,
+                                          nullptr);
+    if (!window)
+        throw vk::VulkanError("could not create a window", VK_ERROR_INITIALIZATION_FAILED);
+
+    std::atomic<uint32_t> validation_messages{0};
+    {
+        vk::ContextOptions context_opts = context_options(options.scene, validation_messages);
+        uint32_t extension_count = 0;
+        const char** extensions = glfwGetRequiredInstanceExtensions(&extension_count);
+        context_opts.instance_extensions.assign(extensions, extensions + extension_count);
+        context_opts.need_swapchain = true;
+        context_opts.create_surface = [window](VkInstance instance) {
+            VkSurfaceKHR surface = VK_NULL_HANDLE;
+            return glfwCreateWindowSurface(instance, window, nullptr, &surface) == VK_SUCCESS ? surface
+                                                                                              : VK_NULL_HANDLE;
+        };
+        vk::Context context(context_opts);
+        vk::PipelineCache cache(context);
+        vk::Swapchain swapchain(context, parse_present_mode(options.present_mode));
+        render::Renderer renderer(context, cache, swapchain.format());
+        auto gpu_model = std::make_unique<render::GpuModel>(context, scene.model, renderer.material_layout(),
+                                                            scene.config.shininess);
+        renderer.set_model(scene.model, *gpu_model);
+
+        ViewerState state;
+        state.time = options.scene.time;
+        state.paused = options.time_given; // --time freezes time; Space releases it
+        state.shading = scene.config.shading;
+        state.debug = scene.debug;
+        if (scene.config.spot)
+            state.flashlight = scene.config.spot->on;
+        bind_input(window, state, scene.config);
+        std::cerr << VIEWER_CONTROLS_HELP;
+
+        std::array<VkSemaphore, gpu::FRAMES_IN_FLIGHT> image_available{};
+        for (VkSemaphore& semaphore : image_available) {
+            VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+            VK_CHECK(vkCreateSemaphore(context.device, &info, nullptr, &semaphore));
+        }
+        vk::Image depth;
+        Screenshot shot;
+        bool swapchain_ok = false;
+        uint32_t presented = 0, slot = 0;
+        auto last = std::chrono::steady_clock::now();
+        double restore_at = -1.0, title_clock = 0.0;
+        uint32_t title_frames = 0;
+
+        while (!glfwWindowShouldClose(window)) {
+            glfwPollEvents();
+            if (restore_at >= 0.0 && glfwGetTime() >= restore_at) {
+                glfwRestoreWindow(window);
+                restore_at = -1.0;
+            }
+            int fb_width = 0, fb_height = 0;
+            glfwGetFramebufferSize(window, &fb_width, &fb_height);
+            if (fb_width == 0 || fb_height == 0 || glfwGetWindowAttrib(window, GLFW_ICONIFIED)) {
+                glfwWaitEventsTimeout(0.05); // minimised: sleep, don't spin
+                continue;
+            }
+            VkExtent2D fb{uint32_t(fb_width), uint32_t(fb_height)};
+            if (!swapchain_ok || fb.width != swapchain.extent().width || fb.height != swapchain.extent().height) {
+                if (!swapchain.recreate(fb))
+                    continue;
+                depth = vk::Image(context, {swapchain.extent(), render::Renderer::DEPTH_FORMAT,
+                                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT, 1});
+                shot.buffer = vk::Buffer(context, VkDeviceSize(swapchain.extent().width) * swapchain.extent().height * 4,
+                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                         VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                swapchain_ok = true;
+            }
+            if (state.reload_requested) {
+                state.reload_requested = false;
+                try {
+                    LoadedScene reloaded = load_scene(options.scene);
+                    renderer.wait_idle();
+                    gpu_model.reset();
+                    scene = std::move(reloaded);
+                    gpu_model = std::make_unique<render::GpuModel>(context, scene.model, renderer.material_layout(),
+                                                                   scene.config.shininess);
+                    renderer.set_model(scene.model, *gpu_model);
+                    bind_input(window, state, scene.config);
+                    std::cerr << "reloaded\n";
+                } catch (const scene::InputError& e) {
+                    std::cerr << "error: " << e.what() << " (keeping the previous scene)\n";
+                }
+            }
+
+            auto now = std::chrono::steady_clock::now();
+            float dt = std::chrono::duration<float>(now - last).count();
+            last = now;
+            if (!state.paused)
+                state.time += dt;
+            poll_movement(window, state, dt);
+
+            VkCommandBuffer cmd = renderer.begin_frame(slot);
+            uint32_t index = 0;
+            if (!swapchain.acquire(image_available[slot], index)) {
+                VK_CHECK(vkEndCommandBuffer(cmd));
+                swapchain_ok = false;
+                continue;
+            }
+            bool last_frame = options.frames && presented + 1 >= *options.frames;
+            bool capture = (state.screenshot_requested || (last_frame && !options.screenshot.empty())) &&
+                           swapchain.extent().width > 0;
+            VkExtent2D extent = swapchain.extent();
+            scene::SceneConfig frame_config = state.apply(scene.config);
+            scene::FrameState frame = scene::evaluate_frame(frame_config, float(state.time),
+                                                            float(extent.width) / float(extent.height), state.debug);
+            render::Target target{swapchain.image(index), swapchain.view(index), VK_IMAGE_LAYOUT_UNDEFINED,
+                                  depth.handle(), depth.view(), extent};
+            renderer.record(cmd, slot, target, frame, frame_config.light_cubes);
+            VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+            if (capture) {
+                vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
+                               {layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+                VkBufferImageCopy copy{};
+                copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                copy.imageExtent = {extent.width, extent.height, 1};
+                vkCmdCopyImageToBuffer(cmd, target.color_image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       shot.buffer.handle(), 1, &copy);
+                layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            }
+            vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
+                           {layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE});
+            renderer.submit(slot, image_available[slot], swapchain.render_finished(index));
+            bool present_ok = swapchain.present(index);
+            if (capture) {
+                renderer.wait_idle();
+                image::Rgba8Image picture{extent.width, extent.height, {}};
+                picture.pixels.resize(size_t(extent.width) * extent.height * 4);
+                std::memcpy(picture.pixels.data(), shot.buffer.mapped(), picture.pixels.size());
+                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB || swapchain.format() == VK_FORMAT_B8G8R8A8_UNORM) {
+                    for (size_t i = 0; i < picture.pixels.size(); i += 4)
+                        std::swap(picture.pixels[i], picture.pixels[i + 2]);
+                }
+                std::string path = last_frame && !options.screenshot.empty()
+                                       ? options.screenshot
+                                       : "vkphong-screenshot-" + std::to_string(presented) + ".png";
+                image::write_png(path, picture);
+                std::cout << "wrote " << path << "\n";
+                state.screenshot_requested = false;
+            }
+            if (!present_ok)
+                swapchain_ok = false;
+            ++presented;
+            slot = (slot + 1) % gpu::FRAMES_IN_FLIGHT;
+
+            for (const std::string& hook : options.resize_at) {
+                uint32_t at = 0, w = 0, h = 0;
+                if (std::sscanf(hook.c_str(), "%u:%ux%u", &at, &w, &h) == 3 && at == presented)
+                    glfwSetWindowSize(window, int(w), int(h));
+            }
+            if (options.iconify_at && *options.iconify_at == presented) {
+                glfwIconifyWindow(window);
+                restore_at = glfwGetTime() + 0.5;
+            }
+            if (last_frame)
+                break;
+
+            title_clock += dt;
+            ++title_frames;
+            if (title_clock >= 0.5) {
+                std::ostringstream title;
+                title.precision(1);
+                title << std::fixed << title_base << " - " << title_frames / title_clock << " fps, "
+                      << 1000.0 * title_clock / title_frames << " ms";
+                glfwSetWindowTitle(window, title.str().c_str());
+                title_clock = 0.0;
+                title_frames = 0;
+            }
+        }
+        renderer.wait_idle();
+        for (VkSemaphore semaphore : image_available)
+            vkDestroySemaphore(context.device, semaphore, nullptr);
+    }
+    glfwDestroyWindow(window);
+    if (validation_messages > 0) {
+        std::cerr << "error: the validation layer reported " << validation_messages << " message(s)\n";
+        return EXIT_VALIDATION;
+    }
+    return EXIT_OK;
+}
+
+} // namespace
+
+void register_view_command(CLI::App& root, CommandAction& selected) {
+    auto options = std::make_shared<ViewOptions>();
+    CLI::App* command = root.add_subcommand("view", std::string("windowed viewer (GLFW)\n") + VIEWER_CONTROLS_HELP);
+    add_scene_options(*command, options->scene, false);
+    command->add_option("--present-mode", options->present_mode, "fifo (default) | mailbox | immediate")
+        ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));
+    command->add_option("--frames", options->frames, "quit after N presented frames")->check(CLI::Range(1u, 100000000u));
+    command->add_option("--screenshot", options->screenshot, "save the last presented frame (with --frames) as PNG");
+    command->add_option("--resize-at", options->resize_at, "test hook FRAME:WxH: resize the window after that frame");
+    command->add_option("--iconify-at", options->iconify_at, "test hook: minimise after that frame, restore 0.5 s later");
+    command->callback([&selected, options, command] {
+        options->time_given = command->count("--time") > 0;
+        selected = [options] { return run_view(*options); };
+    });
+}
+
+} // namespace app

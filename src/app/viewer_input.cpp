@@ -1,0 +1,182 @@
+#include "app/viewer_input.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include <GLFW/glfw3.h>
+
+namespace app {
+
+const char* const VIEWER_CONTROLS_HELP =
+    "Viewer controls:\n"
+    "  left-drag orbit, scroll zoom, right/middle-drag pan (the camera auto-orbits until you drag)\n"
+    "  Tab    free-fly camera: WASD move, mouse look (hold left button), Shift faster\n"
+    "  F      flashlight on/off     1 / 2 / 3  directional / point / spot lights\n"
+    "  Space  pause/resume time      B  Phong/Blinn     N  next debug view\n"
+    "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n";
+
+namespace {
+
+struct Binding {
+    ViewerState* state;
+    const scene::SceneConfig* config;
+    bool rotating = false, panning = false;
+    double last_x = 0, last_y = 0;
+};
+
+glm::vec3 orbit_offset(float yaw, float pitch, float distance) {
+    return distance * glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
+}
+
+glm::vec3 fly_forward(const ViewerState& s) {
+    return -glm::normalize(orbit_offset(s.yaw, s.pitch, 1.0f));
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int) {
+    if (action != GLFW_PRESS)
+        return;
+    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    ViewerState& s = *b->state;
+    switch (key) {
+    case GLFW_KEY_ESCAPE:
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        break;
+    case GLFW_KEY_TAB:
+        if (s.auto_orbit)
+            s.take_camera(*b->config);
+        s.fly = !s.fly;
+        if (s.fly)
+            s.fly_position = s.target + orbit_offset(s.yaw, s.pitch, s.distance);
+        else
+            s.target = s.fly_position + fly_forward(s) * s.distance;
+        break;
+    case GLFW_KEY_F:
+        s.flashlight = !s.flashlight;
+        break;
+    case GLFW_KEY_1:
+        s.directional = !s.directional;
+        break;
+    case GLFW_KEY_2:
+        s.points = !s.points;
+        break;
+    case GLFW_KEY_3:
+        s.flashlight = !s.flashlight;
+        break;
+    case GLFW_KEY_SPACE:
+        s.paused = !s.paused;
+        break;
+    case GLFW_KEY_B:
+        s.shading = s.shading == scene::Shading::Phong ? scene::Shading::Blinn : scene::Shading::Phong;
+        std::cerr << (s.shading == scene::Shading::Blinn ? "shading: blinn\n" : "shading: phong\n");
+        break;
+    case GLFW_KEY_N:
+        s.debug = static_cast<scene::DebugView>((static_cast<int>(s.debug) + 1) % 7);
+        break;
+    case GLFW_KEY_P:
+        s.screenshot_requested = true;
+        break;
+    case GLFW_KEY_R:
+        s.reload_requested = true;
+        break;
+    case GLFW_KEY_H:
+        std::cerr << VIEWER_CONTROLS_HELP;
+        break;
+    default:
+        break;
+    }
+}
+
+void on_button(GLFWwindow* window, int button, int action, int) {
+    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    bool pressed = action == GLFW_PRESS;
+    if (button == GLFW_MOUSE_BUTTON_LEFT)
+        b->rotating = pressed;
+    else
+        b->panning = pressed;
+    if (pressed && b->state->auto_orbit)
+        b->state->take_camera(*b->config);
+    glfwGetCursorPos(window, &b->last_x, &b->last_y);
+}
+
+void on_cursor(GLFWwindow* window, double x, double y) {
+    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    ViewerState& s = *b->state;
+    float dx = float(x - b->last_x), dy = float(y - b->last_y);
+    b->last_x = x;
+    b->last_y = y;
+    if (b->rotating) {
+        s.yaw -= dx * 0.005f;
+        s.pitch = std::clamp(s.pitch + dy * 0.005f * (s.fly ? -1.0f : 1.0f), -1.5f, 1.5f);
+    } else if (b->panning && !s.fly) {
+        glm::vec3 forward = -glm::normalize(orbit_offset(s.yaw, s.pitch, 1.0f));
+        glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+        glm::vec3 up = glm::cross(right, forward);
+        s.target += (-right * dx + up * dy) * (s.distance * 0.0015f);
+    }
+}
+
+void on_scroll(GLFWwindow* window, double, double dy) {
+    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    if (b->state->auto_orbit)
+        b->state->take_camera(*b->config);
+    b->state->distance = std::clamp(b->state->distance * std::pow(0.9f, float(dy)), 0.01f, 1.0e5f);
+}
+
+} // namespace
+
+void ViewerState::take_camera(const scene::SceneConfig& config) {
+    scene::FrameState frame = scene::evaluate_frame(config, float(time), 1.0f, scene::DebugView::None);
+    glm::vec3 eye(frame.camera.position);
+    glm::vec3 offset = eye - config.camera.target;
+    target = config.camera.target;
+    distance = std::max(glm::length(offset), 1e-3f);
+    yaw = std::atan2(offset.x, offset.z);
+    pitch = std::asin(std::clamp(offset.y / distance, -1.0f, 1.0f));
+    auto_orbit = false;
+}
+
+scene::SceneConfig ViewerState::apply(const scene::SceneConfig& config) const {
+    scene::SceneConfig c = config;
+    if (!auto_orbit) {
+        c.camera.orbit.reset();
+        c.camera.position = fly ? fly_position : target + orbit_offset(yaw, pitch, distance);
+        c.camera.target = fly ? fly_position + fly_forward(*this) : target;
+    }
+    if (!directional)
+        c.directional.reset();
+    if (!points)
+        c.points.clear();
+    if (c.spot)
+        c.spot->on = c.spot->on && flashlight;
+    c.shading = shading;
+    return c;
+}
+
+void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config) {
+    static Binding binding; // one window per process
+    binding = Binding{&state, &config};
+    glfwSetWindowUserPointer(window, &binding);
+    glfwSetKeyCallback(window, on_key);
+    glfwSetMouseButtonCallback(window, on_button);
+    glfwSetCursorPosCallback(window, on_cursor);
+    glfwSetScrollCallback(window, on_scroll);
+}
+
+void poll_movement(GLFWwindow* window, ViewerState& s, float dt) {
+    if (!s.fly)
+        return;
+    float speed = s.distance * 0.5f * dt * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 4.0f : 1.0f);
+    glm::vec3 forward = fly_forward(s);
+    glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+    if (glfwGetKey(window, GLFW_KEY_W) == GLFW_PRESS)
+        s.fly_position += forward * speed;
+    if (glfwGetKey(window, GLFW_KEY_S) == GLFW_PRESS)
+        s.fly_position -= forward * speed;
+    if (glfwGetKey(window, GLFW_KEY_D) == GLFW_PRESS)
+        s.fly_position += right * speed;
+    if (glfwGetKey(window, GLFW_KEY_A) == GLFW_PRESS)
+        s.fly_position -= right * speed;
+}
+
+} // namespace app
