@@ -84,8 +84,7 @@ add_library(vkphong_app STATIC ${APP_SOURCES})
 target_include_directories(vkphong_app PUBLIC src)
 target_link_libraries(vkphong_app PUBLIC vkphong_render vkphong_image glfw CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
 target_compile_definitions(vkphong_app PRIVATE VKPHONG_VERSION="${PROJECT_VERSION}"
-  VKPHONG_SOURCE_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets"
-  VKPHONG_INSTALL_ASSET_DIR="${CMAKE_INSTALL_PREFIX}/share/vkphong/assets")
+  VKPHONG_SOURCE_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_executable(vkphong src/app/main.cpp)
 target_link_libraries(vkphong PRIVATE vkphong_app)

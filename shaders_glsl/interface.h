@@ -132,6 +132,16 @@ struct CubePush {
 };
 
 #ifdef __cplusplus
+// std140 sizes worked out by hand (vec4 = 16 bytes, arrays of vec4 at stride 16); the test
+// tests/unit/interface/ also checks every offset against glslang's reflection of the shaders.
+static_assert(sizeof(CameraBlock) == 160);
+static_assert(sizeof(DirectionalBlock) == 64);
+static_assert(sizeof(PointLight) == 80);
+static_assert(sizeof(PointLightsBlock) == 16 + MAX_POINT_LIGHTS * 80);
+static_assert(sizeof(SpotBlock) == 112);
+static_assert(sizeof(MaterialBlock) == 80 + TEXTURE_SLOTS * 2 * 16);
+static_assert(sizeof(DrawPush) == 112 && sizeof(DrawPush) <= 128); // 128: guaranteed push-constant space
+static_assert(sizeof(CubePush) == 80);
 } // namespace gpu
 #endif
 #endif

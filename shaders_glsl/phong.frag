@@ -115,7 +115,8 @@ void main() {
         float d = length(to_light);
         vec3 l = to_light / d;
         float theta = dot(l, normalize(-ts.spot_dir));
-        float cone = clamp((theta - spot.cone.y) / (spot.cone.x - spot.cone.y), 0.0, 1.0);
+        // epsilon = cos(inner) - cos(outer); kept above 0 so equal cutoffs give a hard edge, not NaN.
+        float cone = clamp((theta - spot.cone.y) / max(spot.cone.x - spot.cone.y, 1e-6), 0.0, 1.0);
         color += attenuation(spot.attenuation, d) * phong(s, l, spot.ambient.rgb, spot.diffuse.rgb, spot.specular.rgb, cone);
     }
     if (debug_view != DEBUG_LIGHTING)

@@ -5,6 +5,8 @@
 
 namespace app {
 
+// The default scene's model, and its scene file (camera and lights framed for it).
 std::filesystem::path default_model_path();
+std::filesystem::path default_scene_path();
 
 } // namespace app

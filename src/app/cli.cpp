@@ -29,7 +29,7 @@ int run(int argc, const char* const* argv) {
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) // --help, --version
             return root.exit(e);
-        std::cerr << "error: " << e.what() << "\n" << "run 'vkphong --help' for the options\n";
+        std::cerr << "error: " << e.what() << " (see vkphong --help)\n";
         return EXIT_BAD_INPUT;
     }
     try {

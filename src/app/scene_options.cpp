@@ -73,8 +73,11 @@ VkExtent2D parse_size(const std::string& text) {
 LoadedScene load_scene(const SceneOptions& options) {
     LoadedScene loaded;
     loaded.size = parse_size(options.size);
-    loaded.config = options.scene_file.empty() ? scene::default_scene_config()
-                                               : scene::parse_scene_file(options.scene_file);
+    // With neither a model nor a scene file, the built-in scene comes with its own scene file.
+    std::filesystem::path scene_file = options.scene_file;
+    if (scene_file.empty() && options.model.empty())
+        scene_file = default_scene_path();
+    loaded.config = scene_file.empty() ? scene::default_scene_config() : scene::parse_scene_file(scene_file);
     if (!options.debug.empty())
         loaded.debug = parse_debug_view(options.debug);
 

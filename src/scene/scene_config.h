@@ -19,6 +19,10 @@ struct Orbit {
     float speed = 0.5f;
 };
 
+// The default scene's orbits (DESIGN.md's example); keys missing from a file's "orbit" take these.
+inline constexpr Orbit DEFAULT_CAMERA_ORBIT{5.0f, 1.0f, 0.5f};
+inline constexpr Orbit DEFAULT_LIGHT_ORBIT{2.0f, 1.0f, 1.0f};
+
 struct CameraConfig {
     glm::vec3 position{0.0f, 1.0f, 5.0f};
     glm::vec3 target{0.0f};
@@ -90,8 +94,9 @@ struct SceneConfig {
 };
 
 // Parses a scene file; throws InputError "FILE: key.path: problem" (unknown key, wrong type, bad value).
+// What the file leaves out is default_scene_config(); `model` is resolved against the file's folder.
 SceneConfig parse_scene_file(const std::filesystem::path& file);
-// Same, from JSON text; `name` is used in messages.
+// Same, from JSON text (`model` as written); `name` is used in messages.
 SceneConfig parse_scene_json(const std::string& text, const std::string& name);
 
 // The original program's scene: directional light, one orbiting point light, flashlight on,

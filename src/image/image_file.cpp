@@ -1,0 +1,231 @@
+#include "image/image_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <climits>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <stb_image.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include "scene/input_error.h"
+
+namespace image {
+namespace {
+
+// Larger images are refused before decoding, so a forged header cannot make us allocate gigabytes.
+constexpr uint32_t MAX_DIMENSION = 16384;
+
+constexpr std::array<uint8_t, 8> PNG_SIGNATURE = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+// Compressed data is emitted as one IDAT chunk per buffer fill, so memory stays bounded for any size.
+constexpr size_t IDAT_BUFFER_SIZE = 256 * 1024;
+
+constexpr uint8_t PNG_FILTER_UP = 2;
+
+struct FileCloser {
+    void operator()(std::FILE* file) const { std::fclose(file); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+void put_u32_be(uint8_t* out, uint32_t value) {
+    out[0] = static_cast<uint8_t>(value >> 24);
+    out[1] = static_cast<uint8_t>(value >> 16);
+    out[2] = static_cast<uint8_t>(value >> 8);
+    out[3] = static_cast<uint8_t>(value);
+}
+
+uint32_t get_u32_be(const uint8_t* in) {
+    return uint32_t{in[0]} << 24 | uint32_t{in[1]} << 16 | uint32_t{in[2]} << 8 | uint32_t{in[3]};
+}
+
+// Write errors are sticky in the FILE and checked once at the end, which keeps the encoder linear.
+void write_chunk(std::FILE* file, const char (&type)[5], std::span<const uint8_t> data) {
+    std::array<uint8_t, 4> length{};
+    put_u32_be(length.data(), static_cast<uint32_t>(data.size()));
+    std::fwrite(length.data(), 1, length.size(), file);
+    std::fwrite(type, 1, 4, file);
+    if (!data.empty()) {
+        std::fwrite(data.data(), 1, data.size(), file);
+    }
+    uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(type), 4);
+    crc = crc32(crc, data.data(), static_cast<uInt>(data.size()));
+    std::array<uint8_t, 4> crc_bytes{};
+    put_u32_be(crc_bytes.data(), static_cast<uint32_t>(crc));
+    std::fwrite(crc_bytes.data(), 1, crc_bytes.size(), file);
+}
+
+class Deflater {
+public:
+    Deflater() {
+        // Z_BEST_SPEED: at 1080p it is several times faster than stb's encoder and still smaller.
+        if (deflateInit2(&stream_, Z_BEST_SPEED, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+            throw std::bad_alloc();
+        }
+    }
+    ~Deflater() { deflateEnd(&stream_); }
+    Deflater(const Deflater&) = delete;
+    Deflater& operator=(const Deflater&) = delete;
+
+    // Feeds `input` (mutable only because zlib's next_in is not const) and writes each full
+    // output buffer as an IDAT chunk; `last` finishes the stream.
+    void compress(std::FILE* file, std::span<uint8_t> input, bool last) {
+        stream_.next_in = input.data();
+        stream_.avail_in = static_cast<uInt>(input.size());
+        const int flush = last ? Z_FINISH : Z_NO_FLUSH;
+        int result = Z_OK;
+        do {
+            stream_.next_out = buffer_.data() + used_;
+            stream_.avail_out = static_cast<uInt>(buffer_.size() - used_);
+            result = deflate(&stream_, flush);
+            used_ = buffer_.size() - stream_.avail_out;
+            if (used_ == buffer_.size() || (result == Z_STREAM_END && used_ > 0)) {
+                write_chunk(file, "IDAT", std::span(buffer_.data(), used_));
+                used_ = 0;
+            }
+        } while (stream_.avail_in > 0 || (last && result != Z_STREAM_END));
+    }
+
+private:
+    z_stream stream_{};
+    std::array<uint8_t, IDAT_BUFFER_SIZE> buffer_{};
+    size_t used_ = 0;
+};
+
+// No ancillary chunks (no time, no gamma), so the same pixels always give the same bytes.
+void encode_png(std::FILE* file, const Rgba8Image& image) {
+    std::fwrite(PNG_SIGNATURE.data(), 1, PNG_SIGNATURE.size(), file);
+
+    std::array<uint8_t, 13> header{};
+    put_u32_be(&header[0], image.width);
+    put_u32_be(&header[4], image.height);
+    header[8] = 8;  // bits per channel
+    header[9] = 6;  // colour type RGBA
+    header[10] = 0; // deflate
+    header[11] = 0; // adaptive filtering with the five basic filters
+    header[12] = 0; // not interlaced
+    write_chunk(file, "IHDR", header);
+
+    // One fixed filter: Up suits rendered frames (vertically coherent shading) and, measured at
+    // 1080p, was both the fastest and the smallest of None/Sub/Up/Paeth with Z_BEST_SPEED.
+    const size_t stride = size_t{image.width} * 4;
+    std::vector<uint8_t> row(stride + 1);
+    row[0] = PNG_FILTER_UP;
+    auto deflater = std::make_unique<Deflater>();
+    for (uint32_t y = 0; y < image.height; ++y) {
+        const uint8_t* current = image.pixels.data() + y * stride;
+        if (y == 0) {
+            std::memcpy(row.data() + 1, current, stride); // the row above the first counts as zeros
+        } else {
+            const uint8_t* above = current - stride;
+            for (size_t i = 0; i < stride; ++i) {
+                row[i + 1] = static_cast<uint8_t>(current[i] - above[i]);
+            }
+        }
+        deflater->compress(file, row, y + 1 == image.height);
+    }
+    write_chunk(file, "IEND", {});
+}
+
+std::string io_reason() {
+    return errno != 0 ? std::strerror(errno) : "I/O error";
+}
+
+std::string stb_reason() {
+    const char* reason = stbi_failure_reason();
+    return reason != nullptr ? reason : "unknown reason";
+}
+
+} // namespace
+
+void write_png(const std::filesystem::path& path, const Rgba8Image& image) {
+    if (image.width == 0 || image.height == 0 || image.width > MAX_DIMENSION ||
+        image.height > MAX_DIMENSION || image.pixels.size() != size_t{image.width} * image.height * 4) {
+        throw std::invalid_argument("write_png: image size does not match its pixels or the PNG limits");
+    }
+    // Same directory as the target, so the final rename is atomic (never across file systems).
+    std::filesystem::path temporary = path;
+    temporary += ".tmp-" + std::to_string(::getpid());
+    auto fail = [&](const std::string& reason) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw scene::InputError(path.string() + ": cannot write file (" + reason + ")");
+    };
+
+    errno = 0;
+    File file(std::fopen(temporary.c_str(), "wb"));
+    if (!file) {
+        fail(io_reason());
+    }
+    encode_png(file.get(), image);
+    const bool write_failed = std::ferror(file.get()) != 0;
+    errno = 0;
+    const bool close_failed = std::fclose(file.release()) != 0;
+    if (write_failed || close_failed) {
+        fail(io_reason());
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary, path, error);
+    if (error) {
+        fail(error.message());
+    }
+}
+
+Rgba8Image read_png(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw scene::InputError(name + ": cannot read file");
+    }
+    const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) {
+        throw scene::InputError(name + ": cannot read file");
+    }
+    if (bytes.size() < PNG_SIGNATURE.size() ||
+        !std::equal(PNG_SIGNATURE.begin(), PNG_SIGNATURE.end(), bytes.begin())) {
+        throw scene::InputError(name + ": not a PNG file");
+    }
+    // IHDR must come first (PNG specification, 5.6): the size is checked before stb allocates, and
+    // reported as such (stb's own limit would only say "unknown image type").
+    if (bytes.size() < 24 || std::memcmp(&bytes[12], "IHDR", 4) != 0) {
+        throw scene::InputError(name + ": corrupt PNG (no IHDR chunk)");
+    }
+    const uint32_t header_width = get_u32_be(&bytes[16]);
+    const uint32_t header_height = get_u32_be(&bytes[20]);
+    if (header_width > MAX_DIMENSION || header_height > MAX_DIMENSION) {
+        throw scene::InputError(name + ": image too large (" + std::to_string(header_width) + "x" +
+                                std::to_string(header_height) + ", limit " + std::to_string(MAX_DIMENSION) +
+                                "x" + std::to_string(MAX_DIMENSION) + ")");
+    }
+    if (bytes.size() > INT_MAX) { // stb takes an int length
+        throw scene::InputError(name + ": corrupt PNG (file too large)");
+    }
+
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    std::unique_ptr<stbi_uc, void (*)(void*)> decoded(
+        stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4),
+        stbi_image_free);
+    if (!decoded) {
+        throw scene::InputError(name + ": corrupt PNG (" + stb_reason() + ")");
+    }
+    Rgba8Image image;
+    image.width = static_cast<uint32_t>(width);
+    image.height = static_cast<uint32_t>(height);
+    const size_t size = size_t{image.width} * image.height * 4;
+    image.pixels.assign(decoded.get(), decoded.get() + size);
+    return image;
+}
+
+} // namespace image
