@@ -138,6 +138,8 @@ int run_view(ViewOptions& options) {
                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                          VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
                 swapchain_ok = true;
+                if (options.scene.verbose)
+                    std::cerr << "swapchain " << swapchain.extent().width << "x" << swapchain.extent().height << "\n";
             }
             if (state.reload_requested) {
                 state.reload_requested = false;
@@ -260,7 +262,8 @@ int run_view(ViewOptions& options) {
 
 void register_view_command(CLI::App& root, CommandAction& selected) {
     auto options = std::make_shared<ViewOptions>();
-    CLI::App* command = root.add_subcommand("view", std::string("windowed viewer (GLFW)\n") + VIEWER_CONTROLS_HELP);
+    CLI::App* command = root.add_subcommand("view", "windowed viewer (GLFW); 'vkphong view --help' lists the controls");
+    command->footer(VIEWER_CONTROLS_HELP);
     add_scene_options(*command, options->scene, false);
     command->add_option("--present-mode", options->present_mode, "fifo (default) | mailbox | immediate")
         ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));

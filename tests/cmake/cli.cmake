@@ -1,0 +1,50 @@
+# The command-line contract of shared/DESIGN.md: headless render output, exit codes and messages.
+set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${CLI_OUT})
+
+add_test(NAME cli.render_deterministic
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${CLI_OUT}/default -DWIDTH=320 -DHEIGHT=200
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_twice.cmake)
+
+# vkphong_cli_failure(NAME CODE STDERR_TEXT ARGS...): the command must exit CODE and print the text.
+function(vkphong_cli_failure name code text)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=${code} "-DEXPECT_STDERR_TEXT=${text}"
+            -DEXPECT_NO_FILE=${CLI_OUT}/${name}.png -P ${VKPHONG_EXPECT_FAILURE} -- ${ARGN})
+endfunction()
+
+vkphong_cli_failure(no_device 4 "apt-get install mesa-vulkan-drivers"
+  ${CMAKE_COMMAND} -E env VK_ICD_FILENAMES=${CLI_OUT}/missing_icd.json -- ${VKPHONG_EXE} render -o ${CLI_OUT}/no_device.png)
+vkphong_cli_failure(no_such_device 4 "--device no-such-gpu: no usable device matches"
+  ${VKPHONG_EXE} render --device no-such-gpu -o ${CLI_OUT}/no_such_device.png)
+vkphong_cli_failure(unknown_option 2 "error: The following argument was not expected: --bogus"
+  ${VKPHONG_EXE} render --bogus -o ${CLI_OUT}/unknown_option.png)
+vkphong_cli_failure(no_subcommand 2 "error: A subcommand is required" ${VKPHONG_EXE})
+vkphong_cli_failure(bad_size 2 "error: --size: expected WxH such as 1280x720, got 'big'"
+  ${VKPHONG_EXE} render --size big -o ${CLI_OUT}/bad_size.png)
+vkphong_cli_failure(zero_size 2 "error: --size: 0x0 is out of range" ${VKPHONG_EXE} render --size 0x0 -o ${CLI_OUT}/zero_size.png)
+vkphong_cli_failure(bad_shading 2 "--shading: toon not in {phong,blinn}"
+  ${VKPHONG_EXE} render --shading toon -o ${CLI_OUT}/bad_shading.png)
+vkphong_cli_failure(bad_debug 2 "error: --debug: unknown view 'depth'"
+  ${VKPHONG_EXE} render --debug depth -o ${CLI_OUT}/bad_debug.png)
+vkphong_cli_failure(bad_lights 2 "error: --lights: unknown light kind 'sun'"
+  ${VKPHONG_EXE} render --lights dir,sun -o ${CLI_OUT}/bad_lights.png)
+vkphong_cli_failure(frames_without_pattern 2 "error: --output: with --frames 3 the path needs one %d-style frame number"
+  ${VKPHONG_EXE} render --frames 3 -o ${CLI_OUT}/frames_without_pattern.png)
+vkphong_cli_failure(missing_model 2 "missing.gltf"
+  ${VKPHONG_EXE} render ${CLI_OUT}/missing.gltf -o ${CLI_OUT}/missing_model.png)
+
+add_test(NAME cli.version COMMAND ${VKPHONG_EXE} --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^vkphong [0-9]+\\.[0-9]+\\.[0-9]+")
+add_test(NAME cli.help COMMAND ${VKPHONG_EXE} render --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--recompute-tangents")
+
+# A sequence: --frames N writes N numbered files.
+add_test(NAME cli.frame_sequence
+  COMMAND ${VKPHONG_EXE} render --validation --size 64x36 --frames 3 --fps 10 -o ${CLI_OUT}/seq_%02d.png)
+set_tests_properties(cli.frame_sequence PROPERTIES PASS_REGULAR_EXPRESSION "seq_02.png")
+
+# The installed executable finds the default scene from any working directory.
+add_test(NAME cli.install
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CLI_OUT}/prefix
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_check.cmake)

@@ -1,0 +1,19 @@
+# The windowed viewer under Xvfb, lavapipe presenting to X11.
+set(VIEW_OUT ${CMAKE_CURRENT_BINARY_DIR}/view)
+file(MAKE_DIRECTORY ${VIEW_OUT})
+
+add_test(NAME view.screenshot_matches_render
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/plain
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
+# Resizes (smaller, then back) and a minimise/restore in the middle of the run: the viewer keeps
+# presenting, recreates its swapchain, and the last frame still matches the headless render.
+add_test(NAME view.resize_and_minimise
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/resized
+          "-DVIEW_ARGS=--resize-at=1:200x120;--resize-at=3:333x211;--resize-at=5:320x180;--iconify-at=6"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
+add_test(NAME view.no_display
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=4 "-DEXPECT_STDERR_TEXT=vkphong view needs a display"
+          -P ${VKPHONG_EXPECT_FAILURE}
+          -- ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VKPHONG_EXE} view --frames 1)
+# xvfb-run -a picks a free display number by probing, which races when two start at once.
+set_tests_properties(view.screenshot_matches_render view.resize_and_minimise PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)

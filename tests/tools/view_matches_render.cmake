@@ -1,0 +1,23 @@
+# The viewer presents frames at a frozen time through its swapchain and saves the last one; it must
+# match `vkphong render` of the same time and size (same renderer) within 3/255 on 99.9% of the
+# pixels. Validation is on for both, so a zero exit also means no validation message.
+#   cmake -DVKPHONG=<exe> -DOUT=<prefix> [-DVIEW_ARGS=a;b] -P view_matches_render.cmake
+cmake_minimum_required(VERSION 3.25)
+set(size 320x180)
+execute_process(COMMAND xvfb-run -a "${VKPHONG}" view --validation --size ${size} --time 2 --frames 8
+                        --screenshot "${OUT}_view.png" ${VIEW_ARGS}
+                RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "view exited ${code}:\n${err}")
+endif()
+execute_process(COMMAND "${VKPHONG}" render --validation --size ${size} --time 2 -o "${OUT}_render.png"
+                RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "render exited ${code}:\n${err}")
+endif()
+execute_process(COMMAND "${VKPHONG}" diff "${OUT}_view.png" "${OUT}_render.png" --threshold 3 --max-bad-share 0.001
+                        --heatmap "${OUT}_heatmap.png"
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "viewer screenshot differs from render (heatmap ${OUT}_heatmap.png):\n${out}${err}")
+endif()
