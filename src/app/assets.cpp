@@ -20,8 +20,12 @@ std::filesystem::path asset_path(const char* relative) {
 
 } // namespace
 
-std::filesystem::path default_model_path() { return asset_path("default_scene/default_scene.gltf"); }
+std::filesystem::path default_model_path() {
+    return asset_path("default_scene/default_scene.gltf");
+}
 
-std::filesystem::path default_scene_path() { return asset_path("default_scene/default_scene.json"); }
+std::filesystem::path default_scene_path() {
+    return asset_path("default_scene/default_scene.json");
+}
 
 } // namespace app

@@ -1,11 +1,177 @@
-// Placeholder until the bench subcommand lands.
+// `vkphong bench`: headless (or, with --window, windowed) timing; one JSON object on stdout.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/headless.h"
+#include "app/scene_options.h"
+#include "app/viewer.h"
 
 namespace app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct BenchOptions {
+    SceneOptions scene;
+    uint32_t frames = 100;
+    uint32_t warmup = 10;
+    bool window = false;
+    bool load_only = false;
+};
+
+// Median, 95th percentile and minimum of a sample (sorted in place).
+nlohmann::json summarise(std::vector<double>& samples) {
+    if (samples.empty())
+        return nullptr;
+    std::sort(samples.begin(), samples.end());
+    auto at = [&](double q) {
+        return samples[std::min(samples.size() - 1, size_t(q * double(samples.size())))];
+    };
+    return {{"median", at(0.5)}, {"p95", at(0.95)}, {"min", samples.front()}, {"count", samples.size()}};
+}
+
+double peak_rss_mib() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_maxrss) / 1024.0; // kilobytes on Linux
+}
+
+nlohmann::json load_json(const LoadedScene& scene, double load_ms) {
+    const scene::LoadTimings& t = scene.load_timings;
+    uint64_t triangles = 0;
+    for (const scene::Draw& draw : scene.model.draws)
+        triangles += scene.model.primitives[draw.primitive].index_count / 3;
+    return {{"model", scene.model.path},
+            {"triangles", triangles},
+            {"draws", scene.model.draws.size()},
+            {"images", scene.model.images.size()},
+            {"load_ms",
+             {{"total", load_ms},
+              {"parse", t.parse_ms},
+              {"validate", t.validate_ms},
+              {"tangents", t.tangents_ms},
+              {"image_decode", t.decode_ms}}}};
+}
+
+// Pipeline creation for this model with an empty in-memory cache, then again with that cache filled.
+nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& scene) {
+    vk::PipelineCache cache(session.context(), false);
+    double cold = 0, warm = 0;
+    for (double* ms : {&cold, &warm}) {
+        auto start = Clock::now();
+        render::Renderer renderer(session.context(), cache, render::OffscreenTarget::COLOR_FORMAT);
+        renderer.set_model(scene.model, session.gpu_model());
+        *ms = ms_since(start);
+    }
+    return {{"cold", cold},
+            {"with_cache", warm},
+            {"at_startup", session.timings().pipelines_ms},
+            {"disk_cache_was_loaded", session.pipeline_cache().loaded_from_disk()}};
+}
+
+nlohmann::json bench_headless(const BenchOptions& options, const LoadedScene& scene,
+                              std::atomic<uint32_t>& validation_messages, nlohmann::json& result) {
+    auto start = Clock::now();
+    HeadlessSession session(scene, context_options(options.scene, validation_messages));
+    double setup_ms = ms_since(start);
+    result["device"] = session.context().properties.deviceName;
+    result["driver"] = session.context().driver_info;
+    result["upload_ms"] = session.timings().upload.upload_ms;
+    result["device_setup_ms"] = setup_ms;
+    result["pipelines_ms"] = pipeline_json(session, scene);
+
+    start = Clock::now();
+    render::DrawStats stats = session.draw(options.scene.time, false);
+    result["first_frame_ms"] = ms_since(start);
+    result["draw_calls"] = stats.draw_calls;
+
+    std::vector<double> wall, gpu;
+    for (uint32_t i = 0; i < options.warmup + options.frames; ++i) {
+        start = Clock::now();
+        session.draw(options.scene.time + i / options.scene.fps, false);
+        if (i < options.warmup)
+            continue;
+        wall.push_back(ms_since(start));
+        if (auto gpu_ms = session.last_gpu_ms())
+            gpu.push_back(*gpu_ms);
+    }
+    double median_frame = summarise(wall)["median"].get<double>();
+    result["frame_ms"] = {{"wall", summarise(wall)}, {"gpu", summarise(gpu)}};
+
+    start = Clock::now();
+    session.draw(options.scene.time, true);
+    image::Rgba8Image image;
+    session.read_pixels(image);
+    result["readback_ms"] = std::max(0.0, ms_since(start) - median_frame);
+    auto png =
+        std::filesystem::temp_directory_path() / ("vkphong-bench-" + std::to_string(getpid()) + ".png");
+    start = Clock::now();
+    image::write_png(png, image);
+    result["png_encode_ms"] = ms_since(start);
+    std::filesystem::remove(png);
+    return result;
+}
+
+int run_bench(const BenchOptions& options) {
+    auto process_start = Clock::now();
+    LoadedScene scene = load_scene(options.scene);
+    nlohmann::json result = load_json(scene, ms_since(process_start));
+    result["size"] = std::to_string(scene.size.width) + "x" + std::to_string(scene.size.height);
+    result["mode"] = options.load_only ? "load-only" : options.window ? "window" : "headless";
+
+    std::atomic<uint32_t> validation_messages{0};
+    if (options.window) {
+        ViewOptions view;
+        view.scene = options.scene;
+        view.present_mode = "immediate"; // measure the renderer, not the display's refresh
+        view.frames = options.warmup + options.frames;
+        view.paused = true;
+        std::vector<double> frame_ms;
+        int code = run_viewer(view, &frame_ms);
+        if (code != EXIT_OK)
+            return code;
+        frame_ms.erase(frame_ms.begin(),
+                       frame_ms.begin() + std::min<size_t>(options.warmup, frame_ms.size()));
+        result["frame_ms"] = {{"wall", summarise(frame_ms)}};
+    } else if (!options.load_only) {
+        bench_headless(options, scene, validation_messages, result);
+    }
+    result["peak_rss_mib"] = peak_rss_mib();
+    std::cout << result.dump(2) << "\n";
+    if (validation_messages > 0) {
+        std::cerr << "error: the validation layer reported " << validation_messages << " message(s)\n";
+        return EXIT_VALIDATION;
+    }
+    return EXIT_OK;
+}
+
+} // namespace
 
 void register_bench_command(CLI::App& root, CommandAction& selected) {
-    CLI::App* command = root.add_subcommand("bench", "not yet implemented");
-    command->callback([&selected] { selected = [] { return 2; }; });
+    auto options = std::make_shared<BenchOptions>();
+    CLI::App* command = root.add_subcommand("bench", "headless timing; prints a JSON object on stdout");
+    add_scene_options(*command, options->scene, false);
+    command->add_option("--bench-frames", options->frames, "frames measured (default 100)")
+        ->check(CLI::Range(1u, 100000u));
+    command->add_option("--warmup", options->warmup, "frames drawn before measuring (default 10)")
+        ->check(CLI::Range(0u, 100000u));
+    command->add_flag("--window", options->window,
+                      "measure through the viewer's swapchain (needs a display)");
+    command->add_flag("--load-only", options->load_only, "only load the model and time the load stages");
+    command->callback([&selected, options] { selected = [options] { return run_bench(*options); }; });
 }
 
 } // namespace app

@@ -2,38 +2,71 @@
 
 #include <chrono>
 
+#include "vk/check.h"
+
 namespace app {
-namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-} // namespace
 
 HeadlessSession::HeadlessSession(const LoadedScene& scene, const vk::ContextOptions& options)
     : scene_(scene), context_(options), cache_(context_),
       renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT),
-      gpu_model_(context_, scene.model, renderer_.material_layout(), scene.config.shininess, &timings_.upload),
+      gpu_model_(context_, scene.model, renderer_.material_layout(), scene.config.shininess,
+                 &timings_.upload),
       target_(context_, scene.size) {
     auto start = std::chrono::steady_clock::now();
     renderer_.set_model(scene_.model, gpu_model_);
-    timings_.pipelines_ms = ms_since(start);
+    timings_.pipelines_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    uint32_t family_count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(context_.physical_device, &family_count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(family_count);
+    vkGetPhysicalDeviceQueueFamilyProperties(context_.physical_device, &family_count, families.data());
+    if (families[context_.queue_family].timestampValidBits > 0) {
+        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        info.queryCount = 2;
+        VK_CHECK(vkCreateQueryPool(context_.device, &info, nullptr, &timestamps_));
+    }
 }
 
-render::DrawStats HeadlessSession::render_frame(double seconds, image::Rgba8Image& image) {
+HeadlessSession::~HeadlessSession() {
+    renderer_.wait_idle();
+    vkDestroyQueryPool(context_.device, timestamps_, nullptr);
+}
+
+render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
     VkExtent2D extent = target_.extent();
     scene::FrameState state = scene::evaluate_frame(scene_.config, static_cast<float>(seconds),
                                                     float(extent.width) / float(extent.height), scene_.debug);
     VkCommandBuffer cmd = renderer_.begin_frame(0);
+    if (timestamps_) {
+        vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
+    }
     render::DrawStats stats = renderer_.record(cmd, 0, target_.target(), state, scene_.config.light_cubes);
-    target_.record_readback(cmd);
+    if (read_back)
+        target_.record_readback(cmd);
+    if (timestamps_)
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
     renderer_.submit(0);
     renderer_.wait_idle();
-    image.width = extent.width;
-    image.height = extent.height;
-    target_.read_pixels(image.pixels);
     return stats;
+}
+
+void HeadlessSession::read_pixels(image::Rgba8Image& image) const {
+    image.width = target_.extent().width;
+    image.height = target_.extent().height;
+    target_.read_pixels(image.pixels);
+}
+
+std::optional<double> HeadlessSession::last_gpu_ms() const {
+    if (!timestamps_)
+        return std::nullopt;
+    uint64_t ticks[2] = {};
+    if (vkGetQueryPoolResults(context_.device, timestamps_, 0, 2, sizeof(ticks), ticks, sizeof(uint64_t),
+                              VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+        return std::nullopt;
+    return double(ticks[1] - ticks[0]) * context_.properties.limits.timestampPeriod * 1e-6;
 }
 
 } // namespace app

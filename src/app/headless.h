@@ -1,7 +1,7 @@
 // The headless path shared by `render` and `bench`: a device, the renderer, the uploaded model and
-// an offscreen target; each frame is drawn, copied to the host and returned as RGBA8 pixels.
+// an offscreen target; each frame is drawn, optionally copied to the host, and waited for.
 #pragma once
-#include <memory>
+#include <optional>
 
 #include "app/scene_options.h"
 #include "image/image_file.h"
@@ -21,13 +21,21 @@ struct HeadlessTimings {
 class HeadlessSession {
 public:
     HeadlessSession(const LoadedScene& scene, const vk::ContextOptions& options);
+    ~HeadlessSession();
+    HeadlessSession(const HeadlessSession&) = delete;
+    HeadlessSession& operator=(const HeadlessSession&) = delete;
 
-    // Renders the scene at `seconds` into `image` (resized to the target).
-    render::DrawStats render_frame(double seconds, image::Rgba8Image& image);
+    // Draws the scene at `seconds`, copies it to the host when `read_back`, and waits for the GPU.
+    render::DrawStats draw(double seconds, bool read_back);
+    // The pixels of the last frame drawn with read_back.
+    void read_pixels(image::Rgba8Image& image) const;
+    // GPU time of the last frame from timestamp queries; empty when the queue has no timestamps.
+    std::optional<double> last_gpu_ms() const;
 
     const vk::Context& context() const { return context_; }
+    const vk::PipelineCache& pipeline_cache() const { return cache_; }
+    const render::GpuModel& gpu_model() const { return gpu_model_; }
     const HeadlessTimings& timings() const { return timings_; }
-    bool pipeline_cache_was_warm() const { return cache_.loaded_from_disk(); }
 
 private:
     const LoadedScene& scene_;
@@ -37,6 +45,7 @@ private:
     render::Renderer renderer_;
     render::GpuModel gpu_model_;
     render::OffscreenTarget target_;
+    VkQueryPool timestamps_ = VK_NULL_HANDLE;
 };
 
 } // namespace app

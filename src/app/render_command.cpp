@@ -39,7 +39,8 @@ int run_render(const SceneOptions& options) {
         bool progress = options.frames > 1 && isatty(STDERR_FILENO);
         image::Rgba8Image frame;
         for (uint32_t i = 0; i < options.frames; ++i) {
-            session.render_frame(options.time + i / options.fps, frame);
+            session.draw(options.time + i / options.fps, true);
+            session.read_pixels(frame);
             std::string path = frame_path(output, options.frames, i);
             image::write_png(path, frame);
             if (progress)
@@ -61,7 +62,8 @@ int run_render(const SceneOptions& options) {
 
 void register_render_command(CLI::App& root, CommandAction& selected) {
     auto options = std::make_shared<SceneOptions>();
-    CLI::App* command = root.add_subcommand("render", "headless: render frame(s) to PNG, no window system needed");
+    CLI::App* command =
+        root.add_subcommand("render", "headless: render frame(s) to PNG, no window system needed");
     add_scene_options(*command, *options, true);
     command->callback([&selected, options] { selected = [options] { return run_render(*options); }; });
 }

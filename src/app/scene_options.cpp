@@ -10,13 +10,17 @@
 namespace app {
 namespace {
 
-constexpr uint32_t MAX_TARGET_SIZE = 16384; // Vulkan's guaranteed maxImageDimension2D is 4096; 16384 is common
+constexpr uint32_t MAX_TARGET_SIZE =
+    16384; // Vulkan's guaranteed maxImageDimension2D is 4096; 16384 is common
 
 scene::DebugView parse_debug_view(const std::string& name) {
     static const std::pair<const char*, scene::DebugView> views[] = {
-        {"normals", scene::DebugView::Normals}, {"tangents", scene::DebugView::Tangents},
-        {"uv", scene::DebugView::Uv},           {"diffuse", scene::DebugView::Diffuse},
-        {"specular", scene::DebugView::Specular}, {"lighting", scene::DebugView::Lighting}};
+        {"normals", scene::DebugView::Normals},
+        {"tangents", scene::DebugView::Tangents},
+        {"uv", scene::DebugView::Uv},
+        {"diffuse", scene::DebugView::Diffuse},
+        {"specular", scene::DebugView::Specular},
+        {"lighting", scene::DebugView::Lighting}};
     for (const auto& [view_name, view] : views) {
         if (name == view_name)
             return view;
@@ -40,11 +44,14 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_option("--size", options.size, "WxH target size (default 1280x720)");
     command.add_option("--time", options.time, "scene time in seconds; drives the orbits (default 0)")
         ->check(CLI::Range(-1.0e6, 1.0e6));
-    command.add_option("--scene", options.scene_file, "scene file (JSON v1): camera, lights, material overrides");
-    command.add_option("--lights", options.lights, "enable only these light kinds: dir, point, spot (e.g. dir,spot)");
+    command.add_option("--scene", options.scene_file,
+                       "scene file (JSON v1): camera, lights, material overrides");
+    command.add_option("--lights", options.lights,
+                       "enable only these light kinds: dir, point, spot (e.g. dir,spot)");
     command.add_option("--shading", options.shading, "phong (default, as the original) or blinn")
         ->check(CLI::IsMember({"phong", "blinn"}));
-    command.add_option("--debug", options.debug, "debug view: normals | tangents | uv | diffuse | specular | lighting");
+    command.add_option("--debug", options.debug,
+                       "debug view: normals | tangents | uv | diffuse | specular | lighting");
     command.add_option("--camera", options.camera, "view through the model's glTF camera N");
     command.add_flag("--recompute-tangents", options.recompute_tangents,
                      "ignore TANGENT attributes in the file and generate tangents");
@@ -54,7 +61,8 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_flag("--validation", options.validation,
                      "enable the Khronos validation layer (also VKPHONG_VALIDATION=1); any message makes the "
                      "command exit 3 after finishing its work");
-    command.add_flag("-v,--verbose", options.verbose, "say which device was chosen and why, and time the stages");
+    command.add_flag("-v,--verbose", options.verbose,
+                     "say which device was chosen and why, and time the stages");
 }
 
 VkExtent2D parse_size(const std::string& text) {
@@ -65,8 +73,9 @@ VkExtent2D parse_size(const std::string& text) {
     uint32_t width = static_cast<uint32_t>(std::stoul(match[1]));
     uint32_t height = static_cast<uint32_t>(std::stoul(match[2]));
     if (width == 0 || height == 0 || width > MAX_TARGET_SIZE || height > MAX_TARGET_SIZE)
-        throw scene::InputError("--size: " + text + " is out of range (1x1 to " + std::to_string(MAX_TARGET_SIZE) +
-                                "x" + std::to_string(MAX_TARGET_SIZE) + ")");
+        throw scene::InputError("--size: " + text + " is out of range (1x1 to " +
+                                std::to_string(MAX_TARGET_SIZE) + "x" + std::to_string(MAX_TARGET_SIZE) +
+                                ")");
     return {width, height};
 }
 

@@ -12,27 +12,18 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/scene_options.h"
+#include "app/viewer.h"
 #include "app/viewer_input.h"
 #include "image/image_file.h"
-#include "scene/input_error.h"
 #include "render/gpu_model.h"
 #include "render/renderer.h"
+#include "scene/input_error.h"
 #include "vk/check.h"
 #include "vk/pipeline.h"
 #include "vk/swapchain.h"
 
 namespace app {
 namespace {
-
-struct ViewOptions {
-    SceneOptions scene;
-    std::string present_mode = "fifo";
-    std::optional<uint32_t> frames;   // quit after N presented frames
-    std::string screenshot;           // save the last presented frame here
-    std::vector<std::string> resize_at; // test hook: FRAME:WxH, resize the window at that frame
-    std::optional<uint32_t> iconify_at; // test hook: minimise at that frame, restore 0.5 s later
-    bool time_given = false;
-};
 
 VkPresentModeKHR parse_present_mode(const std::string& name) {
     if (name == "mailbox")
@@ -45,21 +36,17 @@ VkPresentModeKHR parse_present_mode(const std::string& name) {
 struct GlfwSession {
     GlfwSession() {
         if (!glfwInit())
-            throw vk::VulkanError("vkphong view needs a display (set DISPLAY or WAYLAND_DISPLAY, or run under "
-                                  "xvfb-run); use 'vkphong render' for headless output",
-                                  VK_ERROR_INITIALIZATION_FAILED);
+            throw vk::VulkanError(
+                "vkphong view needs a display (set DISPLAY or WAYLAND_DISPLAY, or run under "
+                "xvfb-run); use 'vkphong render' for headless output",
+                VK_ERROR_INITIALIZATION_FAILED);
     }
     ~GlfwSession() { glfwTerminate(); }
 };
 
-// Copies a presented-to-be swapchain image into a host buffer for a screenshot.
-struct Screenshot {
-    vk::Buffer buffer;
-    bool pending = false;
-    std::string path;
-};
+} // namespace
 
-int run_view(ViewOptions& options) {
+int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
     LoadedScene scene = load_scene(options.scene);
     GlfwSession glfw;
     if (!glfwVulkanSupported())
@@ -68,8 +55,8 @@ int run_view(ViewOptions& options) {
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
     std::string title_base = "vkphong - " + scene.model.path;
-    GLFWwindow* window = glfwCreateWindow(int(scene.size.width), int(scene.size.height), title_base.c_str(), nullptr,
-                                          nullptr);
+    GLFWwindow* window =
+        glfwCreateWindow(int(scene.size.width), int(scene.size.height), title_base.c_str(), nullptr, nullptr);
     if (!window)
         throw vk::VulkanError("could not create a window", VK_ERROR_INITIALIZATION_FAILED);
 
@@ -82,8 +69,9 @@ int run_view(ViewOptions& options) {
         context_opts.need_swapchain = true;
         context_opts.create_surface = [window](VkInstance instance) {
             VkSurfaceKHR surface = VK_NULL_HANDLE;
-            return glfwCreateWindowSurface(instance, window, nullptr, &surface) == VK_SUCCESS ? surface
-                                                                                              : VK_NULL_HANDLE;
+            return glfwCreateWindowSurface(instance, window, nullptr, &surface) == VK_SUCCESS
+                       ? surface
+                       : VK_NULL_HANDLE;
         };
         vk::Context context(context_opts);
         vk::PipelineCache cache(context);
@@ -95,7 +83,7 @@ int run_view(ViewOptions& options) {
 
         ViewerState state;
         state.time = options.scene.time;
-        state.paused = options.time_given; // --time freezes time; Space releases it
+        state.paused = options.paused;
         state.shading = scene.config.shading;
         state.debug = scene.debug;
         if (scene.config.spot)
@@ -109,7 +97,7 @@ int run_view(ViewOptions& options) {
             VK_CHECK(vkCreateSemaphore(context.device, &info, nullptr, &semaphore));
         }
         vk::Image depth;
-        Screenshot shot;
+        vk::Buffer screenshot_buffer; // host copy of the frame being captured
         bool swapchain_ok = false;
         uint32_t presented = 0, slot = 0;
         auto last = std::chrono::steady_clock::now();
@@ -129,17 +117,21 @@ int run_view(ViewOptions& options) {
                 continue;
             }
             VkExtent2D fb{uint32_t(fb_width), uint32_t(fb_height)};
-            if (!swapchain_ok || fb.width != swapchain.extent().width || fb.height != swapchain.extent().height) {
+            if (!swapchain_ok || fb.width != swapchain.extent().width ||
+                fb.height != swapchain.extent().height) {
                 if (!swapchain.recreate(fb))
                     continue;
                 depth = vk::Image(context, {swapchain.extent(), render::Renderer::DEPTH_FORMAT,
-                                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT, 1});
-                shot.buffer = vk::Buffer(context, VkDeviceSize(swapchain.extent().width) * swapchain.extent().height * 4,
-                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                         VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                                            VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                            VK_IMAGE_ASPECT_DEPTH_BIT, 1});
+                screenshot_buffer = vk::Buffer(
+                    context, VkDeviceSize(swapchain.extent().width) * swapchain.extent().height * 4,
+                    VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
                 swapchain_ok = true;
                 if (options.scene.verbose)
-                    std::cerr << "swapchain " << swapchain.extent().width << "x" << swapchain.extent().height << "\n";
+                    std::cerr << "swapchain " << swapchain.extent().width << "x" << swapchain.extent().height
+                              << "\n";
             }
             if (state.reload_requested) {
                 state.reload_requested = false;
@@ -148,8 +140,8 @@ int run_view(ViewOptions& options) {
                     renderer.wait_idle();
                     gpu_model.reset();
                     scene = std::move(reloaded);
-                    gpu_model = std::make_unique<render::GpuModel>(context, scene.model, renderer.material_layout(),
-                                                                   scene.config.shininess);
+                    gpu_model = std::make_unique<render::GpuModel>(
+                        context, scene.model, renderer.material_layout(), scene.config.shininess);
                     renderer.set_model(scene.model, *gpu_model);
                     bind_input(window, state, scene.config);
                     std::cerr << "reloaded\n";
@@ -165,6 +157,7 @@ int run_view(ViewOptions& options) {
                 state.time += dt;
             poll_movement(window, state, dt);
 
+            auto frame_start = std::chrono::steady_clock::now();
             VkCommandBuffer cmd = renderer.begin_frame(slot);
             uint32_t index = 0;
             if (!swapchain.acquire(image_available[slot], index)) {
@@ -177,36 +170,39 @@ int run_view(ViewOptions& options) {
                            swapchain.extent().width > 0;
             VkExtent2D extent = swapchain.extent();
             scene::SceneConfig frame_config = state.apply(scene.config);
-            scene::FrameState frame = scene::evaluate_frame(frame_config, float(state.time),
-                                                            float(extent.width) / float(extent.height), state.debug);
+            scene::FrameState frame = scene::evaluate_frame(
+                frame_config, float(state.time), float(extent.width) / float(extent.height), state.debug);
             render::Target target{swapchain.image(index), swapchain.view(index), VK_IMAGE_LAYOUT_UNDEFINED,
-                                  depth.handle(), depth.view(), extent};
+                                  depth.handle(),         depth.view(),          extent};
             renderer.record(cmd, slot, target, frame, frame_config.light_cubes);
             VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
             if (capture) {
                 vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
                                {layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                VK_ACCESS_2_TRANSFER_READ_BIT});
                 VkBufferImageCopy copy{};
                 copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
                 copy.imageExtent = {extent.width, extent.height, 1};
                 vkCmdCopyImageToBuffer(cmd, target.color_image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                       shot.buffer.handle(), 1, &copy);
+                                       screenshot_buffer.handle(), 1, &copy);
                 layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
             }
             vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
                            {layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE});
+                            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
+                            VK_ACCESS_2_NONE});
             renderer.submit(slot, image_available[slot], swapchain.render_finished(index));
             bool present_ok = swapchain.present(index);
             if (capture) {
                 renderer.wait_idle();
                 image::Rgba8Image picture{extent.width, extent.height, {}};
                 picture.pixels.resize(size_t(extent.width) * extent.height * 4);
-                std::memcpy(picture.pixels.data(), shot.buffer.mapped(), picture.pixels.size());
-                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB || swapchain.format() == VK_FORMAT_B8G8R8A8_UNORM) {
+                std::memcpy(picture.pixels.data(), screenshot_buffer.mapped(), picture.pixels.size());
+                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB ||
+                    swapchain.format() == VK_FORMAT_B8G8R8A8_UNORM) {
                     for (size_t i = 0; i < picture.pixels.size(); i += 4)
                         std::swap(picture.pixels[i], picture.pixels[i + 2]);
                 }
@@ -216,6 +212,12 @@ int run_view(ViewOptions& options) {
                 image::write_png(path, picture);
                 std::cout << "wrote " << path << "\n";
                 state.screenshot_requested = false;
+            }
+            if (frame_ms) {
+                renderer.wait_idle();
+                frame_ms->push_back(
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
+                        .count());
             }
             if (!present_ok)
                 swapchain_ok = false;
@@ -258,22 +260,25 @@ int run_view(ViewOptions& options) {
     return EXIT_OK;
 }
 
-} // namespace
-
 void register_view_command(CLI::App& root, CommandAction& selected) {
     auto options = std::make_shared<ViewOptions>();
-    CLI::App* command = root.add_subcommand("view", "windowed viewer (GLFW); 'vkphong view --help' lists the controls");
+    CLI::App* command =
+        root.add_subcommand("view", "windowed viewer (GLFW); 'vkphong view --help' lists the controls");
     command->footer(VIEWER_CONTROLS_HELP);
     add_scene_options(*command, options->scene, false);
     command->add_option("--present-mode", options->present_mode, "fifo (default) | mailbox | immediate")
         ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));
-    command->add_option("--frames", options->frames, "quit after N presented frames")->check(CLI::Range(1u, 100000000u));
-    command->add_option("--screenshot", options->screenshot, "save the last presented frame (with --frames) as PNG");
-    command->add_option("--resize-at", options->resize_at, "test hook FRAME:WxH: resize the window after that frame");
-    command->add_option("--iconify-at", options->iconify_at, "test hook: minimise after that frame, restore 0.5 s later");
+    command->add_option("--frames", options->frames, "quit after N presented frames")
+        ->check(CLI::Range(1u, 100000000u));
+    command->add_option("--screenshot", options->screenshot,
+                        "save the last presented frame (with --frames) as PNG");
+    command->add_option("--resize-at", options->resize_at,
+                        "test hook FRAME:WxH: resize the window after that frame");
+    command->add_option("--iconify-at", options->iconify_at,
+                        "test hook: minimise after that frame, restore 0.5 s later");
     command->callback([&selected, options, command] {
-        options->time_given = command->count("--time") > 0;
-        selected = [options] { return run_view(*options); };
+        options->paused = command->count("--time") > 0; // --time freezes time; Space releases it
+        selected = [options] { return run_viewer(*options); };
     });
 }
 

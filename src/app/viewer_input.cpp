@@ -26,7 +26,8 @@ struct Binding {
 };
 
 glm::vec3 orbit_offset(float yaw, float pitch, float distance) {
-    return distance * glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
+    return distance *
+           glm::vec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch));
 }
 
 glm::vec3 fly_forward(const ViewerState& s) {
@@ -166,7 +167,8 @@ void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig
 void poll_movement(GLFWwindow* window, ViewerState& s, float dt) {
     if (!s.fly)
         return;
-    float speed = s.distance * 0.5f * dt * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 4.0f : 1.0f);
+    float speed =
+        s.distance * 0.5f * dt * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 4.0f : 1.0f);
     glm::vec3 forward = fly_forward(s);
     glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
     if (glfwGetKey(window, GLFW_KEY_W) == GLFW_PRESS)

@@ -11,7 +11,9 @@
 namespace render {
 namespace {
 
-VkFilter to_vk(scene::Filter filter) { return filter == scene::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+VkFilter to_vk(scene::Filter filter) {
+    return filter == scene::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+}
 
 VkSamplerAddressMode to_vk(scene::Wrap wrap) {
     switch (wrap) {
@@ -29,7 +31,9 @@ bool same_sampler(const scene::Sampler& a, const scene::Sampler& b) {
            a.use_mipmaps == b.use_mipmaps && a.wrap_s == b.wrap_s && a.wrap_t == b.wrap_t;
 }
 
-VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) { return (value + alignment - 1) / alignment * alignment; }
+VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
+    return (value + alignment - 1) / alignment * alignment;
+}
 
 // One pending image upload: where its pixels sit in the staging buffer and where they go.
 struct ImageUpload {
@@ -67,11 +71,12 @@ void record_upload(VkCommandBuffer cmd, VkBuffer staging, const ImageUpload& upl
         blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
         blit.dstOffsets[1] = {next_width, next_height, 1};
         vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                       {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
-                        VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                       {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                        VK_ACCESS_2_TRANSFER_WRITE_BIT},
                        level, 1);
-        vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                       &blit, VK_FILTER_LINEAR);
+        vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
         vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
                        {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                         VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
@@ -87,18 +92,22 @@ void record_upload(VkCommandBuffer cmd, VkBuffer staging, const ImageUpload& upl
                    desc.mip_levels - 1, 1);
 }
 
-gpu::vec4 row(const glm::vec3& r) { return {r.x, r.y, r.z, 0.0f}; }
+gpu::vec4 row(const glm::vec3& r) {
+    return {r.x, r.y, r.z, 0.0f};
+}
 
 } // namespace
 
-GpuModel::GpuModel(const vk::Context& context, const scene::Model& model, VkDescriptorSetLayout material_layout,
-                   std::optional<float> shininess_override, UploadTimings* timings)
+GpuModel::GpuModel(const vk::Context& context, const scene::Model& model,
+                   VkDescriptorSetLayout material_layout, std::optional<float> shininess_override,
+                   UploadTimings* timings)
     : context_(context) {
     auto start = std::chrono::steady_clock::now();
     upload_images(model);
     create_material_sets(model, material_layout, shininess_override);
     if (timings)
-        timings->upload_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        timings->upload_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 GpuModel::~GpuModel() {
@@ -141,7 +150,8 @@ void GpuModel::upload_images(const scene::Model& model) {
     std::vector<ImageUpload> uploads;
     white_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
     uploads.push_back({&white_, place(white_texel, 4)});
-    flat_normal_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
+    flat_normal_ =
+        vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
     uploads.push_back({&flat_normal_, place(flat_normal_texel, 4)});
     for (uint32_t i = 0; i < model.images.size(); ++i) {
         const scene::Image& source = model.images[i];
@@ -192,8 +202,8 @@ VkSampler GpuModel::sampler_for(const scene::Sampler& desc) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = to_vk(desc.mag_filter);
     info.minFilter = to_vk(desc.min_filter);
-    info.mipmapMode =
-        desc.mip_filter == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.mipmapMode = desc.mip_filter == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST
+                                                                : VK_SAMPLER_MIPMAP_MODE_LINEAR;
     info.addressModeU = to_vk(desc.wrap_s);
     info.addressModeV = to_vk(desc.wrap_t);
     info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
@@ -238,7 +248,8 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
                         (material.normal.valid() ? 0u : gpu::MATERIAL_UNLIT_NORMALS);
 
         VkDescriptorSet set = vk::allocate_set(context_.device, pool_, layout);
-        writer.uniform_buffer(gpu::BINDING_MATERIAL, material_blocks_.handle(), stride * m, sizeof(gpu::MaterialBlock));
+        writer.uniform_buffer(gpu::BINDING_MATERIAL, material_blocks_.handle(), stride * m,
+                              sizeof(gpu::MaterialBlock));
         struct Slot {
             const scene::TextureRef& ref;
             uint32_t slot;

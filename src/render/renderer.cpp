@@ -30,7 +30,9 @@ std::vector<VkVertexInputAttributeDescription> lit_attributes() {
     };
 }
 
-VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) { return (value + alignment - 1) / alignment * alignment; }
+VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
+    return (value + alignment - 1) / alignment * alignment;
+}
 
 gpu::DrawPush draw_push(const glm::mat4& world) {
     gpu::DrawPush push{};
@@ -62,21 +64,23 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
     : context_(context), cache_(cache), color_format_(color_format) {
     VkDevice device = context.device;
     const VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    frame_layout_ = vk::create_set_layout(device, {
-                                                      {gpu::BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
-                                                      {gpu::BINDING_DIRECTIONAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
-                                                      {gpu::BINDING_POINTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
-                                                      {gpu::BINDING_SPOT, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
-                                                  });
+    frame_layout_ =
+        vk::create_set_layout(device, {
+                                          {gpu::BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
+                                          {gpu::BINDING_DIRECTIONAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
+                                          {gpu::BINDING_POINTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
+                                          {gpu::BINDING_SPOT, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, both},
+                                      });
     const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    material_layout_ = vk::create_set_layout(device, {
-                                                         {gpu::BINDING_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fragment},
-                                                         {gpu::BINDING_DIFFUSE_MAP, sampled, fragment},
-                                                         {gpu::BINDING_SPECULAR_MAP, sampled, fragment},
-                                                         {gpu::BINDING_NORMAL_MAP, sampled, fragment},
-                                                         {gpu::BINDING_EMISSIVE_MAP, sampled, fragment},
-                                                     });
+    material_layout_ = vk::create_set_layout(
+        device, {
+                    {gpu::BINDING_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fragment},
+                    {gpu::BINDING_DIFFUSE_MAP, sampled, fragment},
+                    {gpu::BINDING_SPECULAR_MAP, sampled, fragment},
+                    {gpu::BINDING_NORMAL_MAP, sampled, fragment},
+                    {gpu::BINDING_EMISSIVE_MAP, sampled, fragment},
+                });
     // One layout for both pipelines, so set 0 stays bound across them (layouts are compatible
     // only with identical push-constant ranges).
     static_assert(sizeof(gpu::DrawPush) >= sizeof(gpu::CubePush));
@@ -105,8 +109,9 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
 
     vk::DescriptorWriter writer;
     for (FrameData& frame : frames_) {
-        frame.uniforms = vk::Buffer(context, total, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        frame.uniforms =
+            vk::Buffer(context, total, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
         frame.set = vk::allocate_set(device, pool_, frame_layout_);
         VkBuffer buffer = frame.uniforms.handle();
         writer.uniform_buffer(gpu::BINDING_CAMERA, buffer, block_offsets_[0], block_sizes[0])
@@ -196,9 +201,10 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model) {
         const scene::Primitive& primitive = model.primitives[draw.primitive];
         glm::vec3 lo(1e30f), hi(-1e30f);
         for (uint32_t i = 0; i < primitive.index_count; ++i) {
-            const auto& p = model.vertices[static_cast<size_t>(
-                                               static_cast<int64_t>(model.indices[primitive.first_index + i]) +
-                                               primitive.vertex_offset)]
+            const auto& p = model
+                                .vertices[static_cast<size_t>(
+                                    static_cast<int64_t>(model.indices[primitive.first_index + i]) +
+                                    primitive.vertex_offset)]
                                 .position;
             lo = glm::min(lo, p);
             hi = glm::max(hi, p);
@@ -221,12 +227,14 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model) {
         lit_pipeline(variant);
     }
     // Opaque before masked (early depth first), then grouped by material to save rebinds.
-    std::stable_sort(opaque_draws_.begin(), opaque_draws_.end(), [&](const PreparedDraw& a, const PreparedDraw& b) {
-        auto key = [&](const PreparedDraw& d) {
-            return std::pair(gpu_model.materials()[d.material].alpha_mode == scene::AlphaMode::Mask, d.material);
-        };
-        return key(a) < key(b);
-    });
+    std::stable_sort(
+        opaque_draws_.begin(), opaque_draws_.end(), [&](const PreparedDraw& a, const PreparedDraw& b) {
+            auto key = [&](const PreparedDraw& d) {
+                return std::pair(gpu_model.materials()[d.material].alpha_mode == scene::AlphaMode::Mask,
+                                 d.material);
+            };
+            return key(a) < key(b);
+        });
     if (!cube_pipeline_)
         create_cube();
 }
@@ -241,8 +249,8 @@ VkCommandBuffer Renderer::begin_frame(uint32_t slot) {
     return frame.cmd;
 }
 
-DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& target, const scene::FrameState& state,
-                           bool light_cubes) {
+DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& target,
+                           const scene::FrameState& state, bool light_cubes) {
     FrameData& frame = frames_[slot];
     auto* mapped = static_cast<uint8_t*>(frame.uniforms.mapped());
     std::memcpy(mapped + block_offsets_[0], &state.camera, sizeof(state.camera));
@@ -255,12 +263,13 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-    vk::transition(cmd, target.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT,
-                   {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT});
+    vk::transition(
+        cmd, target.depth_image, VK_IMAGE_ASPECT_DEPTH_BIT,
+        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT});
 
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     color.imageView = target.color_view;
@@ -307,7 +316,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
             const GpuMaterial& material = gpu_model_->materials()[draw.material];
             Variant variant = material.alpha_mode == scene::AlphaMode::Blend  ? Variant::Blend
                               : material.alpha_mode == scene::AlphaMode::Mask ? Variant::Mask
-                                                                               : Variant::Opaque;
+                                                                              : Variant::Opaque;
             VkPipeline pipeline = lit_pipelines_.at(variant);
             if (pipeline != bound) {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -325,7 +334,8 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
             vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(draw.push), &draw.push);
             const scene::Primitive& primitive = model_->primitives[draw.primitive];
-            vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, primitive.vertex_offset, 0);
+            vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, primitive.vertex_offset,
+                             0);
             ++stats.draw_calls;
             stats.triangles += primitive.index_count / 3;
         }

@@ -29,6 +29,7 @@ struct LoadTimings {
 
 // Throws InputError with one line "FILE: JSON.path: problem" for any invalid or unsupported file.
 // Recoverable problems (an image that fails to decode) become Model::warnings with fallbacks.
-Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, LoadTimings* timings = nullptr);
+Model load_gltf(const std::filesystem::path& file, const LoadOptions& options,
+                LoadTimings* timings = nullptr);
 
 } // namespace scene

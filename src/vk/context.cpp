@@ -20,8 +20,9 @@ bool has_layer(const char* name) {
     vkEnumerateInstanceLayerProperties(&count, nullptr);
     std::vector<VkLayerProperties> layers(count);
     vkEnumerateInstanceLayerProperties(&count, layers.data());
-    return std::any_of(layers.begin(), layers.end(),
-                       [&](const VkLayerProperties& layer) { return std::strcmp(layer.layerName, name) == 0; });
+    return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& layer) {
+        return std::strcmp(layer.layerName, name) == 0;
+    });
 }
 
 bool has_device_extension(VkPhysicalDevice device, const char* name) {
@@ -82,9 +83,9 @@ Candidate inspect(VkPhysicalDevice device, VkSurfaceKHR surface, bool need_swapc
     candidate.device = device;
     vkGetPhysicalDeviceProperties(device, &candidate.properties);
     if (candidate.properties.apiVersion < VK_API_VERSION_1_3) {
-        candidate.unusable_reason = "supports only Vulkan " +
-                                    std::to_string(VK_API_VERSION_MAJOR(candidate.properties.apiVersion)) + "." +
-                                    std::to_string(VK_API_VERSION_MINOR(candidate.properties.apiVersion));
+        candidate.unusable_reason =
+            "supports only Vulkan " + std::to_string(VK_API_VERSION_MAJOR(candidate.properties.apiVersion)) +
+            "." + std::to_string(VK_API_VERSION_MINOR(candidate.properties.apiVersion));
         return candidate;
     }
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
@@ -113,7 +114,8 @@ Candidate inspect(VkPhysicalDevice device, VkSurfaceKHR surface, bool need_swapc
             return candidate;
         }
     }
-    candidate.unusable_reason = surface ? "has no graphics queue that can present to the window" : "has no graphics queue";
+    candidate.unusable_reason =
+        surface ? "has no graphics queue that can present to the window" : "has no graphics queue";
     return candidate;
 }
 
@@ -124,7 +126,8 @@ Context::Context(const ContextOptions& options) {
     if (options.create_surface) {
         surface = options.create_surface(instance);
         if (surface == VK_NULL_HANDLE)
-            throw VulkanError("could not create a Vulkan surface for the window", VK_ERROR_INITIALIZATION_FAILED);
+            throw VulkanError("could not create a Vulkan surface for the window",
+                              VK_ERROR_INITIALIZATION_FAILED);
     }
     choose_physical_device(options);
     create_device(options);
@@ -172,7 +175,8 @@ void Context::create_instance(const ContextOptions& options) {
     VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
     const VkValidationFeatureEnableEXT enabled_features[] = {
         VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
-    VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    VkDebugUtilsMessengerCreateInfoEXT messenger_info{
+        VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     messenger_info.messageSeverity =
         VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
@@ -185,8 +189,9 @@ void Context::create_instance(const ContextOptions& options) {
     info.pApplicationInfo = &app;
     if (options.validation) {
         if (!has_layer(VALIDATION_LAYER))
-            throw VulkanError("--validation needs the Khronos validation layer: apt-get install vulkan-validationlayers",
-                              VK_ERROR_LAYER_NOT_PRESENT);
+            throw VulkanError(
+                "--validation needs the Khronos validation layer: apt-get install vulkan-validationlayers",
+                VK_ERROR_LAYER_NOT_PRESENT);
         layers.push_back(VALIDATION_LAYER);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
         extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
@@ -203,10 +208,11 @@ void Context::create_instance(const ContextOptions& options) {
 
     VkResult result = vkCreateInstance(&info, nullptr, &instance);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER || result == VK_ERROR_INITIALIZATION_FAILED)
-        throw VulkanError(std::string("no usable Vulkan driver (") + result_name(result) + "): " + NO_DEVICE_HINT,
-                          result);
+        throw VulkanError(
+            std::string("no usable Vulkan driver (") + result_name(result) + "): " + NO_DEVICE_HINT, result);
     if (result == VK_ERROR_EXTENSION_NOT_PRESENT)
-        throw VulkanError("the Vulkan driver lacks a required instance extension (window-system support?)", result);
+        throw VulkanError("the Vulkan driver lacks a required instance extension (window-system support?)",
+                          result);
     VK_CHECK(result);
 
     if (options.validation) {
@@ -220,7 +226,8 @@ void Context::choose_physical_device(const ContextOptions& options) {
     uint32_t count = 0;
     VkResult result = vkEnumeratePhysicalDevices(instance, &count, nullptr);
     if (result == VK_ERROR_INITIALIZATION_FAILED || count == 0)
-        throw VulkanError(std::string("no Vulkan device found: ") + NO_DEVICE_HINT, VK_ERROR_INITIALIZATION_FAILED);
+        throw VulkanError(std::string("no Vulkan device found: ") + NO_DEVICE_HINT,
+                          VK_ERROR_INITIALIZATION_FAILED);
     VK_CHECK(result);
     std::vector<VkPhysicalDevice> devices(count);
     VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
@@ -241,11 +248,13 @@ void Context::choose_physical_device(const ContextOptions& options) {
     std::string why;
     const std::string& selector = options.device_selector;
     if (!selector.empty()) {
-        bool is_index = std::all_of(selector.begin(), selector.end(), [](unsigned char c) { return std::isdigit(c); });
+        bool is_index =
+            std::all_of(selector.begin(), selector.end(), [](unsigned char c) { return std::isdigit(c); });
         for (size_t i = 0; i < candidates.size() && !chosen; ++i) {
-            bool matches = is_index ? std::to_string(i) == selector
-                                    : lowercase(candidates[i].properties.deviceName).find(lowercase(selector)) !=
-                                          std::string::npos;
+            bool matches = is_index
+                               ? std::to_string(i) == selector
+                               : lowercase(candidates[i].properties.deviceName).find(lowercase(selector)) !=
+                                     std::string::npos;
             if (matches && candidates[i].unusable_reason.empty())
                 chosen = &candidates[i];
         }
@@ -260,7 +269,8 @@ void Context::choose_physical_device(const ContextOptions& options) {
                 chosen = &c;
         }
         if (!chosen)
-            throw VulkanError(std::string("no usable Vulkan 1.3 device; ") + NO_DEVICE_HINT + "; devices:\n" + listing,
+            throw VulkanError(std::string("no usable Vulkan 1.3 device; ") + NO_DEVICE_HINT + "; devices:\n" +
+                                  listing,
                               VK_ERROR_INITIALIZATION_FAILED);
         why = std::string("preferred type ") + type_name(chosen->properties.deviceType) +
               " (discrete > integrated > virtual > CPU)";
@@ -277,7 +287,8 @@ void Context::choose_physical_device(const ContextOptions& options) {
 
     if (options.verbose)
         std::cerr << "Vulkan devices:\n"
-                  << listing << "using " << properties.deviceName << " (" << driver_info << "): " << why << "\n";
+                  << listing << "using " << properties.deviceName << " (" << driver_info << "): " << why
+                  << "\n";
 }
 
 void Context::create_device(const ContextOptions& options) {

@@ -12,11 +12,11 @@
 namespace vk {
 
 struct ContextOptions {
-    bool validation = false;      // Khronos validation layer, synchronization validation included
-    std::string device_selector;  // --device: index, or a case-insensitive substring of the name
-    bool verbose = false;         // say which device was chosen and why
+    bool validation = false;     // Khronos validation layer, synchronization validation included
+    std::string device_selector; // --device: index, or a case-insensitive substring of the name
+    bool verbose = false;        // say which device was chosen and why
     std::vector<const char*> instance_extensions; // e.g. what GLFW needs for a surface
-    bool need_swapchain = false;  // require VK_KHR_swapchain on the device
+    bool need_swapchain = false;                  // require VK_KHR_swapchain on the device
     // Optional: the device must be able to present to this surface, created once the instance
     // exists (the viewer's GLFW window). Returns VK_NULL_HANDLE on failure.
     std::function<VkSurfaceKHR(VkInstance)> create_surface;

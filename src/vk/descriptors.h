@@ -21,7 +21,8 @@ VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescripto
 // Collects buffer and image writes for one set, then applies them in one vkUpdateDescriptorSets.
 class DescriptorWriter {
 public:
-    DescriptorWriter& uniform_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range);
+    DescriptorWriter& uniform_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                     VkDeviceSize range);
     DescriptorWriter& sampled_image(uint32_t binding, VkImageView view, VkSampler sampler);
     void write(VkDevice device, VkDescriptorSet set);
 

@@ -38,9 +38,9 @@ VkShaderModule create_module(VkDevice device, std::span<const uint32_t> spirv) {
 
 } // namespace
 
-PipelineCache::PipelineCache(const Context& context) : device_(context.device) {
+PipelineCache::PipelineCache(const Context& context, bool persistent) : device_(context.device) {
     std::vector<char> data;
-    if (auto dir = cache_directory(); !dir.empty()) {
+    if (auto dir = cache_directory(); persistent && !dir.empty()) {
         // The pipelineCacheUUID changes with the driver build, so a new Mesa gets a new file.
         file_ = dir / ("pipelines-" + hex(context.properties.pipelineCacheUUID, VK_UUID_SIZE) + ".bin");
         std::ifstream in(file_, std::ios::binary);
@@ -75,14 +75,16 @@ PipelineCache::~PipelineCache() {
     vkDestroyPipelineCache(device_, cache_, nullptr);
 }
 
-VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache, const GraphicsPipelineDesc& desc) {
+VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache,
+                                    const GraphicsPipelineDesc& desc) {
     VkShaderModule vertex = create_module(context.device, desc.vertex_spirv);
     VkShaderModule fragment = create_module(context.device, desc.fragment_spirv);
 
     std::vector<VkSpecializationMapEntry> entries;
     std::vector<uint32_t> values;
     for (const SpecializationValue& constant : desc.fragment_constants) {
-        entries.push_back({constant.id, static_cast<uint32_t>(values.size() * sizeof(uint32_t)), sizeof(uint32_t)});
+        entries.push_back(
+            {constant.id, static_cast<uint32_t>(values.size() * sizeof(uint32_t)), sizeof(uint32_t)});
         values.push_back(constant.value);
     }
     VkSpecializationInfo specialization{static_cast<uint32_t>(entries.size()), entries.data(),
@@ -99,13 +101,15 @@ VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cach
     stages[1].pName = "main";
     stages[1].pSpecializationInfo = entries.empty() ? nullptr : &specialization;
 
-    VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineVertexInputStateCreateInfo vertex_input{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertex_input.vertexBindingDescriptionCount = static_cast<uint32_t>(desc.vertex_bindings.size());
     vertex_input.pVertexBindingDescriptions = desc.vertex_bindings.data();
     vertex_input.vertexAttributeDescriptionCount = static_cast<uint32_t>(desc.vertex_attributes.size());
     vertex_input.pVertexAttributeDescriptions = desc.vertex_attributes.data();
 
-    VkPipelineInputAssemblyStateCreateInfo input_assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo input_assembly{
+        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     input_assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
 
     VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
@@ -116,7 +120,8 @@ VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cach
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.lineWidth = 1.0f;
 
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    VkPipelineMultisampleStateCreateInfo multisample{
+        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
 
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
@@ -125,8 +130,8 @@ VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cach
     depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
     VkPipelineColorBlendAttachmentState attachment{};
-    attachment.colorWriteMask =
-        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     if (desc.alpha_blend) {
         attachment.blendEnable = VK_TRUE;
         attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;

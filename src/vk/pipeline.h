@@ -16,7 +16,8 @@ namespace vk {
 // saves most of the start-up time. A missing or stale file simply starts empty.
 class PipelineCache {
 public:
-    explicit PipelineCache(const Context& context);
+    // `persistent` false: an in-memory cache that neither loads nor saves (bench's cold runs).
+    explicit PipelineCache(const Context& context, bool persistent = true);
     ~PipelineCache(); // saves
     PipelineCache(const PipelineCache&) = delete;
     PipelineCache& operator=(const PipelineCache&) = delete;
@@ -50,6 +51,7 @@ struct GraphicsPipelineDesc {
     // viewport and scissor are dynamic so one pipeline serves every target size.
 };
 
-VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache, const GraphicsPipelineDesc& desc);
+VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache,
+                                    const GraphicsPipelineDesc& desc);
 
 } // namespace vk

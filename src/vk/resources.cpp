@@ -20,7 +20,8 @@ VkDeviceMemory allocate(const Context& context, const VkMemoryRequirements& requ
 
 } // namespace
 
-Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags memory)
+Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
+               VkMemoryPropertyFlags memory)
     : device_(context.device), size_(size) {
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;

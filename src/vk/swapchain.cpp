@@ -10,7 +10,8 @@ Swapchain::Swapchain(const Context& context, VkPresentModeKHR preferred_mode) : 
     uint32_t count = 0;
     VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(context.physical_device, context.surface, &count, nullptr));
     std::vector<VkSurfaceFormatKHR> formats(count);
-    VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(context.physical_device, context.surface, &count, formats.data()));
+    VK_CHECK(vkGetPhysicalDeviceSurfaceFormatsKHR(context.physical_device, context.surface, &count,
+                                                  formats.data()));
     if (formats.empty())
         throw VulkanError("the window surface offers no formats", VK_ERROR_FORMAT_NOT_SUPPORTED);
     format_ = formats[0].format;
@@ -23,10 +24,11 @@ Swapchain::Swapchain(const Context& context, VkPresentModeKHR preferred_mode) : 
             break;
         }
     }
-    VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(context.physical_device, context.surface, &count, nullptr));
-    std::vector<VkPresentModeKHR> modes(count);
     VK_CHECK(
-        vkGetPhysicalDeviceSurfacePresentModesKHR(context.physical_device, context.surface, &count, modes.data()));
+        vkGetPhysicalDeviceSurfacePresentModesKHR(context.physical_device, context.surface, &count, nullptr));
+    std::vector<VkPresentModeKHR> modes(count);
+    VK_CHECK(vkGetPhysicalDeviceSurfacePresentModesKHR(context.physical_device, context.surface, &count,
+                                                       modes.data()));
     // FIFO is always supported; it is the fallback for a mode the surface lacks.
     if (std::find(modes.begin(), modes.end(), preferred_mode) != modes.end())
         present_mode_ = preferred_mode;
@@ -51,8 +53,10 @@ bool Swapchain::recreate(VkExtent2D framebuffer_size) {
     VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physical_device, context_.surface, &caps));
     VkExtent2D extent = caps.currentExtent;
     if (extent.width == UINT32_MAX) {
-        extent.width = std::clamp(framebuffer_size.width, caps.minImageExtent.width, caps.maxImageExtent.width);
-        extent.height = std::clamp(framebuffer_size.height, caps.minImageExtent.height, caps.maxImageExtent.height);
+        extent.width =
+            std::clamp(framebuffer_size.width, caps.minImageExtent.width, caps.maxImageExtent.width);
+        extent.height =
+            std::clamp(framebuffer_size.height, caps.minImageExtent.height, caps.maxImageExtent.height);
     }
     if (extent.width == 0 || extent.height == 0)
         return false;
@@ -69,7 +73,8 @@ bool Swapchain::recreate(VkExtent2D framebuffer_size) {
     info.imageExtent = extent;
     info.imageArrayLayers = 1;
     // Transfer source for screenshots.
-    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    info.imageUsage =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
     info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.preTransform = caps.currentTransform;
     info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
@@ -107,8 +112,8 @@ bool Swapchain::recreate(VkExtent2D framebuffer_size) {
 }
 
 bool Swapchain::acquire(VkSemaphore image_available, uint32_t& index) {
-    VkResult result = vkAcquireNextImageKHR(context_.device, swapchain_, UINT64_MAX, image_available, VK_NULL_HANDLE,
-                                            &index);
+    VkResult result = vkAcquireNextImageKHR(context_.device, swapchain_, UINT64_MAX, image_available,
+                                            VK_NULL_HANDLE, &index);
     if (result == VK_ERROR_OUT_OF_DATE_KHR)
         return false;
     if (result != VK_SUBOPTIMAL_KHR) // suboptimal still acquired: draw it, recreate after present

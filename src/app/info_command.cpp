@@ -1,0 +1,197 @@
+// `vkphong info [MODEL] [--json]`: what the loader made of a model, as text or one JSON object.
+// Loader warnings reach stderr from the loader itself; InputError propagates to main (exit 2).
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "app/assets.h"
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "scene/gltf_loader.h"
+
+namespace app {
+
+namespace {
+
+struct InfoOptions {
+    std::string model;
+    bool json = false;
+    bool recompute_tangents = false;
+    bool allow_external_uris = false;
+};
+
+const char* workflow_name(scene::SpecularWorkflow w) {
+    switch (w) {
+    case scene::SpecularWorkflow::SpecularGlossiness:
+        return "specular-glossiness";
+    case scene::SpecularWorkflow::SpecularExtension:
+        return "specular-extension";
+    default:
+        return "metallic-roughness";
+    }
+}
+
+const char* light_type_name(scene::LightType t) {
+    return t == scene::LightType::Directional ? "directional"
+           : t == scene::LightType::Spot      ? "spot"
+                                              : "point";
+}
+
+const char* tangent_source(const scene::Primitive& p) {
+    return p.tangents_generated ? "generated" : p.tangents_from_file ? "read" : "none";
+}
+
+nlohmann::json vec(glm::vec3 v) {
+    return {v.x, v.y, v.z};
+}
+
+// Everything `info` reports, in one structure; the text form is printed from it too.
+nlohmann::json describe(const scene::Model& m) {
+    using nlohmann::json;
+    json out;
+    out["model"] = m.path;
+    size_t triangles = 0;
+    json primitives = json::array();
+    for (const scene::Primitive& p : m.primitives) {
+        triangles += p.index_count / 3;
+        primitives.push_back({{"mesh", p.mesh_name},
+                              {"vertices", p.vertex_count},
+                              {"triangles", p.index_count / 3},
+                              {"material", p.material},
+                              {"tangents", tangent_source(p)}});
+    }
+    out["counts"] = {
+        {"nodes", m.node_count},   {"meshes", m.mesh_count},        {"primitives", m.primitives.size()},
+        {"draws", m.draws.size()}, {"vertices", m.vertices.size()}, {"triangles", triangles}};
+    out["primitives"] = primitives;
+    json materials = json::array();
+    for (const scene::Material& mat : m.materials) {
+        json maps = json::array();
+        for (auto [name, ref] : {std::pair{"diffuse", &mat.diffuse}, std::pair{"specular", &mat.specular},
+                                 std::pair{"normal", &mat.normal}, std::pair{"emissive", &mat.emissive}}) {
+            if (ref->valid()) {
+                maps.push_back(name);
+            }
+        }
+        materials.push_back({{"name", mat.name}, {"workflow", workflow_name(mat.workflow)}, {"maps", maps}});
+    }
+    out["materials"] = materials;
+    json textures = json::array();
+    for (const scene::Texture& t : m.textures) {
+        textures.push_back({{"image", t.image}, {"mipmaps", t.sampler.use_mipmaps}});
+    }
+    out["textures"] = textures;
+    json images = json::array();
+    for (const scene::Image& img : m.images) {
+        images.push_back({{"name", img.name},
+                          {"width", img.width},
+                          {"height", img.height},
+                          {"srgb", img.used_as_srgb},
+                          {"linear", img.used_as_linear},
+                          {"source", img.source}});
+    }
+    out["images"] = images;
+    json lights = json::array();
+    for (const scene::Light& l : m.lights) {
+        lights.push_back({{"name", l.name},
+                          {"type", light_type_name(l.type)},
+                          {"color", vec(l.color)},
+                          {"position", vec(l.position)},
+                          {"direction", vec(l.direction)}});
+    }
+    out["lights"] = lights;
+    json cameras = json::array();
+    for (const scene::Camera& c : m.cameras) {
+        cameras.push_back(
+            {{"name", c.name}, {"yfov_deg", c.yfov_deg}, {"position", vec(glm::vec3(c.world[3]))}});
+    }
+    out["cameras"] = cameras;
+    out["bounds"] = {{"min", vec(m.bounds.min)}, {"max", vec(m.bounds.max)}};
+    out["warnings"] = m.warnings;
+    return out;
+}
+
+std::string join(const nlohmann::json& names) {
+    std::string s;
+    for (const auto& n : names) {
+        s += (s.empty() ? "" : " ") + n.get<std::string>();
+    }
+    return s.empty() ? "none" : s;
+}
+
+void print_text(const nlohmann::json& d) {
+    const auto& c = d["counts"];
+    std::cout << "model: " << d["model"].get<std::string>() << "\n"
+              << "nodes: " << c["nodes"] << ", meshes: " << c["meshes"] << ", primitives: " << c["primitives"]
+              << ", draws: " << c["draws"] << ", vertices: " << c["vertices"]
+              << ", triangles: " << c["triangles"] << "\n";
+    std::cout << "primitives:\n";
+    for (size_t i = 0; i < d["primitives"].size(); ++i) {
+        const auto& p = d["primitives"][i];
+        std::cout << "  [" << i << "] mesh \"" << p["mesh"].get<std::string>() << "\": " << p["vertices"]
+                  << " vertices, " << p["triangles"] << " triangles, material " << p["material"]
+                  << ", tangents " << p["tangents"].get<std::string>() << "\n";
+    }
+    std::cout << "materials: " << d["materials"].size() << "\n";
+    for (size_t i = 0; i < d["materials"].size(); ++i) {
+        const auto& m = d["materials"][i];
+        std::cout << "  [" << i << "] \"" << m["name"].get<std::string>()
+                  << "\": " << m["workflow"].get<std::string>() << ", maps: " << join(m["maps"]) << "\n";
+    }
+    std::cout << "textures: " << d["textures"].size() << "\n";
+    for (size_t i = 0; i < d["textures"].size(); ++i) {
+        std::cout << "  [" << i << "] image " << d["textures"][i]["image"] << "\n";
+    }
+    std::cout << "images: " << d["images"].size() << "\n";
+    for (size_t i = 0; i < d["images"].size(); ++i) {
+        const auto& img = d["images"][i];
+        std::string use = img["srgb"].get<bool>() ? (img["linear"].get<bool>() ? "sRGB+linear" : "sRGB")
+                                                  : (img["linear"].get<bool>() ? "linear" : "unused");
+        std::cout << "  [" << i << "] \"" << img["name"].get<std::string>() << "\": " << img["width"] << "x"
+                  << img["height"] << ", " << use << ", " << img["source"].get<std::string>() << "\n";
+    }
+    std::cout << "lights: " << d["lights"].size() << "\n";
+    for (const auto& l : d["lights"]) {
+        std::cout << "  " << l["type"].get<std::string>() << " \"" << l["name"].get<std::string>()
+                  << "\" color " << l["color"].dump() << " at " << l["position"].dump() << "\n";
+    }
+    std::cout << "cameras: " << d["cameras"].size() << "\n";
+    for (const auto& cam : d["cameras"]) {
+        std::cout << "  \"" << cam["name"].get<std::string>() << "\" yfov " << cam["yfov_deg"] << " deg at "
+                  << cam["position"].dump() << "\n";
+    }
+    std::cout << "bounds: " << d["bounds"]["min"].dump() << " .. " << d["bounds"]["max"].dump() << "\n";
+}
+
+int run_info(const InfoOptions& opts) {
+    scene::LoadOptions load;
+    load.recompute_tangents = opts.recompute_tangents;
+    load.allow_external_uris = opts.allow_external_uris;
+    std::filesystem::path path =
+        opts.model.empty() ? default_model_path() : std::filesystem::path(opts.model);
+    nlohmann::json description = describe(scene::load_gltf(path, load));
+    if (opts.json) {
+        std::cout << description.dump(2) << "\n";
+    } else {
+        print_text(description);
+    }
+    return EXIT_OK;
+}
+
+} // namespace
+
+void register_info_command(CLI::App& root, CommandAction& selected) {
+    auto opts = std::make_shared<InfoOptions>();
+    CLI::App* command = root.add_subcommand(
+        "info", "what was loaded: nodes, meshes, primitives, triangles, materials, textures, tangents");
+    command->add_option("MODEL", opts->model, "glTF 2.0 file (.gltf or .glb); default: the built-in scene");
+    command->add_flag("--json", opts->json, "print one JSON object instead of text");
+    command->add_flag("--recompute-tangents", opts->recompute_tangents,
+                      "ignore TANGENT attributes and generate tangents for normal-mapped primitives");
+    command->add_flag("--allow-external-uris", opts->allow_external_uris,
+                      "allow absolute URIs and URIs that climb out of the model's folder");
+    command->callback([opts, &selected] { selected = [opts] { return run_info(*opts); }; });
+}
+
+} // namespace app

@@ -1,0 +1,25 @@
+// The windowed viewer loop, shared by `view` and `bench --window`.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/scene_options.h"
+
+namespace app {
+
+struct ViewOptions {
+    SceneOptions scene;
+    std::string present_mode = "fifo";
+    std::optional<uint32_t> frames;     // quit after N presented frames
+    std::string screenshot;             // save the last presented frame here
+    std::vector<std::string> resize_at; // test hook: FRAME:WxH, resize the window after that frame
+    std::optional<uint32_t> iconify_at; // test hook: minimise after that frame, restore 0.5 s later
+    bool paused = false;                // start with time frozen at --time (Space releases it)
+};
+
+// Runs the viewer until the window closes or `frames` are presented; returns the exit code.
+// With `frame_ms`, drains the queue after each present and records each frame's wall time.
+int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms = nullptr);
+
+} // namespace app

@@ -1,0 +1,39 @@
+// Reading glTF accessors out of tinygltf's buffers, after checking every byte they touch.
+#pragma once
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "scene/gltf_context.h"
+
+namespace scene::gltf {
+
+// Checks every accessor (and its sparse parts) lies inside its bufferView and buffer, that
+// element size fits byteStride, and that sparse indices are below count. Throws InputError.
+void validate_accessors(const Context& ctx, const tinygltf::Model& model, uint64_t max_bytes);
+
+// One allowed storage for a use: componentType and whether it must be normalized.
+struct ComponentRule {
+    int component_type;
+    bool normalized;
+};
+
+// Throws unless accessor's type is one of `types` and its component storage one of `rules`.
+void expect_format(const Context& ctx, const tinygltf::Model& model, int accessor, const std::string& path,
+                   std::initializer_list<int> types, std::initializer_list<ComponentRule> rules);
+
+// The accessor as count * components floats, normalized integers mapped per the glTF spec,
+// sparse substitution applied. Non-finite values are rejected.
+std::vector<float> read_floats(const Context& ctx, const tinygltf::Model& model, int accessor,
+                               const std::string& path);
+
+// A SCALAR unsigned-integer accessor (indices).
+std::vector<uint32_t> read_uints(const tinygltf::Model& model, int accessor);
+
+// Number of components of a tinygltf TINYGLTF_TYPE_* value.
+int component_count(int type);
+
+} // namespace scene::gltf

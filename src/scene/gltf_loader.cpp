@@ -1,0 +1,150 @@
+// load_gltf: the stages in order. Bytes are checked before anything trusts them: the GLB
+// container and the JSON (gltf_schema) before tinygltf parses, accessors before they are read,
+// image headers before pixels are allocated.
+#include "scene/gltf_loader.h"
+
+#include <chrono>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
+
+#include "scene/gltf_accessor.h"
+#include "scene/gltf_files.h"
+#include "scene/gltf_images.h"
+#include "scene/gltf_material.h"
+#include "scene/gltf_mesh.h"
+#include "scene/gltf_nodes.h"
+#include "scene/gltf_schema.h"
+
+namespace scene {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int MAX_JSON_DEPTH = 64;
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// tinygltf must never decode: its stb would read bytes nobody has checked. The loader decodes
+// images itself after validating their sources (gltf_images.cpp).
+bool skip_image_decode(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                       const unsigned char*, int, void*) {
+    return true;
+}
+
+std::string first_line(const std::string& text) {
+    std::string line = text.substr(0, text.find('\n'));
+    return line.empty() ? "tinygltf could not parse the file" : line;
+}
+
+// The parsed document, with whatever byte ranges tinygltf was given.
+tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
+                      const std::filesystem::path& file, const LoadOptions& options) {
+    bool glb = gltf::is_glb(bytes) || file.extension() == ".glb";
+    gltf::GlbChunks chunks;
+    std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (glb) {
+        chunks = gltf::split_glb(ctx, bytes);
+        text = chunks.json;
+    }
+    nlohmann::json doc;
+    try {
+        // tinygltf 2.7.0 copies "extras" and "extensions" into its Value type recursively, one
+        // native stack frame per level, so a document nested ~100k deep overflows the stack
+        // (fuzz finding, tests/fuzz-regressions/gltf_json/deep_extras.gltf). Real files nest a few
+        // levels; the parser callback sees each depth before the level is built.
+        doc = nlohmann::json::parse(text, [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+            if (depth > MAX_JSON_DEPTH) {
+                throw InputError(ctx.file_name + ": JSON: nested deeper than " +
+                                 std::to_string(MAX_JSON_DEPTH) + " levels");
+            }
+            return true;
+        });
+    } catch (const nlohmann::json::exception& e) {
+        // Not only parse_error: a number too large for a double (1e400) is out_of_range.406
+        // (fuzz finding, tests/fuzz-regressions/gltf_glb/number_overflow.glb).
+        throw InputError(ctx.file_name + ": JSON: " + e.what());
+    }
+    gltf::DocumentSource source;
+    source.model_dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+    source.allow_external_uris = options.allow_external_uris;
+    source.glb_bin_length = chunks.bin_length;
+    source.is_glb = glb;
+    source.max_total_bytes = options.limits.max_total_bytes;
+    source.max_nodes = options.limits.max_nodes;
+    gltf::VettedFiles files;
+    std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&skip_image_decode, nullptr);
+    loader.SetFsCallbacks(files.callbacks());
+    tinygltf::Model model;
+    std::string err;
+    std::string warn;
+    // base_dir "" so tinygltf asks VettedFiles for exactly the URI strings it vetted.
+    bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                                unsigned(chunks.total_length), "")
+                  : loader.LoadASCIIFromString(&model, &err, &warn, text.data(), unsigned(text.size()), "");
+    if (!ok) {
+        throw InputError(ctx.file_name + ": glTF: " + first_line(err));
+    }
+    // The later stages fetch image bytes themselves, from the URI as written in the file.
+    for (size_t i = 0; i < model.images.size() && i < image_uris.size(); ++i) {
+        model.images[i].uri = image_uris[i];
+    }
+    return model;
+}
+
+} // namespace
+
+Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, LoadTimings* timings) {
+    LoadTimings local;
+    LoadTimings& t = timings != nullptr ? *timings : local;
+    t = LoadTimings{};
+    gltf::Context ctx;
+    ctx.file_name = file.filename().string();
+
+    auto start = Clock::now();
+    std::optional<std::vector<uint8_t>> bytes =
+        gltf::read_file(ctx, "file", file, options.limits.max_total_bytes);
+    if (!bytes) {
+        throw InputError(ctx.file_name + ": cannot open the file");
+    }
+    if (bytes->empty()) {
+        throw InputError(ctx.file_name + ": the file is empty");
+    }
+    tinygltf::Model model = parse(ctx, *bytes, file, options);
+    bytes.reset();
+    t.parse_ms = ms_since(start);
+
+    start = Clock::now();
+    Model out;
+    out.path = file.string();
+    gltf::validate_accessors(ctx, model, options.limits.max_total_bytes);
+    gltf::build_materials(ctx, model, out);
+    std::vector<std::vector<uint32_t>> meshes = gltf::build_meshes(ctx, model, options, out, t.tangents_ms);
+    gltf::build_scene(ctx, model, meshes, out);
+    t.validate_ms = ms_since(start) - t.tangents_ms;
+
+    start = Clock::now();
+    uint64_t buffer_bytes = 0;
+    for (const tinygltf::Buffer& buffer : model.buffers) {
+        buffer_bytes += buffer.data.size();
+    }
+    std::filesystem::path model_dir =
+        file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+    gltf::decode_images(ctx, model, model_dir, options, buffer_bytes, out);
+    t.decode_ms = ms_since(start);
+
+    out.warnings = std::move(ctx.warnings);
+    for (const std::string& warning : out.warnings) {
+        std::cerr << "warning: " << warning << "\n";
+    }
+    return out;
+}
+
+} // namespace scene
