@@ -55,9 +55,9 @@ const std::map<std::string, size_t>& expected_offsets() {
 }
 
 const std::map<std::string, size_t> block_sizes = {
-    {"CameraUbo", sizeof(CameraBlock)},   {"DirectionalUbo", sizeof(DirectionalBlock)},
+    {"CameraUbo", sizeof(CameraBlock)},      {"DirectionalUbo", sizeof(DirectionalBlock)},
     {"PointsUbo", sizeof(PointLightsBlock)}, {"SpotUbo", sizeof(SpotBlock)},
-    {"MaterialUbo", sizeof(MaterialBlock)}, {"DrawPushBlock", sizeof(DrawPush)},
+    {"MaterialUbo", sizeof(MaterialBlock)},  {"DrawPushBlock", sizeof(DrawPush)},
     {"CubePushBlock", sizeof(CubePush)}};
 
 std::string reflect(const std::string& shader) {
