@@ -44,7 +44,9 @@ VKPHONG_CONST ATTR_TANGENT = 4; // xyz tangent, w = bitangent sign (glTF convent
 VKPHONG_CONST ATTR_COLOR = 5;
 
 // Specialization constant ids.
-VKPHONG_CONST SPEC_ALPHA_MASK = 0; // bool: discard below alpha_cutoff (off keeps early depth)
+VKPHONG_CONST SPEC_ALPHA_MASK = 0;   // bool: discard below alpha_cutoff (off keeps early depth)
+VKPHONG_CONST SPEC_POINT_LIGHTS = 1; // the scene's point-light count: loops unroll and the unused
+                                     // tangent-space varyings are never interpolated
 
 // CameraBlock.options.x
 VKPHONG_CONST SHADING_PHONG = 0;

@@ -104,7 +104,7 @@ void main() {
     if (directional.direction.w > 0.0)
         color += phong(s, normalize(-ts.directional_dir), directional.ambient.rgb, directional.diffuse.rgb,
                        directional.specular.rgb, 1.0);
-    for (uint i = 0; i < points.count.x; ++i) {
+    for (uint i = 0; i < POINT_LIGHTS && i < points.count.x; ++i) {
         vec3 to_light = point_pos_ts[i] - ts.frag_pos;
         float d = length(to_light);
         PointLight p = points.lights[i];

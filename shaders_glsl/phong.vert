@@ -35,7 +35,7 @@ void main() {
     ts.directional_dir = to_tangent * directional.direction.xyz;
     ts.spot_pos = to_tangent * spot.position.xyz;
     ts.spot_dir = to_tangent * spot.direction.xyz;
-    for (uint i = 0; i < points.count.x; ++i)
+    for (uint i = 0; i < POINT_LIGHTS; ++i)
         point_pos_ts[i] = to_tangent * points.lights[i].position.xyz;
 
     out_uv = vec4(in_uv0, in_uv1);

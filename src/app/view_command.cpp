@@ -79,7 +79,7 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
         render::Renderer renderer(context, cache, swapchain.format());
         auto gpu_model = std::make_unique<render::GpuModel>(context, scene.model, renderer.material_layout(),
                                                             scene.config.shininess);
-        renderer.set_model(scene.model, *gpu_model);
+        renderer.set_model(scene.model, *gpu_model, uint32_t(scene.config.points.size()));
 
         ViewerState state;
         state.time = options.scene.time;
@@ -142,7 +142,7 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
                     scene = std::move(reloaded);
                     gpu_model = std::make_unique<render::GpuModel>(
                         context, scene.model, renderer.material_layout(), scene.config.shininess);
-                    renderer.set_model(scene.model, *gpu_model);
+                    renderer.set_model(scene.model, *gpu_model, uint32_t(scene.config.points.size()));
                     bind_input(window, state, scene.config);
                     std::cerr << "reloaded\n";
                 } catch (const scene::InputError& e) {

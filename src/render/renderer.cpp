@@ -152,7 +152,8 @@ VkPipeline Renderer::lit_pipeline(Variant variant) {
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = spv_phong_vert;
     desc.fragment_spirv = spv_phong_frag;
-    desc.fragment_constants = {{gpu::SPEC_ALPHA_MASK, variant == Variant::Mask ? 1u : 0u}};
+    desc.constants = {{gpu::SPEC_ALPHA_MASK, variant == Variant::Mask ? 1u : 0u},
+                      {gpu::SPEC_POINT_LIGHTS, point_lights_}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_attributes();
     desc.layout = layout_;
@@ -192,7 +193,14 @@ void Renderer::create_cube() {
     cube_pipeline_ = vk::create_graphics_pipeline(context_, cache_.handle(), desc);
 }
 
-void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model) {
+void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model, uint32_t point_lights) {
+    if (point_lights != point_lights_) {
+        wait_idle();
+        for (auto& [variant, pipeline] : lit_pipelines_)
+            vkDestroyPipeline(context_.device, pipeline, nullptr);
+        lit_pipelines_.clear();
+        point_lights_ = point_lights;
+    }
     model_ = &model;
     gpu_model_ = &gpu_model;
     opaque_draws_.clear();

@@ -45,8 +45,9 @@ public:
     VkDescriptorSetLayout material_layout() const { return material_layout_; }
 
     // Prepares the draw order for a model (opaque and masked first, by material; blended ones
-    // sorted back to front each frame) and creates the pipelines it needs.
-    void set_model(const scene::Model& model, const GpuModel& gpu_model);
+    // sorted back to front each frame) and creates the pipelines it needs, for scenes with up to
+    // `point_lights` point lights.
+    void set_model(const scene::Model& model, const GpuModel& gpu_model, uint32_t point_lights);
 
     // Waits until frame slot `slot` is free, then begins its command buffer.
     VkCommandBuffer begin_frame(uint32_t slot);
@@ -84,6 +85,7 @@ private:
     VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE; // lit and light-cube pipelines
     std::map<Variant, VkPipeline> lit_pipelines_;
+    uint32_t point_lights_ = 0; // the lit pipelines' SPEC_POINT_LIGHTS
     VkPipeline cube_pipeline_ = VK_NULL_HANDLE;
     vk::Buffer cube_vertices_;
     VkDescriptorPool pool_ = VK_NULL_HANDLE;

@@ -82,7 +82,7 @@ VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cach
 
     std::vector<VkSpecializationMapEntry> entries;
     std::vector<uint32_t> values;
-    for (const SpecializationValue& constant : desc.fragment_constants) {
+    for (const SpecializationValue& constant : desc.constants) {
         entries.push_back(
             {constant.id, static_cast<uint32_t>(values.size() * sizeof(uint32_t)), sizeof(uint32_t)});
         values.push_back(constant.value);
@@ -99,7 +99,8 @@ VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cach
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = fragment;
     stages[1].pName = "main";
-    stages[1].pSpecializationInfo = entries.empty() ? nullptr : &specialization;
+    stages[0].pSpecializationInfo = entries.empty() ? nullptr : &specialization;
+    stages[1].pSpecializationInfo = stages[0].pSpecializationInfo;
 
     VkPipelineVertexInputStateCreateInfo vertex_input{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};

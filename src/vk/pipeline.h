@@ -39,7 +39,7 @@ struct SpecializationValue {
 struct GraphicsPipelineDesc {
     std::span<const uint32_t> vertex_spirv;
     std::span<const uint32_t> fragment_spirv;
-    std::vector<SpecializationValue> fragment_constants;
+    std::vector<SpecializationValue> constants; // for both stages
     std::vector<VkVertexInputBindingDescription> vertex_bindings;
     std::vector<VkVertexInputAttributeDescription> vertex_attributes;
     VkPipelineLayout layout = VK_NULL_HANDLE;
