@@ -47,6 +47,7 @@ VKPHONG_CONST ATTR_COLOR = 5;
 VKPHONG_CONST SPEC_ALPHA_MASK = 0;   // bool: discard below alpha_cutoff (off keeps early depth)
 VKPHONG_CONST SPEC_POINT_LIGHTS = 1; // the scene's point-light count: loops unroll and the unused
                                      // tangent-space varyings are never interpolated
+VKPHONG_CONST SPEC_DEBUG_VIEW = 2;   // DEBUG_*: the world-space TBN varyings exist only in debug views
 
 // CameraBlock.options.x
 VKPHONG_CONST SHADING_PHONG = 0;
@@ -79,7 +80,7 @@ struct CameraBlock {
     mat4 view;
     mat4 projection;
     vec4 position; // xyz world position
-    uvec4 options; // x shading model, y debug view
+    uvec4 options; // x shading model, y debug view (the renderer picks the pipeline variant by it)
 };
 
 struct DirectionalBlock {

@@ -10,6 +10,7 @@ layout(set = SET_MATERIAL, binding = BINDING_NORMAL_MAP) uniform sampler2D norma
 layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_MAP) uniform sampler2D emissive_map;
 
 layout(constant_id = SPEC_ALPHA_MASK) const bool ALPHA_MASK = false;
+layout(constant_id = SPEC_DEBUG_VIEW) const uint DEBUG_VIEW = DEBUG_NONE;
 
 layout(location = 0) in TangentSpace ts;
 layout(location = 5) in vec4 in_uv;
@@ -94,7 +95,7 @@ void main() {
         s.n = -s.n; // only double-sided materials reach here with back faces: light the far side
     s.v = normalize(ts.view_pos - ts.frag_pos);
 
-    uint debug_view = camera.options.y;
+    const uint debug_view = DEBUG_VIEW;
     if (debug_view == DEBUG_LIGHTING) {
         s.kd = vec3(1.0);
         s.ks = vec3(1.0);

@@ -138,7 +138,7 @@ Renderer::~Renderer() {
         vkDestroyFence(device, frame.fence, nullptr);
     vkDestroyCommandPool(device, command_pool_, nullptr);
     vkDestroyDescriptorPool(device, pool_, nullptr);
-    for (auto& [variant, pipeline] : lit_pipelines_)
+    for (auto& [key, pipeline] : lit_pipelines_)
         vkDestroyPipeline(device, pipeline, nullptr);
     vkDestroyPipeline(device, cube_pipeline_, nullptr);
     vkDestroyPipelineLayout(device, layout_, nullptr);
@@ -146,14 +146,15 @@ Renderer::~Renderer() {
     vkDestroyDescriptorSetLayout(device, material_layout_, nullptr);
 }
 
-VkPipeline Renderer::lit_pipeline(Variant variant) {
-    if (auto it = lit_pipelines_.find(variant); it != lit_pipelines_.end())
+VkPipeline Renderer::lit_pipeline(Variant variant, uint32_t debug_view) {
+    if (auto it = lit_pipelines_.find({variant, debug_view}); it != lit_pipelines_.end())
         return it->second;
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = spv_phong_vert;
     desc.fragment_spirv = spv_phong_frag;
     desc.constants = {{gpu::SPEC_ALPHA_MASK, variant == Variant::Mask ? 1u : 0u},
-                      {gpu::SPEC_POINT_LIGHTS, point_lights_}};
+                      {gpu::SPEC_POINT_LIGHTS, point_lights_},
+                      {gpu::SPEC_DEBUG_VIEW, debug_view}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_attributes();
     desc.layout = layout_;
@@ -162,7 +163,7 @@ VkPipeline Renderer::lit_pipeline(Variant variant) {
     desc.alpha_blend = variant == Variant::Blend;
     desc.depth_write = variant != Variant::Blend; // blended surfaces must not hide what lies behind
     VkPipeline pipeline = vk::create_graphics_pipeline(context_, cache_.handle(), desc);
-    lit_pipelines_.emplace(variant, pipeline);
+    lit_pipelines_.emplace(std::pair(variant, debug_view), pipeline);
     return pipeline;
 }
 
@@ -196,7 +197,7 @@ void Renderer::create_cube() {
 void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model, uint32_t point_lights) {
     if (point_lights != point_lights_) {
         wait_idle();
-        for (auto& [variant, pipeline] : lit_pipelines_)
+        for (auto& [key, pipeline] : lit_pipelines_)
             vkDestroyPipeline(context_.device, pipeline, nullptr);
         lit_pipelines_.clear();
         point_lights_ = point_lights;
@@ -232,7 +233,7 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model, u
         default:
             opaque_draws_.push_back(prepared);
         }
-        lit_pipeline(variant);
+        lit_pipeline(variant, gpu::DEBUG_NONE);
     }
     // Opaque before masked (early depth first), then grouped by material to save rebinds.
     std::stable_sort(
@@ -325,7 +326,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
             Variant variant = material.alpha_mode == scene::AlphaMode::Blend  ? Variant::Blend
                               : material.alpha_mode == scene::AlphaMode::Mask ? Variant::Mask
                                                                               : Variant::Opaque;
-            VkPipeline pipeline = lit_pipelines_.at(variant);
+            VkPipeline pipeline = lit_pipeline(variant, state.camera.options.y);
             if (pipeline != bound) {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
                 bound = pipeline;

@@ -61,7 +61,8 @@ public:
 
 private:
     enum class Variant { Opaque, Mask, Blend };
-    VkPipeline lit_pipeline(Variant variant);
+    // Created on first use; keyed by alpha variant and debug view (gpu::DEBUG_*).
+    VkPipeline lit_pipeline(Variant variant, uint32_t debug_view);
     void create_cube();
 
     struct FrameData {
@@ -84,7 +85,7 @@ private:
     VkDescriptorSetLayout frame_layout_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE; // lit and light-cube pipelines
-    std::map<Variant, VkPipeline> lit_pipelines_;
+    std::map<std::pair<Variant, uint32_t>, VkPipeline> lit_pipelines_;
     uint32_t point_lights_ = 0; // the lit pipelines' SPEC_POINT_LIGHTS
     VkPipeline cube_pipeline_ = VK_NULL_HANDLE;
     vk::Buffer cube_vertices_;

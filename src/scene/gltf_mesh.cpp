@@ -154,6 +154,7 @@ public:
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             out.tangents_generated = true;
         }
+        make_tangents_usable(vertices);
         return append(std::move(out), vertices, indices, path);
     }
 

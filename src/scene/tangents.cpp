@@ -63,6 +63,15 @@ glm::vec3 any_perpendicular(glm::vec3 n) {
     return glm::normalize(glm::cross(axis, n));
 }
 
+void make_tangents_usable(std::vector<Vertex>& vertices) {
+    for (Vertex& v : vertices) {
+        glm::vec3 t(v.tangent);
+        glm::vec3 along_surface = t - glm::dot(t, v.normal) * v.normal;
+        if (glm::dot(along_surface, along_surface) < 1e-6f)
+            v.tangent = glm::vec4(any_perpendicular(v.normal), v.tangent.w);
+    }
+}
+
 void generate_tangents(std::vector<Vertex>& vertices, std::vector<uint32_t>& indices, uint32_t uv_set,
                        glm::vec3 uv_row0, glm::vec3 uv_row1) {
     size_t triangle_count = indices.size() / 3;

@@ -21,4 +21,9 @@ void generate_tangents(std::vector<Vertex>& vertices, std::vector<uint32_t>& ind
 // A unit vector perpendicular to unit n (for bases that have no preferred direction).
 glm::vec3 any_perpendicular(glm::vec3 n);
 
+// The shaders build the tangent frame by Gram-Schmidt against N, which breaks when T is parallel
+// to N: the default tangent of a primitive without a normal map on a +-X face, or a bad TANGENT
+// in a file. Replaces every such tangent with any_perpendicular(N), keeping w.
+void make_tangents_usable(std::vector<Vertex>& vertices);
+
 } // namespace scene

@@ -211,3 +211,18 @@ TEST(Tangents, AgreeWithSuppliedOnCorpusModels) {
 }
 
 } // namespace
+
+// A tangent parallel to the normal (the default (1,0,0) on a +X face) would make the shader's
+// Gram-Schmidt divide by zero; it is replaced by a perpendicular one, keeping the handedness.
+TEST(Tangents, ParallelTangentsAreMadeUsable) {
+    std::vector<scene::Vertex> vertices(2);
+    vertices[0].normal = {1, 0, 0};
+    vertices[0].tangent = {1, 0, 0, -1};
+    vertices[1].normal = {0, 0, 1};
+    vertices[1].tangent = {1, 0, 0, 1};
+    scene::make_tangents_usable(vertices);
+    EXPECT_NEAR(glm::dot(glm::vec3(vertices[0].tangent), vertices[0].normal), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(glm::vec3(vertices[0].tangent)), 1.0f, 1e-6f);
+    EXPECT_EQ(vertices[0].tangent.w, -1.0f);
+    EXPECT_EQ(vertices[1].tangent, glm::vec4(1, 0, 0, 1)); // already fine: untouched
+}

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Runs the benchmark matrix and prints a markdown table: the default scene, DamagedHelmet and a
+# generated stress scene (about 1M triangles, 16 point lights), at 1280x720 and 1920x1080,
+# headless and windowed (under Xvfb when there is no display).
+#
+#   tools/bench.sh [BUILD_DIR [OTHER_BUILD_DIR]]
+#
+# With two build folders every case runs alternately in both (A, B, A, B, ...), so that drift on
+# a shared machine hits both alike; each figure is the median over the runs.
+# BENCH_RUNS (default 3) runs per case and build, BENCH_FRAMES (default 100) frames per run.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+builds=("${1:-$root/build}")
+[[ $# -ge 2 ]] && builds+=("$2")
+runs=${BENCH_RUNS:-3}
+frames=${BENCH_FRAMES:-100}
+if [[ -z "${XDG_RUNTIME_DIR:-}" ]]; then
+  export XDG_RUNTIME_DIR="/tmp/vkphong-runtime-$(id -u)"
+  mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+fi
+
+stress="${builds[0]}/stress"
+[[ -f "$stress/stress.gltf" ]] || python3 "$root/tools/make_stress_scene.py" "$stress" >&2
+helmet="$root/../shared/corpus/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf"
+declare -A scenes=([default]="" [helmet]="$helmet" [stress]="--scene $stress/stress.json")
+display=()
+[[ -n "${DISPLAY:-}" ]] || display=(xvfb-run -a)
+
+# Median of the numbers on stdin.
+median() { sort -g | awk '{ v[NR] = $1 } END { if (NR) print v[int((NR + 1) / 2)]; else print "-" }'; }
+# One field of the bench JSON, by a Python expression on `d`.
+field() { python3 -c "import json,sys; d=json.load(sys.stdin); print(round($1, 2))"; }
+
+echo "| scene | size | mode | build | triangles | frame median ms | frame p95 ms | GPU median ms | first frame ms | load ms | upload ms | peak RSS MiB |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+for scene in default helmet stress; do
+  for size in 1280x720 1920x1080; do
+    for mode in headless window; do
+      declare -A results=()
+      for ((run = 0; run < runs; run++)); do
+        for b in "${!builds[@]}"; do
+          command=("${builds[$b]}/vkphong" bench ${scenes[$scene]} --size "$size" --bench-frames "$frames")
+          [[ $mode == window ]] && command=("${display[@]}" "${command[@]}" --window)
+          results[$b]+="$("${command[@]}" 2>/dev/null | tr -d '\n')"$'\n'
+        done
+      done
+      for b in "${!builds[@]}"; do
+        col() { printf '%s' "${results[$b]}" | while read -r json; do field "$1" <<<"$json"; done | median; }
+        gpu='-'
+        [[ $mode == headless ]] && gpu=$(col 'd["frame_ms"]["gpu"]["median"] if d["frame_ms"]["gpu"] else -1')
+        first='-'; upload='-'
+        [[ $mode == headless ]] && first=$(col 'd["first_frame_ms"]') && upload=$(col 'd["upload_ms"]')
+        echo "| $scene | $size | $mode | $(basename "${builds[$b]}") | $(col 'd["triangles"]') |" \
+             "$(col 'd["frame_ms"]["wall"]["median"]') | $(col 'd["frame_ms"]["wall"]["p95"]') | $gpu |" \
+             "$first | $(col 'd["load_ms"]["total"]') | $upload | $(col 'd["peak_rss_mib"]') |"
+      done
+    done
+  done
+done
