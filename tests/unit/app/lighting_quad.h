@@ -1,0 +1,123 @@
+// A textured quad written as a glTF file, rendered through app::HeadlessSession, and the image the
+// shading definition predicts for it, pixel by pixel (lighting_reference.h).
+#pragma once
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/headless.h"
+#include "app/scene_options.h"
+#include "image/image_file.h"
+#include "lighting_reference.h"
+#include "scene/scene_config.h"
+
+namespace lighting {
+
+using Rgba8 = std::array<uint8_t, 4>;
+using Rgb8 = std::array<uint8_t, 3>;
+
+// The quad spans [-1, 1]^2 of the world XY plane (z = 0) and faces +Z, with a
+// KHR_materials_pbrSpecularGlossiness material whose textures are constant 2x2 PNGs. Its UVs follow
+// glTF: u grows toward +X (toward -X when mirror_u), v grows toward -Y (image-up is world +Y).
+struct QuadSpec {
+    Rgba8 diffuse{200, 150, 100, 255};  // diffuseTexture: rgb sRGB, alpha linear
+    glm::vec4 diffuse_factor{1.0f};     // diffuseFactor
+    Rgba8 specular{180, 180, 180, 255}; // specularGlossinessTexture: rgb sRGB (a = glossiness, unused)
+    glm::vec3 specular_factor{1.0f};    // specularFactor
+    std::optional<Rgb8> normal;         // normalTexture's constant texel; none: no normal map
+    float normal_scale = 1.0f;          // normalTexture.scale
+    bool mirror_u = false;
+    bool write_tangents = true; // false: no TANGENT, the loader generates them
+    bool double_sided = false;
+    std::string alpha_mode = "OPAQUE";
+    float alpha_cutoff = 0.5f; // written for MASK only
+    // When set, the diffuse texels of the top-right and bottom-left quadrants of the UV square get
+    // this alpha, sampled NEAREST so that each quadrant is one texel: a per-pixel alpha pattern.
+    std::optional<uint8_t> checker_alpha;
+};
+
+// Writes quad.gltf, quad.bin and the PNG textures into `dir`; returns the .gltf path.
+std::filesystem::path write_quad(const QuadSpec& spec, const std::filesystem::path& dir);
+
+// The scene every test starts from: no lights, camera on +Z looking at the quad's centre head-on,
+// the quad filling most of the frame, shininess fixed by the scene file, no light cubes.
+scene::SceneConfig base_config();
+
+// The tangent-space normal the shaders should use for a texel, before any back-face flip.
+glm::dvec3 tangent_space_normal(const QuadSpec& spec);
+
+struct ExpectedPixel {
+    bool checked = false; // false: within 2 pixels of an edge of the quad or of a texel
+    bool on_quad = false; // the pixel-centre ray hits the quad (whether or not it is drawn)
+    glm::dvec3 hit{0.0};  // where it hits the quad's plane
+    std::array<int, 3> rgb{0, 0, 0};
+};
+
+struct ExpectedImage {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<ExpectedPixel> pixels; // rows top to bottom
+    const ExpectedPixel& at(uint32_t x, uint32_t y) const { return pixels[size_t(y) * width + x]; }
+};
+
+// The image the shading definition predicts for the quad under `config`: each pixel centre's ray
+// is intersected with the quad, shaded, masked or blended over the background, and encoded.
+// flip_back_normal = false predicts the mistake of lighting a back face with the front's normal.
+ExpectedImage expect_quad(const QuadSpec& spec, const scene::SceneConfig& config, uint32_t width,
+                          uint32_t height, bool flip_back_normal = true);
+
+struct Comparison {
+    size_t checked = 0;
+    size_t over = 0; // pixels with a channel off by more than the tolerance
+    int worst = 0;   // largest channel difference
+    uint32_t worst_x = 0, worst_y = 0;
+    std::array<int, 3> got{}, want{};
+    std::string describe() const;
+};
+
+// Compares RGB (not alpha) on the checked pixels.
+Comparison compare(const image::Rgba8Image& image, const ExpectedImage& expected, int tolerance);
+
+// Mean of the RGB codes over the checked on-quad pixels.
+double mean_on_quad(const image::Rgba8Image& image, const ExpectedImage& expected);
+
+// A per-test scratch folder under the system temp dir, removed at the end.
+class ScratchDir {
+public:
+    ScratchDir();
+    ~ScratchDir();
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
+// One device, renderer and uploaded quad; render() may change camera, lights and shading between
+// frames, but not the shininess override, which is baked into the uploaded materials.
+class QuadSession {
+public:
+    QuadSession(const std::filesystem::path& gltf, const scene::SceneConfig& config,
+                std::atomic<uint32_t>& validation_messages, uint32_t size = 64);
+    ~QuadSession();
+    QuadSession(const QuadSession&) = delete;
+    QuadSession& operator=(const QuadSession&) = delete;
+
+    // Renders a frame; with VKPHONG_TEST_KEEP set also writes it to
+    // $TMPDIR/vkphong_lighting/<test>_<label>.png for a person to look at.
+    image::Rgba8Image render(const scene::SceneConfig& config, const std::string& label);
+
+private:
+    app::LoadedScene scene_; // HeadlessSession keeps a reference: declared first, destroyed last
+    std::unique_ptr<app::HeadlessSession> session_;
+};
+
+} // namespace lighting
