@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(glslang REQUIRED) # the library, for the viewer's shader hot reload
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
@@ -82,7 +83,7 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/app/main.cpp)
 add_library(vkphong_app STATIC ${APP_SOURCES})
 target_include_directories(vkphong_app PUBLIC src)
-target_link_libraries(vkphong_app PUBLIC vkphong_render vkphong_image glfw CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+target_link_libraries(vkphong_app PUBLIC vkphong_render vkphong_image glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glfw CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
 target_compile_definitions(vkphong_app PRIVATE VKPHONG_VERSION="${PROJECT_VERSION}"
   VKPHONG_SOURCE_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
@@ -91,6 +92,13 @@ target_link_libraries(vkphong PRIVATE vkphong_app)
 
 install(TARGETS vkphong RUNTIME DESTINATION bin)
 install(DIRECTORY assets/ DESTINATION share/vkphong/assets)
+
+# --- Fuzzing (issue 8): libFuzzer targets in fuzz/, clang only; tools/fuzz.sh builds and runs them.
+option(VKPHONG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(VKPHONG_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+# --- End of fuzzing block.
 
 enable_testing()
 add_subdirectory(tests)

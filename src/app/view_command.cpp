@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/scene_options.h"
+#include "app/shader_compiler.h"
 #include "app/viewer.h"
 #include "app/viewer_input.h"
 #include "image/image_file.h"
@@ -43,6 +44,28 @@ struct GlfwSession {
     }
     ~GlfwSession() { glfwTerminate(); }
 };
+
+// Ctrl+R: recompiles phong.vert and phong.frag; any failure is printed and the running shaders stay.
+void reload_shaders(render::Renderer& renderer, const std::string& shader_dir) {
+    if (shader_dir.empty()) {
+        std::cerr << "shader reload needs --shader-dir (e.g. the checkout's shaders_glsl)\n";
+        return;
+    }
+    CompiledShader vertex = compile_shader(std::filesystem::path(shader_dir) / "phong.vert");
+    CompiledShader fragment = compile_shader(std::filesystem::path(shader_dir) / "phong.frag");
+    for (const CompiledShader* shader : {&vertex, &fragment}) {
+        if (!shader->ok) {
+            std::cerr << shader->log << "shader reload failed; keeping the running shaders\n";
+            return;
+        }
+    }
+    try {
+        renderer.reload_lit_shaders(std::move(vertex.spirv), std::move(fragment.spirv));
+        std::cerr << "shaders reloaded from " << shader_dir << "\n";
+    } catch (const vk::VulkanError& e) {
+        std::cerr << e.what() << "\nshader reload failed; keeping the running shaders\n";
+    }
+}
 
 } // namespace
 
@@ -150,6 +173,11 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
                 }
             }
 
+            if (state.shader_reload_requested) {
+                state.shader_reload_requested = false;
+                reload_shaders(renderer, options.shader_dir);
+            }
+
             auto now = std::chrono::steady_clock::now();
             float dt = std::chrono::duration<float>(now - last).count();
             last = now;
@@ -229,6 +257,8 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
                 if (std::sscanf(hook.c_str(), "%u:%ux%u", &at, &w, &h) == 3 && at == presented)
                     glfwSetWindowSize(window, int(w), int(h));
             }
+            if (options.reload_shaders_at && *options.reload_shaders_at == presented)
+                state.shader_reload_requested = true;
             if (options.iconify_at && *options.iconify_at == presented) {
                 glfwIconifyWindow(window);
                 restore_at = glfwGetTime() + 0.5;
@@ -272,8 +302,14 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
         ->check(CLI::Range(1u, 100000000u));
     command->add_option("--screenshot", options->screenshot,
                         "save the last presented frame (with --frames) as PNG");
+    command
+        ->add_option("--shader-dir", options->shader_dir,
+                     "GLSL sources that Ctrl+R recompiles (shaders_glsl/)")
+        ->check(CLI::ExistingDirectory);
     command->add_option("--resize-at", options->resize_at,
                         "test hook FRAME:WxH: resize the window after that frame");
+    command->add_option("--reload-shaders-at", options->reload_shaders_at,
+                        "test hook: Ctrl+R after that frame");
     command->add_option("--iconify-at", options->iconify_at,
                         "test hook: minimise after that frame, restore 0.5 s later");
     command->callback([&selected, options, command] {

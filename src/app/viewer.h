@@ -11,11 +11,13 @@ namespace app {
 struct ViewOptions {
     SceneOptions scene;
     std::string present_mode = "fifo";
-    std::optional<uint32_t> frames;     // quit after N presented frames
-    std::string screenshot;             // save the last presented frame here
-    std::vector<std::string> resize_at; // test hook: FRAME:WxH, resize the window after that frame
-    std::optional<uint32_t> iconify_at; // test hook: minimise after that frame, restore 0.5 s later
-    bool paused = false;                // start with time frozen at --time (Space releases it)
+    std::optional<uint32_t> frames;            // quit after N presented frames
+    std::string screenshot;                    // save the last presented frame here
+    std::vector<std::string> resize_at;        // test hook: FRAME:WxH, resize the window after that frame
+    std::optional<uint32_t> iconify_at;        // test hook: minimise after that frame, restore 0.5 s later
+    std::optional<uint32_t> reload_shaders_at; // test hook: Ctrl+R after that frame
+    bool paused = false;                       // start with time frozen at --time (Space releases it)
+    std::string shader_dir;                    // GLSL sources for Ctrl+R (e.g. the checkout's shaders_glsl)
 };
 
 // Runs the viewer until the window closes or `frames` are presented; returns the exit code.

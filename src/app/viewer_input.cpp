@@ -14,7 +14,8 @@ const char* const VIEWER_CONTROLS_HELP =
     "  Tab    free-fly camera: WASD move, mouse look (hold left button), Shift faster\n"
     "  F      flashlight on/off     1 / 2 / 3  directional / point / spot lights\n"
     "  Space  pause/resume time      B  Phong/Blinn     N  next debug view\n"
-    "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n";
+    "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n"
+    "  Ctrl+R recompile the shaders from --shader-dir (a failed compile keeps the running ones)\n";
 
 namespace {
 
@@ -34,7 +35,7 @@ glm::vec3 fly_forward(const ViewerState& s) {
     return -glm::normalize(orbit_offset(s.yaw, s.pitch, 1.0f));
 }
 
-void on_key(GLFWwindow* window, int key, int, int action, int) {
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     if (action != GLFW_PRESS)
         return;
     auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
@@ -78,7 +79,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
         s.screenshot_requested = true;
         break;
     case GLFW_KEY_R:
-        s.reload_requested = true;
+        (mods & GLFW_MOD_CONTROL ? s.shader_reload_requested : s.reload_requested) = true;
         break;
     case GLFW_KEY_H:
         std::cerr << VIEWER_CONTROLS_HELP;

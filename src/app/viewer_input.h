@@ -25,7 +25,8 @@ struct ViewerState {
     scene::Shading shading = scene::Shading::Phong;
     scene::DebugView debug = scene::DebugView::None;
     bool screenshot_requested = false;
-    bool reload_requested = false;
+    bool reload_requested = false;        // R: the scene file and model
+    bool shader_reload_requested = false; // Ctrl+R: the GLSL sources of --shader-dir
 
     // Applies the state to a copy of the scene configuration for this frame.
     scene::SceneConfig apply(const scene::SceneConfig& config) const;

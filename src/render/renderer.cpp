@@ -138,8 +138,7 @@ Renderer::~Renderer() {
         vkDestroyFence(device, frame.fence, nullptr);
     vkDestroyCommandPool(device, command_pool_, nullptr);
     vkDestroyDescriptorPool(device, pool_, nullptr);
-    for (auto& [key, pipeline] : lit_pipelines_)
-        vkDestroyPipeline(device, pipeline, nullptr);
+    destroy_lit_pipelines();
     vkDestroyPipeline(device, cube_pipeline_, nullptr);
     vkDestroyPipelineLayout(device, layout_, nullptr);
     vkDestroyDescriptorSetLayout(device, frame_layout_, nullptr);
@@ -149,9 +148,19 @@ Renderer::~Renderer() {
 VkPipeline Renderer::lit_pipeline(Variant variant, uint32_t debug_view) {
     if (auto it = lit_pipelines_.find({variant, debug_view}); it != lit_pipelines_.end())
         return it->second;
+    VkPipeline pipeline = create_lit_pipeline(variant, debug_view);
+    lit_pipelines_.emplace(std::pair(variant, debug_view), pipeline);
+    return pipeline;
+}
+
+VkPipeline Renderer::create_lit_pipeline(Variant variant, uint32_t debug_view) const {
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = spv_phong_vert;
     desc.fragment_spirv = spv_phong_frag;
+    if (!reloaded_vertex_spirv_.empty()) {
+        desc.vertex_spirv = reloaded_vertex_spirv_;
+        desc.fragment_spirv = reloaded_fragment_spirv_;
+    }
     desc.constants = {{gpu::SPEC_ALPHA_MASK, variant == Variant::Mask ? 1u : 0u},
                       {gpu::SPEC_POINT_LIGHTS, point_lights_},
                       {gpu::SPEC_DEBUG_VIEW, debug_view}};
@@ -162,9 +171,32 @@ VkPipeline Renderer::lit_pipeline(Variant variant, uint32_t debug_view) {
     desc.depth_format = DEPTH_FORMAT;
     desc.alpha_blend = variant == Variant::Blend;
     desc.depth_write = variant != Variant::Blend; // blended surfaces must not hide what lies behind
-    VkPipeline pipeline = vk::create_graphics_pipeline(context_, cache_.handle(), desc);
-    lit_pipelines_.emplace(std::pair(variant, debug_view), pipeline);
-    return pipeline;
+    return vk::create_graphics_pipeline(context_, cache_.handle(), desc);
+}
+
+void Renderer::destroy_lit_pipelines() {
+    for (auto& [key, pipeline] : lit_pipelines_)
+        vkDestroyPipeline(context_.device, pipeline, nullptr);
+    lit_pipelines_.clear();
+}
+
+void Renderer::reload_lit_shaders(std::vector<uint32_t> vertex_spirv, std::vector<uint32_t> fragment_spirv) {
+    std::swap(reloaded_vertex_spirv_, vertex_spirv);
+    std::swap(reloaded_fragment_spirv_, fragment_spirv);
+    std::map<std::pair<Variant, uint32_t>, VkPipeline> rebuilt;
+    try {
+        for (const auto& [key, old] : lit_pipelines_)
+            rebuilt[key] = create_lit_pipeline(key.first, key.second);
+    } catch (const vk::VulkanError&) {
+        for (auto& [key, pipeline] : rebuilt)
+            vkDestroyPipeline(context_.device, pipeline, nullptr);
+        std::swap(reloaded_vertex_spirv_, vertex_spirv); // back to the shaders that worked
+        std::swap(reloaded_fragment_spirv_, fragment_spirv);
+        throw;
+    }
+    wait_idle();
+    destroy_lit_pipelines();
+    lit_pipelines_ = std::move(rebuilt);
 }
 
 void Renderer::create_cube() {
@@ -197,9 +229,7 @@ void Renderer::create_cube() {
 void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model, uint32_t point_lights) {
     if (point_lights != point_lights_) {
         wait_idle();
-        for (auto& [key, pipeline] : lit_pipelines_)
-            vkDestroyPipeline(context_.device, pipeline, nullptr);
-        lit_pipelines_.clear();
+        destroy_lit_pipelines();
         point_lights_ = point_lights;
     }
     model_ = &model;

@@ -49,6 +49,10 @@ public:
     // `point_lights` point lights.
     void set_model(const scene::Model& model, const GpuModel& gpu_model, uint32_t point_lights);
 
+    // Replaces the lit pipelines' shaders (the viewer's hot reload). The pipelines in use are
+    // rebuilt at once; if that fails the old shaders and pipelines stay and VulkanError is thrown.
+    void reload_lit_shaders(std::vector<uint32_t> vertex_spirv, std::vector<uint32_t> fragment_spirv);
+
     // Waits until frame slot `slot` is free, then begins its command buffer.
     VkCommandBuffer begin_frame(uint32_t slot);
     // Writes the uniform blocks (one memcpy each) and records the draws into the target.
@@ -63,6 +67,8 @@ private:
     enum class Variant { Opaque, Mask, Blend };
     // Created on first use; keyed by alpha variant and debug view (gpu::DEBUG_*).
     VkPipeline lit_pipeline(Variant variant, uint32_t debug_view);
+    VkPipeline create_lit_pipeline(Variant variant, uint32_t debug_view) const;
+    void destroy_lit_pipelines();
     void create_cube();
 
     struct FrameData {
@@ -86,7 +92,9 @@ private:
     VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE; // lit and light-cube pipelines
     std::map<std::pair<Variant, uint32_t>, VkPipeline> lit_pipelines_;
-    uint32_t point_lights_ = 0; // the lit pipelines' SPEC_POINT_LIGHTS
+    uint32_t point_lights_ = 0;                   // the lit pipelines' SPEC_POINT_LIGHTS
+    std::vector<uint32_t> reloaded_vertex_spirv_; // empty: the embedded shaders
+    std::vector<uint32_t> reloaded_fragment_spirv_;
     VkPipeline cube_pipeline_ = VK_NULL_HANDLE;
     vk::Buffer cube_vertices_;
     VkDescriptorPool pool_ = VK_NULL_HANDLE;

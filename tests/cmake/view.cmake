@@ -11,9 +11,15 @@ add_test(NAME view.resize_and_minimise
   COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/resized
           "-DVIEW_ARGS=--resize-at=1:200x120;--resize-at=3:333x211;--resize-at=5:320x180;--iconify-at=6"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
+# Ctrl+R mid-run recompiles the checkout's shaders through the glslang library; the frames after
+# it come from the reloaded pipelines and still match the embedded shaders' headless render.
+add_test(NAME view.shader_reload
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/reloaded
+          "-DVIEW_ARGS=--shader-dir=${CMAKE_SOURCE_DIR}/shaders_glsl;--reload-shaders-at=2"
+          -DEXPECT_STDERR=shaders\ reloaded -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
 add_test(NAME view.no_display
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=4 "-DEXPECT_STDERR_TEXT=vkphong view needs a display"
           -P ${VKPHONG_EXPECT_FAILURE}
           -- ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VKPHONG_EXE} view --frames 1)
 # xvfb-run -a picks a free display number by probing, which races when two start at once.
-set_tests_properties(view.screenshot_matches_render view.resize_and_minimise PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+set_tests_properties(view.screenshot_matches_render view.resize_and_minimise view.shader_reload PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)

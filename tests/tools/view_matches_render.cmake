@@ -1,7 +1,7 @@
 # The viewer presents frames at a frozen time through its swapchain and saves the last one; it must
 # match `vkphong render` of the same time and size (same renderer) within 3/255 on 99.9% of the
 # pixels. Validation is on for both, so a zero exit also means no validation message.
-#   cmake -DVKPHONG=<exe> -DOUT=<prefix> [-DVIEW_ARGS=a;b] -P view_matches_render.cmake
+#   cmake -DVKPHONG=<exe> -DOUT=<prefix> [-DVIEW_ARGS=a;b] [-DEXPECT_STDERR=regex] -P view_matches_render.cmake
 cmake_minimum_required(VERSION 3.25)
 set(size 320x180)
 execute_process(COMMAND xvfb-run -a "${VKPHONG}" view --validation --size ${size} --time 2 --frames 8
@@ -9,6 +9,9 @@ execute_process(COMMAND xvfb-run -a "${VKPHONG}" view --validation --size ${size
                 RESULT_VARIABLE code ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "view exited ${code}:\n${err}")
+endif()
+if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  message(FATAL_ERROR "the viewer's stderr does not match '${EXPECT_STDERR}':\n${err}")
 endif()
 execute_process(COMMAND "${VKPHONG}" render --validation --size ${size} --time 2 -o "${OUT}_render.png"
                 RESULT_VARIABLE code ERROR_VARIABLE err)
