@@ -82,7 +82,7 @@ nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& 
             {"disk_cache_was_loaded", session.pipeline_cache().loaded_from_disk()}};
 }
 
-nlohmann::json bench_headless(const BenchOptions& options, const LoadedScene& scene,
+nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene,
                               std::atomic<uint32_t>& validation_messages, nlohmann::json& result) {
     auto start = Clock::now();
     HeadlessSession session(scene, context_options(options.scene, validation_messages));

@@ -6,7 +6,7 @@
 
 namespace app {
 
-HeadlessSession::HeadlessSession(const LoadedScene& scene, const vk::ContextOptions& options)
+HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& options)
     : scene_(scene), context_(options), cache_(context_),
       renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT),
       gpu_model_(context_, scene.model, renderer_.material_layout(), scene.config.shininess,

@@ -20,7 +20,8 @@ struct HeadlessTimings {
 
 class HeadlessSession {
 public:
-    HeadlessSession(const LoadedScene& scene, const vk::ContextOptions& options);
+    // Uploads the scene's model, releasing its CPU image pixels.
+    HeadlessSession(LoadedScene& scene, const vk::ContextOptions& options);
     ~HeadlessSession();
     HeadlessSession(const HeadlessSession&) = delete;
     HeadlessSession& operator=(const HeadlessSession&) = delete;

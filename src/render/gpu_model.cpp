@@ -35,22 +35,15 @@ VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
     return (value + alignment - 1) / alignment * alignment;
 }
 
-// One pending image upload: where its pixels sit in the staging buffer and where they go.
-struct ImageUpload {
-    const vk::Image* image;
-    VkDeviceSize staging_offset;
-};
-
-// Records level 0's copy and the blits that build the rest of the chain, ending every level in
-// SHADER_READ_ONLY_OPTIMAL.
-void record_upload(VkCommandBuffer cmd, VkBuffer staging, const ImageUpload& upload) {
-    const vk::ImageDesc& desc = upload.image->desc();
-    VkImage image = upload.image->handle();
+// Records level 0's copy from the start of `staging` and the blits that build the rest of the chain, ending
+// every level in SHADER_READ_ONLY_OPTIMAL.
+void record_upload(VkCommandBuffer cmd, VkBuffer staging, const vk::Image& target) {
+    const vk::ImageDesc& desc = target.desc();
+    VkImage image = target.handle();
     vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
     VkBufferImageCopy copy{};
-    copy.bufferOffset = upload.staging_offset;
     copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     copy.imageExtent = {desc.extent.width, desc.extent.height, 1};
     vkCmdCopyBufferToImage(cmd, staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
@@ -98,11 +91,11 @@ gpu::vec4 row(const glm::vec3& r) {
 
 } // namespace
 
-GpuModel::GpuModel(const vk::Context& context, const scene::Model& model,
-                   VkDescriptorSetLayout material_layout, std::optional<float> shininess_override,
-                   UploadTimings* timings)
+GpuModel::GpuModel(const vk::Context& context, scene::Model& model, VkDescriptorSetLayout material_layout,
+                   std::optional<float> shininess_override, UploadTimings* timings)
     : context_(context) {
     auto start = std::chrono::steady_clock::now();
+    upload_geometry(model);
     upload_images(model);
     create_material_sets(model, material_layout, shininess_override);
     if (timings)
@@ -116,71 +109,29 @@ GpuModel::~GpuModel() {
         vkDestroySampler(context_.device, sampler, nullptr);
 }
 
-void GpuModel::upload_images(const scene::Model& model) {
+void GpuModel::upload_geometry(const scene::Model& model) {
     const VkBufferUsageFlags dst = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    VkDeviceSize vertex_bytes = std::max<VkDeviceSize>(model.vertices.size() * sizeof(scene::Vertex), 4);
-    VkDeviceSize index_bytes = std::max<VkDeviceSize>(model.indices.size() * sizeof(uint32_t), 4);
-    vertices_ = vk::Buffer(context_, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | dst,
-                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    indices_ = vk::Buffer(context_, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | dst,
-                          VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-
-    // Lay out one staging buffer: vertices, indices, the two neutral texels, then each image
-    // once per colour space it is used in.
-    static const uint8_t white_texel[4] = {255, 255, 255, 255};
-    static const uint8_t flat_normal_texel[4] = {128, 128, 255, 255};
-    struct Source {
-        const void* bytes;
-        VkDeviceSize size;
-        VkDeviceSize offset;
-    };
-    std::vector<Source> sources;
-    VkDeviceSize staging_size = 0;
-    auto place = [&](const void* bytes, VkDeviceSize size) {
-        staging_size = align_up(staging_size, 16);
-        sources.push_back({bytes, size, staging_size});
-        staging_size += size;
-        return sources.back().offset;
-    };
-    VkDeviceSize vertex_offset = place(model.vertices.data(), model.vertices.size() * sizeof(scene::Vertex));
-    VkDeviceSize index_offset = place(model.indices.data(), model.indices.size() * sizeof(uint32_t));
-
-    const VkImageUsageFlags usage =
-        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    std::vector<ImageUpload> uploads;
-    white_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
-    uploads.push_back({&white_, place(white_texel, 4)});
-    flat_normal_ =
-        vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
-    uploads.push_back({&flat_normal_, place(flat_normal_texel, 4)});
-    for (uint32_t i = 0; i < model.images.size(); ++i) {
-        const scene::Image& source = model.images[i];
-        for (bool srgb : {true, false}) {
-            if (srgb ? !source.used_as_srgb : !source.used_as_linear)
-                continue;
-            VkExtent2D extent{source.width, source.height};
-            vk::ImageDesc desc{extent, srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, usage,
-                               VK_IMAGE_ASPECT_COLOR_BIT, vk::full_mip_count(extent)};
-            auto [it, inserted] = images_.emplace(ImageKey{i, srgb}, vk::Image(context_, desc));
-            uploads.push_back({&it->second, place(source.rgba.data(), source.rgba.size())});
-        }
-    }
-
-    vk::Buffer staging(context_, std::max<VkDeviceSize>(staging_size, 4), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+    VkDeviceSize vertex_bytes = model.vertices.size() * sizeof(scene::Vertex);
+    VkDeviceSize index_bytes = model.indices.size() * sizeof(uint32_t);
+    vertices_ = vk::Buffer(context_, std::max<VkDeviceSize>(vertex_bytes, 4),
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | dst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    indices_ = vk::Buffer(context_, std::max<VkDeviceSize>(index_bytes, 4),
+                          VK_BUFFER_USAGE_INDEX_BUFFER_BIT | dst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    vk::Buffer staging(context_, std::max<VkDeviceSize>(vertex_bytes + index_bytes, 4),
+                       VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    for (const Source& s : sources) {
-        if (s.size)
-            std::memcpy(static_cast<uint8_t*>(staging.mapped()) + s.offset, s.bytes, s.size);
-    }
+    auto* mapped = static_cast<uint8_t*>(staging.mapped());
+    if (vertex_bytes)
+        std::memcpy(mapped, model.vertices.data(), vertex_bytes);
+    if (index_bytes)
+        std::memcpy(mapped + vertex_bytes, model.indices.data(), index_bytes);
     context_.submit_once([&](VkCommandBuffer cmd) {
-        VkBufferCopy vertex_copy{vertex_offset, 0, model.vertices.size() * sizeof(scene::Vertex)};
-        if (vertex_copy.size)
+        VkBufferCopy vertex_copy{0, 0, vertex_bytes};
+        if (vertex_bytes)
             vkCmdCopyBuffer(cmd, staging.handle(), vertices_.handle(), 1, &vertex_copy);
-        VkBufferCopy index_copy{index_offset, 0, model.indices.size() * sizeof(uint32_t)};
-        if (index_copy.size)
+        VkBufferCopy index_copy{vertex_bytes, 0, index_bytes};
+        if (index_bytes)
             vkCmdCopyBuffer(cmd, staging.handle(), indices_.handle(), 1, &index_copy);
-        for (const ImageUpload& upload : uploads)
-            record_upload(cmd, staging.handle(), upload);
         // Vertex and index reads of later frames wait for these copies.
         VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
         barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
@@ -192,6 +143,45 @@ void GpuModel::upload_images(const scene::Model& model) {
         dependency.pMemoryBarriers = &barrier;
         vkCmdPipelineBarrier2(cmd, &dependency);
     });
+}
+
+void GpuModel::upload_images(scene::Model& model) {
+    // One staging buffer, as large as the largest image, reused for each upload in turn: peak
+    // memory stays near the images' own size instead of twice it.
+    VkDeviceSize staging_size = 4;
+    for (const scene::Image& image : model.images)
+        staging_size = std::max<VkDeviceSize>(staging_size, image.rgba.size());
+    vk::Buffer staging(context_, staging_size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    const VkImageUsageFlags usage =
+        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    auto upload = [&](const vk::Image& image, const uint8_t* pixels, size_t size) {
+        std::memcpy(staging.mapped(), pixels, size);
+        context_.submit_once([&](VkCommandBuffer cmd) { record_upload(cmd, staging.handle(), image); });
+    };
+
+    static const uint8_t white_texel[4] = {255, 255, 255, 255};
+    static const uint8_t flat_normal_texel[4] = {128, 128, 255, 255};
+    white_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
+    upload(white_, white_texel, 4);
+    flat_normal_ =
+        vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
+    upload(flat_normal_, flat_normal_texel, 4);
+
+    for (uint32_t i = 0; i < model.images.size(); ++i) {
+        scene::Image& source = model.images[i];
+        for (bool srgb : {true, false}) {
+            if (srgb ? !source.used_as_srgb : !source.used_as_linear)
+                continue;
+            VkExtent2D extent{source.width, source.height};
+            vk::ImageDesc desc{extent, srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, usage,
+                               VK_IMAGE_ASPECT_COLOR_BIT, vk::full_mip_count(extent)};
+            auto [it, inserted] = images_.emplace(ImageKey{i, srgb}, vk::Image(context_, desc));
+            upload(it->second, source.rgba.data(), source.rgba.size());
+        }
+        // The GPU has its copy: the CPU one is not needed again.
+        std::vector<uint8_t>().swap(source.rgba);
+    }
 }
 
 VkSampler GpuModel::sampler_for(const scene::Sampler& desc) {

@@ -25,8 +25,9 @@ struct UploadTimings {
 class GpuModel {
 public:
     // `material_layout` is the renderer's set-1 layout. `shininess_override` > 0 replaces every
-    // material's shininess (the scene file's material.shininess).
-    GpuModel(const vk::Context& context, const scene::Model& model, VkDescriptorSetLayout material_layout,
+    // material's shininess (the scene file's material.shininess). Each image's CPU pixels are
+    // released once uploaded (Model::images keep their sizes and flags).
+    GpuModel(const vk::Context& context, scene::Model& model, VkDescriptorSetLayout material_layout,
              std::optional<float> shininess_override, UploadTimings* timings = nullptr);
     ~GpuModel();
     GpuModel(const GpuModel&) = delete;
@@ -40,7 +41,8 @@ private:
     // An image's upload in one colour space; key = (image index, srgb).
     using ImageKey = std::pair<uint32_t, bool>;
     VkSampler sampler_for(const scene::Sampler& sampler);
-    void upload_images(const scene::Model& model);
+    void upload_geometry(const scene::Model& model);
+    void upload_images(scene::Model& model);
     void create_material_sets(const scene::Model& model, VkDescriptorSetLayout layout,
                               std::optional<float> shininess_override);
 

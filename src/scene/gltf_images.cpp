@@ -118,7 +118,8 @@ void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesy
                                             " pixels exceed the limit of " +
                                             std::to_string(options.limits.max_image_pixels));
         }
-        bytes_used += pixels * 4;
+        bool used = out.images[i].used_as_srgb || out.images[i].used_as_linear;
+        bytes_used += used ? pixels * 4 : 0;
         if (bytes_used > options.limits.max_total_bytes) {
             ctx.fail(item("images", i), "decoded images and buffers exceed the limit of " +
                                             std::to_string(options.limits.max_total_bytes) + " bytes");
@@ -131,7 +132,11 @@ void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesy
     std::atomic<size_t> next{0};
     auto worker = [&] {
         for (size_t i = next++; i < out.images.size(); i = next++) {
-            if (encoded[i]) {
+            // An image no material slot uses (e.g. an occlusion map) keeps the size from its
+            // header but is not decoded: decode time and memory go only to what is drawn.
+            if (!out.images[i].used_as_srgb && !out.images[i].used_as_linear) {
+                ok[i] = 1;
+            } else if (encoded[i]) {
                 bool success = false;
                 decode_one(*encoded[i], out.images[i], success);
                 ok[i] = success ? 1 : 0;
