@@ -151,11 +151,7 @@ int run_bench(const BenchOptions& options) {
     }
     result["peak_rss_mib"] = peak_rss_mib();
     std::cout << result.dump(2) << "\n";
-    if (validation_messages > 0) {
-        std::cerr << "error: the validation layer reported " << validation_messages << " message(s)\n";
-        return EXIT_VALIDATION;
-    }
-    return EXIT_OK;
+    return exit_code_after(validation_messages);
 }
 
 } // namespace

@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
 #include "app/headless.h"
 #include "app/scene_options.h"
 #include "scene/input_error.h"
@@ -51,11 +50,7 @@ int run_render(const SceneOptions& options) {
         if (progress)
             std::cerr << "\n";
     }
-    if (validation_messages > 0) {
-        std::cerr << "error: the validation layer reported " << validation_messages << " message(s)\n";
-        return EXIT_VALIDATION;
-    }
-    return EXIT_OK;
+    return exit_code_after(validation_messages);
 }
 
 } // namespace

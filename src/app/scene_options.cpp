@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "app/assets.h"
+#include "app/exit_codes.h"
 #include "scene/input_error.h"
 
 namespace app {
@@ -122,6 +123,13 @@ vk::ContextOptions context_options(const SceneOptions& options, std::atomic<uint
     context.verbose = options.verbose;
     context.validation_messages = &validation_messages;
     return context;
+}
+
+int exit_code_after(const std::atomic<uint32_t>& validation_messages) {
+    if (validation_messages == 0)
+        return EXIT_OK;
+    std::cerr << "error: the validation layer reported " << validation_messages << " message(s)\n";
+    return EXIT_VALIDATION;
 }
 
 } // namespace app

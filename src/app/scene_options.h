@@ -56,4 +56,8 @@ VkExtent2D parse_size(const std::string& text);
 // Context options for the shared flags (--device, --validation or VKPHONG_VALIDATION=1, --verbose).
 vk::ContextOptions context_options(const SceneOptions& options, std::atomic<uint32_t>& validation_messages);
 
+// What a command that finished its work returns: EXIT_VALIDATION (with a message) when the
+// validation layer reported anything, else EXIT_OK.
+int exit_code_after(const std::atomic<uint32_t>& validation_messages);
+
 } // namespace app

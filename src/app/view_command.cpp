@@ -10,7 +10,6 @@
 #include <GLFW/glfw3.h>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
 #include "app/scene_options.h"
 #include "app/shader_compiler.h"
 #include "app/viewer.h"
@@ -283,11 +282,7 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
             vkDestroySemaphore(context.device, semaphore, nullptr);
     }
     glfwDestroyWindow(window);
-    if (validation_messages > 0) {
-        std::cerr << "error: the validation layer reported " << validation_messages << " message(s)\n";
-        return EXIT_VALIDATION;
-    }
-    return EXIT_OK;
+    return exit_code_after(validation_messages);
 }
 
 void register_view_command(CLI::App& root, CommandAction& selected) {
