@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <span>
 
 #include "interface.h"
+#include "scene/mipmaps.h"
 #include "vk/check.h"
 #include "vk/descriptors.h"
 
@@ -35,54 +37,32 @@ VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
     return (value + alignment - 1) / alignment * alignment;
 }
 
-// Records level 0's copy from the start of `staging` and the blits that build the rest of the chain, ending
-// every level in SHADER_READ_ONLY_OPTIMAL.
+// Records the copy of every mip level, packed from the start of `staging` (level 0, then the
+// chain of scene/mipmaps.h), ending the whole image in SHADER_READ_ONLY_OPTIMAL.
 void record_upload(VkCommandBuffer cmd, VkBuffer staging, const vk::Image& target) {
     const vk::ImageDesc& desc = target.desc();
     VkImage image = target.handle();
     vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
                     VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
-    VkBufferImageCopy copy{};
-    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    copy.imageExtent = {desc.extent.width, desc.extent.height, 1};
-    vkCmdCopyBufferToImage(cmd, staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-
-    int32_t width = static_cast<int32_t>(desc.extent.width);
-    int32_t height = static_cast<int32_t>(desc.extent.height);
-    for (uint32_t level = 1; level < desc.mip_levels; ++level) {
-        vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                       {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT},
-                       level - 1, 1);
-        int32_t next_width = std::max(width / 2, 1);
-        int32_t next_height = std::max(height / 2, 1);
-        VkImageBlit blit{};
-        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
-        blit.srcOffsets[1] = {width, height, 1};
-        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-        blit.dstOffsets[1] = {next_width, next_height, 1};
-        vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                       {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                        VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                        VK_ACCESS_2_TRANSFER_WRITE_BIT},
-                       level, 1);
-        vkCmdBlitImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-        vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                       {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                        VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
-                       level - 1, 1);
-        width = next_width;
-        height = next_height;
+    std::vector<VkBufferImageCopy> copies;
+    VkDeviceSize offset = 0;
+    for (uint32_t level = 0; level < desc.mip_levels; ++level) {
+        uint32_t width = scene::mip_size(desc.extent.width, level);
+        uint32_t height = scene::mip_size(desc.extent.height, level);
+        VkBufferImageCopy copy{};
+        copy.bufferOffset = offset;
+        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+        copy.imageExtent = {width, height, 1};
+        copies.push_back(copy);
+        offset += VkDeviceSize(width) * height * 4;
     }
+    vkCmdCopyBufferToImage(cmd, staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(copies.size()),
+                           copies.data());
     vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
                    {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
-                   desc.mip_levels - 1, 1);
+                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
 }
 
 gpu::vec4 row(const glm::vec3& r) {
@@ -146,41 +126,48 @@ void GpuModel::upload_geometry(const scene::Model& model) {
 }
 
 void GpuModel::upload_images(scene::Model& model) {
-    // One staging buffer, as large as the largest image, reused for each upload in turn: peak
-    // memory stays near the images' own size instead of twice it.
+    // One staging buffer, as large as the largest image with its mips, reused for each upload in
+    // turn: peak memory stays near the images' own size instead of twice it.
     VkDeviceSize staging_size = 4;
     for (const scene::Image& image : model.images)
-        staging_size = std::max<VkDeviceSize>(staging_size, image.rgba.size());
+        staging_size = std::max<VkDeviceSize>(
+            staging_size, image.rgba.size() + std::max(image.srgb_mips.size(), image.linear_mips.size()));
     vk::Buffer staging(context_, staging_size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    const VkImageUsageFlags usage =
-        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    auto upload = [&](const vk::Image& image, const uint8_t* pixels, size_t size) {
-        std::memcpy(staging.mapped(), pixels, size);
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    auto upload = [&](const vk::Image& image, std::span<const uint8_t> level0,
+                      std::span<const uint8_t> mips) {
+        auto* mapped = static_cast<uint8_t*>(staging.mapped());
+        std::memcpy(mapped, level0.data(), level0.size());
+        if (!mips.empty())
+            std::memcpy(mapped + level0.size(), mips.data(), mips.size());
         context_.submit_once([&](VkCommandBuffer cmd) { record_upload(cmd, staging.handle(), image); });
     };
 
     static const uint8_t white_texel[4] = {255, 255, 255, 255};
     static const uint8_t flat_normal_texel[4] = {128, 128, 255, 255};
     white_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
-    upload(white_, white_texel, 4);
+    upload(white_, white_texel, {});
     flat_normal_ =
         vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
-    upload(flat_normal_, flat_normal_texel, 4);
+    upload(flat_normal_, flat_normal_texel, {});
 
     for (uint32_t i = 0; i < model.images.size(); ++i) {
         scene::Image& source = model.images[i];
         for (bool srgb : {true, false}) {
             if (srgb ? !source.used_as_srgb : !source.used_as_linear)
                 continue;
+            const std::vector<uint8_t>& mips = srgb ? source.srgb_mips : source.linear_mips;
             VkExtent2D extent{source.width, source.height};
             vk::ImageDesc desc{extent, srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, usage,
-                               VK_IMAGE_ASPECT_COLOR_BIT, vk::full_mip_count(extent)};
+                               VK_IMAGE_ASPECT_COLOR_BIT, mips.empty() ? 1 : vk::full_mip_count(extent)};
             auto [it, inserted] = images_.emplace(ImageKey{i, srgb}, vk::Image(context_, desc));
-            upload(it->second, source.rgba.data(), source.rgba.size());
+            upload(it->second, source.rgba, mips);
         }
         // The GPU has its copy: the CPU one is not needed again.
         std::vector<uint8_t>().swap(source.rgba);
+        std::vector<uint8_t>().swap(source.srgb_mips);
+        std::vector<uint8_t>().swap(source.linear_mips);
     }
 }
 

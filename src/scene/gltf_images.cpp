@@ -1,4 +1,5 @@
 #include "scene/gltf_images.h"
+#include "scene/mipmaps.h"
 
 #include <atomic>
 #include <climits>
@@ -138,8 +139,13 @@ void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesy
                 ok[i] = 1;
             } else if (encoded[i]) {
                 bool success = false;
-                decode_one(*encoded[i], out.images[i], success);
+                Image& image = out.images[i];
+                decode_one(*encoded[i], image, success);
                 ok[i] = success ? 1 : 0;
+                if (success && image.used_as_srgb)
+                    image.srgb_mips = build_mip_chain(image.rgba, image.width, image.height, true);
+                if (success && image.used_as_linear)
+                    image.linear_mips = build_mip_chain(image.rgba, image.width, image.height, false);
             }
         }
     };

@@ -16,6 +16,7 @@
 #include "scene/gltf_mesh.h"
 #include "scene/gltf_nodes.h"
 #include "scene/gltf_schema.h"
+#include "scene/json_nesting.h"
 
 namespace scene {
 
@@ -51,19 +52,16 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
         chunks = gltf::split_glb(ctx, bytes);
         text = chunks.json;
     }
+    // tinygltf 2.7.0 copies "extras" and "extensions" into its Value type recursively, one native
+    // stack frame per level, so a document nested ~50k deep overflowed the stack (fuzz finding,
+    // tests/fuzz-regressions/gltf_json/deep_extras.gltf). Real files nest a few levels.
+    if (json_nests_deeper_than(text, MAX_JSON_DEPTH)) {
+        throw InputError(ctx.file_name + ": JSON: nested deeper than " + std::to_string(MAX_JSON_DEPTH) +
+                         " levels");
+    }
     nlohmann::json doc;
     try {
-        // tinygltf 2.7.0 copies "extras" and "extensions" into its Value type recursively, one
-        // native stack frame per level, so a document nested ~100k deep overflows the stack
-        // (fuzz finding, tests/fuzz-regressions/gltf_json/deep_extras.gltf). Real files nest a few
-        // levels; the parser callback sees each depth before the level is built.
-        doc = nlohmann::json::parse(text, [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-            if (depth > MAX_JSON_DEPTH) {
-                throw InputError(ctx.file_name + ": JSON: nested deeper than " +
-                                 std::to_string(MAX_JSON_DEPTH) + " levels");
-            }
-            return true;
-        });
+        doc = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
         // Not only parse_error: a number too large for a double (1e400) is out_of_range.406
         // (fuzz finding, tests/fuzz-regressions/gltf_glb/number_overflow.glb).

@@ -42,6 +42,9 @@ struct Image {
     std::vector<uint8_t> rgba; // width * height * 4 bytes
     bool used_as_srgb = false;
     bool used_as_linear = false;
+    // Mip levels 1..N for each use, built with the decode (scene/mipmaps.h); empty when unused.
+    std::vector<uint8_t> srgb_mips;
+    std::vector<uint8_t> linear_mips;
 };
 
 struct Texture {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/input_error.h"
+#include "scene/json_nesting.h"
 #include "scene/scene_config.h"
 
 namespace scene {
@@ -271,24 +272,10 @@ std::string line_and_column(const std::string& text, size_t position) {
     return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
-// Brackets outside strings, counted before nlohmann sees the text.
+// Counted before nlohmann sees the text.
 void check_nesting(const std::string& text, const std::string& name) {
-    int depth = 0;
-    bool in_string = false;
-    bool escaped = false;
-    for (const char c : text) {
-        if (in_string) {
-            in_string = escaped || c != '"';
-            escaped = !escaped && c == '\\';
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > MAX_NESTING) {
-                throw InputError(name + ": nested deeper than " + std::to_string(MAX_NESTING) + " levels");
-            }
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
+    if (json_nests_deeper_than(text, MAX_NESTING)) {
+        throw InputError(name + ": nested deeper than " + std::to_string(MAX_NESTING) + " levels");
     }
 }
 

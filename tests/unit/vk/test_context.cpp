@@ -22,8 +22,9 @@ TEST(Context, CleanUseReportsNoValidationMessages) {
         vk::Context context(validated(messages));
         vk::Buffer buffer(context, 256, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-        vk::Image image(context, {{16, 16}, VK_FORMAT_R8G8B8A8_SRGB, VK_IMAGE_USAGE_SAMPLED_BIT,
-                                  VK_IMAGE_ASPECT_COLOR_BIT, 5});
+        vk::Image image(
+            context,
+            {{16, 16}, VK_FORMAT_R8G8B8A8_SRGB, VK_IMAGE_USAGE_SAMPLED_BIT, VK_IMAGE_ASPECT_COLOR_BIT, 5});
         EXPECT_NE(buffer.mapped(), nullptr);
         EXPECT_EQ(image.desc().mip_levels, vk::full_mip_count({16, 16}));
     }

@@ -1,0 +1,107 @@
+#include "scene/mipmaps.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace scene {
+namespace {
+
+struct SrgbTables {
+    std::array<float, 256> to_linear;
+    std::array<uint8_t, 65536> from_linear; // indexed by linear value * 65535
+};
+
+const SrgbTables& srgb_tables() {
+    static const SrgbTables tables = [] {
+        SrgbTables t{};
+        for (int i = 0; i < 256; ++i) {
+            double c = i / 255.0;
+            t.to_linear[size_t(i)] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+        }
+        for (int i = 0; i < 65536; ++i) {
+            double l = i / 65535.0;
+            double c = l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+            t.from_linear[size_t(i)] = uint8_t(std::lround(c * 255.0));
+        }
+        return t;
+    }();
+    return tables;
+}
+
+// The source texels one destination texel covers along an axis, with their overlap as weight.
+// Halving an even side gives two taps of 1/2; an odd side (n = 2k + 1 to k) gives up to three,
+// so every source texel counts and the image does not shift, as a GPU's scaled blit would.
+struct Taps {
+    uint32_t first = 0;
+    uint32_t count = 0;
+    float weight[3] = {};
+};
+
+std::vector<Taps> axis_taps(uint32_t source, uint32_t target) {
+    std::vector<Taps> taps(target);
+    double scale = double(source) / double(target);
+    for (uint32_t i = 0; i < target; ++i) {
+        double begin = i * scale, end = (i + 1) * scale;
+        Taps& t = taps[i];
+        t.first = uint32_t(begin);
+        for (uint32_t j = t.first; j < source && j < end && t.count < 3; ++j) {
+            double overlap = std::min<double>(j + 1, end) - std::max<double>(j, begin);
+            t.weight[t.count++] = float(overlap / scale);
+        }
+    }
+    return taps;
+}
+
+void downsample(const uint8_t* src, uint32_t sw, uint32_t sh, uint8_t* dst, uint32_t dw, uint32_t dh,
+                bool srgb) {
+    const SrgbTables& tables = srgb_tables();
+    std::vector<Taps> columns = axis_taps(sw, dw), rows = axis_taps(sh, dh);
+    for (uint32_t y = 0; y < dh; ++y) {
+        const Taps& ty = rows[y];
+        for (uint32_t x = 0; x < dw; ++x) {
+            const Taps& tx = columns[x];
+            float sum[4] = {};
+            for (uint32_t a = 0; a < ty.count; ++a) {
+                for (uint32_t b = 0; b < tx.count; ++b) {
+                    const uint8_t* texel = src + (size_t(ty.first + a) * sw + tx.first + b) * 4;
+                    float w = ty.weight[a] * tx.weight[b];
+                    for (int c = 0; c < 4; ++c)
+                        sum[c] += w * (srgb && c < 3 ? tables.to_linear[texel[c]] : texel[c] / 255.0f);
+                }
+            }
+            uint8_t* out = dst + (size_t(y) * dw + x) * 4;
+            for (int c = 0; c < 4; ++c) {
+                float v = std::clamp(sum[c], 0.0f, 1.0f);
+                out[c] = srgb && c < 3 ? tables.from_linear[size_t(std::lround(v * 65535.0f))]
+                                       : uint8_t(std::lround(v * 255.0f));
+            }
+        }
+    }
+}
+
+} // namespace
+
+std::vector<uint8_t> build_mip_chain(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height,
+                                     bool srgb) {
+    size_t total = 0;
+    uint32_t levels = 0;
+    for (uint32_t w = width, h = height; w > 1 || h > 1; ++levels) {
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+        total += size_t(w) * h * 4;
+    }
+    std::vector<uint8_t> chain(total);
+    const uint8_t* src = rgba.data();
+    uint8_t* dst = chain.data();
+    for (uint32_t level = 1; level <= levels; ++level) {
+        uint32_t sw = mip_size(width, level - 1), sh = mip_size(height, level - 1);
+        uint32_t dw = mip_size(width, level), dh = mip_size(height, level);
+        downsample(src, sw, sh, dst, dw, dh, srgb);
+        src = dst;
+        dst += size_t(dw) * dh * 4;
+    }
+    return chain;
+}
+
+} // namespace scene

@@ -1,0 +1,21 @@
+// Mip chains built on the CPU while images are decoded (in parallel), so that the upload is a
+// plain copy: on lavapipe a GPU blit chain costs more than the decode itself.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+namespace scene {
+
+// Width or height of mip level `level` of a `size`-texel side (never below 1).
+inline uint32_t mip_size(uint32_t size, uint32_t level) {
+    return size >> level ? size >> level : 1;
+}
+
+// Levels 1..N (down to 1x1) of an RGBA8 image, tightly packed one after another. Each texel is the
+// area average of the level-above texels it covers (2x2 for even sides, up to 3x3 for odd ones);
+// with `srgb` the colour channels
+// are averaged in linear light, as a sampler's sRGB decode expects. Alpha is always linear.
+std::vector<uint8_t> build_mip_chain(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height,
+                                     bool srgb);
+
+} // namespace scene
