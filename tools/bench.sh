@@ -7,13 +7,15 @@
 #
 # With two build folders every case runs alternately in both (A, B, A, B, ...), so that drift on
 # a shared machine hits both alike; each figure is the median over the runs.
-# BENCH_RUNS (default 3) runs per case and build, BENCH_FRAMES (default 100) frames per run.
+# BENCH_RUNS (default 3) runs per case and build, BENCH_FRAMES (default 100) frames per run
+# (BENCH_STRESS_FRAMES, default 5, for the stress scene, whose frames take most of a second).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 builds=("${1:-$root/build}")
 [[ $# -ge 2 ]] && builds+=("$2")
 runs=${BENCH_RUNS:-3}
 frames=${BENCH_FRAMES:-100}
+stress_frames=${BENCH_STRESS_FRAMES:-5}
 if [[ -z "${XDG_RUNTIME_DIR:-}" ]]; then
   export XDG_RUNTIME_DIR="/tmp/vkphong-runtime-$(id -u)"
   mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
@@ -39,7 +41,9 @@ for scene in default helmet stress; do
       declare -A results=()
       for ((run = 0; run < runs; run++)); do
         for b in "${!builds[@]}"; do
-          command=("${builds[$b]}/vkphong" bench ${scenes[$scene]} --size "$size" --bench-frames "$frames")
+          n=$frames warm=10
+          [[ $scene == stress ]] && n=$stress_frames warm=1
+          command=("${builds[$b]}/vkphong" bench ${scenes[$scene]} --size "$size" --bench-frames "$n" --warmup "$warm")
           [[ $mode == window ]] && command=("${display[@]}" "${command[@]}" --window)
           results[$b]+="$("${command[@]}" 2>/dev/null | tr -d '\n')"$'\n'
         done
