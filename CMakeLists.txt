@@ -13,12 +13,14 @@ option(VKPHONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 
 # Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, zeroing the rest on
 # purpose; GCC 12's -Wrestrict misfires inside libstdc++'s std::string at -O3 (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-restrict)
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(VKPHONG_WERROR)
   add_compile_options(-Werror)
 endif()
 if(VKPHONG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -fno-sanitize=vptr: Debian's glslang is built without RTTI, so UBSan's vptr check cannot link.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -13,8 +13,14 @@ function(vkphong_unit_tests layer)
   target_compile_definitions(${layer}_tests PRIVATE
     VKPHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set(environment VKPHONG_VALIDATION=1)
+  # In sanitizer builds the layers that never load a Vulkan driver also check for leaks (the
+  # drivers' own one-time allocations would be reported; see tests/sanitizers/lsan.supp).
+  if(VKPHONG_SANITIZE AND layer MATCHES "^(scene|image|interface)$")
+    list(APPEND environment ASAN_OPTIONS=detect_leaks=1)
+  endif()
   gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "${layer}."
-    PROPERTIES ENVIRONMENT "VKPHONG_VALIDATION=1")
+    PROPERTIES ENVIRONMENT "${environment}")
 endfunction()
 vkphong_unit_tests(interface vkphong_scene)
 if(TARGET interface_tests)

@@ -11,6 +11,7 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev libstb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev zlib1g-dev
   xvfb xauth
+  clang libclang-rt-14-dev
 )
 
 missing=()

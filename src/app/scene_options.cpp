@@ -1,5 +1,6 @@
 #include "app/scene_options.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <regex>
@@ -30,6 +31,16 @@ scene::DebugView parse_debug_view(const std::string& name) {
                             "' (expected normals, tangents, uv, diffuse, specular or lighting)");
 }
 
+// CLI::Range lets NaN through (every comparison with it is false), so finiteness is checked first.
+const CLI::Validator finite_number(
+    [](std::string& text) {
+        double value = 0;
+        return CLI::detail::lexical_cast(text, value) && std::isfinite(value)
+                   ? std::string()
+                   : std::string("must be a finite number");
+    },
+    "FINITE");
+
 } // namespace
 
 void add_scene_options(CLI::App& command, SceneOptions& options, bool with_output) {
@@ -40,10 +51,12 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
         command.add_option("--frames", options.frames, "render a sequence of N frames starting at --time")
             ->check(CLI::Range(1u, 1000000u));
         command.add_option("--fps", options.fps, "frames per second of the sequence")
+            ->check(finite_number)
             ->check(CLI::Range(0.001, 10000.0));
     }
     command.add_option("--size", options.size, "WxH target size (default 1280x720)");
     command.add_option("--time", options.time, "scene time in seconds; drives the orbits (default 0)")
+        ->check(finite_number)
         ->check(CLI::Range(-1.0e6, 1.0e6));
     command.add_option("--scene", options.scene_file,
                        "scene file (JSON v1): camera, lights, material overrides");

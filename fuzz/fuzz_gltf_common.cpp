@@ -1,0 +1,34 @@
+#include "fuzz_gltf_common.h"
+
+#include "fuzz_input_file.h"
+#include "scene/gltf_loader.h"
+#include "scene/input_error.h"
+
+namespace fuzz {
+
+namespace {
+
+// Smaller than the defaults so that an input the loader accepts as within its limits still fits
+// libFuzzer's 2 GB RSS limit under ASan (whose shadow memory and quarantine multiply every
+// allocation); the checks exercised are the same, only the thresholds are lower.
+scene::LoadOptions fuzz_options() {
+    scene::LoadOptions options;
+    options.limits.max_image_pixels = 2048ull * 2048ull;
+    options.limits.max_total_bytes = 64ull << 20;
+    options.limits.max_nodes = 1u << 16;
+    return options;
+}
+
+} // namespace
+
+void load_gltf_bytes(const char* name, const uint8_t* data, size_t size) {
+    static const scene::LoadOptions options = fuzz_options();
+    std::filesystem::path file = write_input_file(name, data, size);
+    try {
+        scene::load_gltf(file, options);
+    } catch (const scene::InputError&) {
+        // The contract's answer to bad input (exit 2); anything else escaping is a finding.
+    }
+}
+
+} // namespace fuzz

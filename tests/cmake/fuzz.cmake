@@ -1,0 +1,18 @@
+# Fuzz regressions (issue 8). Every file under tests/fuzz-regressions/<target>/ once crashed or hung
+# its fuzz target; each target's replay executable (the fuzz source with a plain main(), so it
+# builds with GCC too) feeds them all through the same code path and must return normally. With
+# VKPHONG_FUZZ=ON (clang), a short bounded libFuzzer run per target is added as well.
+include(${CMAKE_SOURCE_DIR}/fuzz/targets.cmake)
+foreach(target ${VKPHONG_FUZZ_TARGETS})
+  vkphong_fuzz_executable(fuzz_replay_${target} ${target} ${VKPHONG_FUZZ_DIR}/replay_main.cpp)
+  add_test(NAME fuzz.replay.${target}
+    COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions/${target})
+  set_tests_properties(fuzz.replay.${target} PROPERTIES TIMEOUT 120)
+  if(VKPHONG_FUZZ)
+    # tools/fuzz.sh knows each target's seeds; it runs the fuzzer already built in this tree.
+    add_test(NAME fuzz.run.${target}
+      COMMAND ${CMAKE_COMMAND} -E env VKPHONG_FUZZ_BUILD=${CMAKE_BINARY_DIR} VKPHONG_FUZZ_NO_BUILD=1
+              ${CMAKE_SOURCE_DIR}/tools/fuzz.sh ${target} 20 -max_len=65536 -timeout=10)
+    set_tests_properties(fuzz.run.${target} PROPERTIES TIMEOUT 120)
+  endif()
+endforeach()

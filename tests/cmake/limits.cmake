@@ -1,0 +1,67 @@
+# Resource limits and hostile arguments (issue 8): input that claims more than the loader allows
+# (accessor count, image size, node count, nesting depth) and out-of-range command-line values
+# must each end in exit 2 with one error line, quickly, never a crash, a hang or a PNG.
+set(LIMITS_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/limits)
+set(LIMITS_OUT ${CMAKE_CURRENT_BINARY_DIR}/limits)
+file(MAKE_DIRECTORY ${LIMITS_OUT})
+
+# vkphong_limit_test(NAME MESSAGE COMMAND...): COMMAND (vkphong's arguments) must exit 2 with
+# MESSAGE on stderr within 30 s (the limits are checked before anything large is allocated, so
+# every one of these takes milliseconds).
+function(vkphong_limit_test name message)
+  add_test(NAME limits.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_TEXT=${message}"
+            -DEXPECT_NO_FILE=${LIMITS_OUT}/${name}.png -P ${VKPHONG_EXPECT_FAILURE} -- ${VKPHONG_EXE} ${ARGN})
+  set_tests_properties(limits.${name} PROPERTIES TIMEOUT 30)
+endfunction()
+
+# vkphong_model_limit_test(NAME MODEL MESSAGE): both `info` and `render` refuse MODEL.
+function(vkphong_model_limit_test name model message)
+  vkphong_limit_test(${name}.info "${message}" info ${model})
+  vkphong_limit_test(${name}.render "${message}" render ${model} -o ${LIMITS_OUT}/${name}.render.png)
+endfunction()
+
+# 4e9 VEC3 floats (48 GB) over a 36-byte buffer.
+vkphong_model_limit_test(accessor_count ${LIMITS_DATA}/huge_accessor_count.gltf
+  "error: huge_accessor_count.gltf: accessors[0]: needs 48000000000 bytes")
+# A 65-byte grayscale PNG whose header says 32768x32768: over max_image_pixels (16384^2), refused
+# from the header before any pixel memory is allocated.
+vkphong_model_limit_test(image_pixels ${LIMITS_DATA}/huge_gray_image.gltf
+  "error: huge_gray_image.gltf: images[0]: 32768x32768 pixels exceed the limit of 268435456")
+# 1048577 nodes, one over max_nodes. Written at configure time (3 MB of "{}," is not worth
+# keeping in the repository).
+set(LIMITS_MANY_NODES ${LIMITS_OUT}/many_nodes.gltf)
+if(NOT EXISTS ${LIMITS_MANY_NODES})
+  string(REPEAT "{}," 1048576 nodes)
+  file(WRITE ${LIMITS_MANY_NODES} "{\"asset\":{\"version\":\"2.0\"},\"nodes\":[${nodes}{}]}\n")
+endif()
+vkphong_model_limit_test(node_count ${LIMITS_MANY_NODES}
+  "error: many_nodes.gltf: nodes: 1048577 nodes, over the limit of 1048576")
+# 50000 nested arrays in "extras": tinygltf copies extras recursively and overflowed the stack.
+vkphong_model_limit_test(json_depth ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions/gltf_json/deep_extras.gltf
+  "error: deep_extras.gltf: JSON: nested deeper than 64 levels")
+
+# The RGBA PNG whose header says 65536x65536: `vkphong diff` refuses it from the header.
+vkphong_limit_test(png_header.diff "error: ${LIMITS_DATA}/huge_image.png: image too large (65536x65536"
+  diff ${LIMITS_DATA}/huge_image.png ${CMAKE_CURRENT_SOURCE_DIR}/data/diff/reference.png)
+# The same PNG as a model's texture: stb_image already refuses the header (over 2^30 bytes), so
+# the loader treats it as an undecodable image, the contract's load-warn (neutral fallback,
+# exit 0), rather than as a limit; what matters here is that it is quick and names the image.
+add_test(NAME limits.png_header.model COMMAND ${VKPHONG_EXE} info ${LIMITS_DATA}/huge_image.gltf)
+set_tests_properties(limits.png_header.model PROPERTIES TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "warning: huge_image.gltf: images\\[0\\]: 'huge_image.png' is not an image")
+
+# Hostile arguments: each is refused by the command line, before a model or a device is touched.
+vkphong_limit_test(args.size_zero "error: --size: 0x0 is out of range" render --size 0x0
+  -o ${LIMITS_OUT}/args.size_zero.png)
+vkphong_limit_test(args.size_huge "error: --size: 100000x100000 is out of range" render --size 100000x100000
+  -o ${LIMITS_OUT}/args.size_huge.png)
+vkphong_limit_test(args.size_text "error: --size: expected WxH" render --size abc
+  -o ${LIMITS_OUT}/args.size_text.png)
+vkphong_limit_test(args.time_nan "error: --time:" render --time nan -o ${LIMITS_OUT}/args.time_nan.png)
+vkphong_limit_test(args.time_overflow "error: --time:" render --time 1e400
+  -o ${LIMITS_OUT}/args.time_overflow.png)
+vkphong_limit_test(args.frames_zero "error: --frames:" render --frames 0 -o ${LIMITS_OUT}/args.frames_zero.png)
+vkphong_limit_test(args.fps_negative "error: --fps:" render --fps -1 --frames 2
+  -o ${LIMITS_OUT}/args.fps_negative.png)
+vkphong_limit_test(args.fps_nan "error: --fps:" render --fps nan --frames 2 -o ${LIMITS_OUT}/args.fps_nan.png)

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, build-fuzz/) and runs one of them.
+#
+#   tools/fuzz.sh TARGET SECONDS [LIBFUZZER_ARGS...]   fuzz TARGET for SECONDS from its seeds
+#   tools/fuzz.sh minimize TARGET CRASH_FILE           minimise a crasher into tests/fuzz-regressions/
+#   tools/fuzz.sh build                                only build
+#
+# TARGET is one of gltf_glb, gltf_json, scene_file, png. Seeds are read where they live (the
+# shared corpus, the project's test data and assets); inputs that add coverage accumulate in
+# build-fuzz/corpus/TARGET and crashers land in build-fuzz/artifacts/TARGET/. Extra arguments go
+# to libFuzzer, e.g. -jobs=2 -workers=2 or -max_len=100000. VKPHONG_FUZZ_BUILD picks another
+# build folder; VKPHONG_FUZZ_NO_BUILD=1 runs what is there without building.
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${VKPHONG_FUZZ_BUILD:-$root/build-fuzz}
+shared=$root/../shared
+
+usage() {
+    sed -n '4,7p' "$0" >&2
+    exit 2
+}
+
+build_fuzzers() {
+    # CTest's bounded runs (tests/cmake/fuzz.cmake) run inside a tree that is already built.
+    if [[ -n ${VKPHONG_FUZZ_NO_BUILD:-} ]]; then
+        return
+    fi
+    # RelWithDebInfo: optimised like the release build (the code paths fuzzed are the shipped
+    # ones) and with line numbers in the stacks. -Werror off: clang warns where GCC, the
+    # project's compiler, does not, and a warning must not stop a fuzzing session.
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
+        -DVKPHONG_SANITIZE=ON -DVKPHONG_WERROR=OFF -DVKPHONG_FUZZ=ON >/dev/null
+    cmake --build "$build" --target fuzz_gltf_glb fuzz_gltf_json fuzz_scene_file fuzz_png
+}
+
+# The seed files of a target, one per line.
+seeds() {
+    case $1 in
+    gltf_glb) find "$shared/corpus" -name '*.glb' ;;
+    gltf_json) find "$shared/corpus" "$root/assets/default_scene" -name '*.gltf' ;;
+    scene_file) ls "$root"/tests/data/scenes_bad/*.json "$root/assets/default_scene/default_scene.json" ;;
+    png) ls "$root"/tests/data/diff/*.png "$root"/assets/default_scene/*.png ;;
+    *) echo "unknown target '$1' (gltf_glb, gltf_json, scene_file, png)" >&2 && exit 2 ;;
+    esac
+}
+
+# The JSON targets share a dictionary of glTF and scene-file keys: mutations that splice in whole
+# keys reach the checks behind them far sooner than byte flips.
+dictionary() {
+    case $1 in
+    gltf_glb | gltf_json) echo "-dict=$root/fuzz/gltf.dict" ;;
+    scene_file) echo "-dict=$root/fuzz/scene.dict" ;;
+    esac
+}
+
+case ${1:-} in
+build)
+    build_fuzzers
+    ;;
+minimize)
+    [[ $# -eq 3 ]] || usage
+    seeds "$2" >/dev/null
+    build_fuzzers
+    out=$root/tests/fuzz-regressions/$2
+    mkdir -p "$out"
+    name=$(basename "$3")
+    # -minimize_crash keeps shrinking while the input still crashes; 60 s is plenty for inputs of
+    # a few kB, and whatever it has at the end is still a crasher.
+    "$build/fuzz/fuzz_$2" -minimize_crash=1 -max_total_time=60 -exact_artifact_path="$out/$name" "$3" || true
+    echo "minimised crasher: $out/$name"
+    ;;
+"" | -h | --help)
+    usage
+    ;;
+*)
+    [[ $# -ge 2 ]] || usage
+    target=$1
+    seconds=$2
+    shift 2
+    list=$(seeds "$target" | paste -sd, -)
+    build_fuzzers
+    mkdir -p "$build/corpus/$target" "$build/artifacts/$target"
+    # The seeds are read in place (-seed_inputs), never copied; rss_limit stays at libFuzzer's
+    # 2 GB so that an input the loader lets allocate without bound shows up as a finding.
+    "$build/fuzz/fuzz_$target" "$build/corpus/$target" -seed_inputs="$list" \
+        -max_total_time="$seconds" -artifact_prefix="$build/artifacts/$target/" \
+        -print_final_stats=1 $(dictionary "$target") "$@"
+    ;;
+esac
