@@ -75,6 +75,11 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_flag("--validation", options.validation,
                      "enable the Khronos validation layer (also VKPHONG_VALIDATION=1); any message makes the "
                      "command exit 3 after finishing its work");
+    command
+        .add_option(
+            "--memory-budget", options.memory_budget_mib,
+            "MiB of device memory vkphong may use; beyond it a Vulkan failure, exit 4 (default: no limit)")
+        ->check(CLI::Range(1u, 1u << 20));
     command.add_flag("-v,--verbose", options.verbose,
                      "say which device was chosen and why, and time the stages");
 }
@@ -135,6 +140,7 @@ vk::ContextOptions context_options(const SceneOptions& options, std::atomic<uint
     context.device_selector = options.device;
     context.verbose = options.verbose;
     context.validation_messages = &validation_messages;
+    context.memory_budget = uint64_t(options.memory_budget_mib) << 20;
     return context;
 }
 

@@ -33,6 +33,7 @@ struct SceneOptions {
     std::string device;
     bool validation = false;
     bool verbose = false;
+    uint32_t memory_budget_mib = 0; // 0: no limit
 };
 
 // Adds the shared options to a subcommand; `with_output` adds -o/--output and --frames/--fps.

@@ -121,7 +121,7 @@ Candidate inspect(VkPhysicalDevice device, VkSurfaceKHR surface, bool need_swapc
 
 } // namespace
 
-Context::Context(const ContextOptions& options) {
+Context::Context(const ContextOptions& options) : memory_budget_(options.memory_budget) {
     create_instance(options);
     if (options.create_surface) {
         surface = options.create_surface(instance);
@@ -364,6 +364,29 @@ uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags fla
             return i;
     }
     throw VulkanError("no Vulkan memory type with the required properties", VK_ERROR_OUT_OF_DEVICE_MEMORY);
+}
+
+VkDeviceMemory Context::allocate_memory(const VkMemoryRequirements& requirements,
+                                        VkMemoryPropertyFlags flags) const {
+    if (memory_budget_ && memory_in_use_ + requirements.size > memory_budget_)
+        throw VulkanError("out of device memory: " + std::to_string(requirements.size) +
+                              " more bytes would exceed the " + "memory budget of " +
+                              std::to_string(memory_budget_ >> 20) + " MiB",
+                          VK_ERROR_OUT_OF_DEVICE_MEMORY);
+    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    info.allocationSize = requirements.size;
+    info.memoryTypeIndex = find_memory_type(requirements.memoryTypeBits, flags);
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateMemory(device, &info, nullptr, &memory));
+    memory_in_use_ += requirements.size;
+    return memory;
+}
+
+void Context::free_memory(VkDeviceMemory memory, VkDeviceSize size) const {
+    if (memory == VK_NULL_HANDLE)
+        return;
+    vkFreeMemory(device, memory, nullptr); // unmaps implicitly
+    memory_in_use_ -= size;
 }
 
 } // namespace vk

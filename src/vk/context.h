@@ -23,6 +23,9 @@ struct ContextOptions {
     // Counts validation messages of severity warning or error. Owned by the caller because the
     // layer still reports while the device and instance are destroyed.
     std::atomic<uint32_t>* validation_messages = nullptr;
+    // Device memory vkphong may hold at once (--memory-budget), 0 for no limit. An allocation
+    // beyond it fails as the driver's VK_ERROR_OUT_OF_DEVICE_MEMORY would.
+    uint64_t memory_budget = 0;
 };
 
 // Throws VulkanError when no usable device exists (with what to install) or a call fails.
@@ -49,6 +52,11 @@ public:
     // Index of a memory type allowed by `type_bits` with all of `flags`; throws if none.
     uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
 
+    // Allocates memory for `requirements` within the memory budget; throws VulkanError.
+    VkDeviceMemory allocate_memory(const VkMemoryRequirements& requirements,
+                                   VkMemoryPropertyFlags flags) const;
+    void free_memory(VkDeviceMemory memory, VkDeviceSize size) const;
+
 private:
     void create_instance(const ContextOptions& options);
     void choose_physical_device(const ContextOptions& options);
@@ -56,6 +64,8 @@ private:
 
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkCommandPool one_shot_pool_ = VK_NULL_HANDLE;
+    uint64_t memory_budget_ = 0;
+    mutable std::atomic<uint64_t> memory_in_use_{0};
 
     static VKAPI_ATTR VkBool32 VKAPI_CALL on_debug_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                            VkDebugUtilsMessageTypeFlagsEXT types,

@@ -6,42 +6,41 @@
 #include "vk/check.h"
 
 namespace vk {
-namespace {
-
-VkDeviceMemory allocate(const Context& context, const VkMemoryRequirements& requirements,
-                        VkMemoryPropertyFlags flags) {
-    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    info.allocationSize = requirements.size;
-    info.memoryTypeIndex = context.find_memory_type(requirements.memoryTypeBits, flags);
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateMemory(context.device, &info, nullptr, &memory));
-    return memory;
-}
-
-} // namespace
 
 Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
                VkMemoryPropertyFlags memory)
-    : device_(context.device), size_(size) {
+    : context_(&context), size_(size) {
+    try {
+        create(usage, memory);
+    } catch (...) {
+        reset(); // a failed allocation must not leak the buffer it was for
+        throw;
+    }
+}
+
+void Buffer::create(VkBufferUsageFlags usage, VkMemoryPropertyFlags memory) {
+    VkDevice device = context_->device;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = size;
+    info.size = size_;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
+    VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer_));
     VkMemoryRequirements requirements;
-    vkGetBufferMemoryRequirements(device_, buffer_, &requirements);
-    memory_ = allocate(context, requirements, memory);
-    VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
+    vkGetBufferMemoryRequirements(device, buffer_, &requirements);
+    memory_ = context_->allocate_memory(requirements, memory);
+    memory_size_ = requirements.size;
+    VK_CHECK(vkBindBufferMemory(device, buffer_, memory_, 0));
     if (memory & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
-        VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+        VK_CHECK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
     if (this != &other) {
         reset();
-        device_ = std::exchange(other.device_, VK_NULL_HANDLE);
+        context_ = std::exchange(other.context_, nullptr);
         buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
         memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
+        memory_size_ = std::exchange(other.memory_size_, 0);
         size_ = std::exchange(other.size_, 0);
         mapped_ = std::exchange(other.mapped_, nullptr);
     }
@@ -49,14 +48,25 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 }
 
 void Buffer::reset() {
-    if (!device_)
+    if (!context_)
         return;
-    vkDestroyBuffer(device_, buffer_, nullptr);
-    vkFreeMemory(device_, memory_, nullptr); // unmaps implicitly
-    device_ = VK_NULL_HANDLE;
+    vkDestroyBuffer(context_->device, buffer_, nullptr);
+    context_->free_memory(memory_, memory_size_);
+    context_ = nullptr;
 }
 
-Image::Image(const Context& context, const ImageDesc& desc) : device_(context.device), desc_(desc) {
+Image::Image(const Context& context, const ImageDesc& desc) : context_(&context), desc_(desc) {
+    try {
+        create();
+    } catch (...) {
+        reset(); // a failed allocation must not leak the image it was for
+        throw;
+    }
+}
+
+void Image::create() {
+    const ImageDesc& desc = desc_;
+    VkDevice device = context_->device;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = desc.format;
@@ -67,26 +77,28 @@ Image::Image(const Context& context, const ImageDesc& desc) : device_(context.de
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
+    VK_CHECK(vkCreateImage(device, &info, nullptr, &image_));
     VkMemoryRequirements requirements;
-    vkGetImageMemoryRequirements(device_, image_, &requirements);
-    memory_ = allocate(context, requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+    vkGetImageMemoryRequirements(device, image_, &requirements);
+    memory_ = context_->allocate_memory(requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    memory_size_ = requirements.size;
+    VK_CHECK(vkBindImageMemory(device, image_, memory_, 0));
 
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image_;
     view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
     view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
-    VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &view_));
+    VK_CHECK(vkCreateImageView(device, &view_info, nullptr, &view_));
 }
 
 Image& Image::operator=(Image&& other) noexcept {
     if (this != &other) {
         reset();
-        device_ = std::exchange(other.device_, VK_NULL_HANDLE);
+        context_ = std::exchange(other.context_, nullptr);
         image_ = std::exchange(other.image_, VK_NULL_HANDLE);
         memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
+        memory_size_ = std::exchange(other.memory_size_, 0);
         view_ = std::exchange(other.view_, VK_NULL_HANDLE);
         desc_ = other.desc_;
     }
@@ -94,12 +106,12 @@ Image& Image::operator=(Image&& other) noexcept {
 }
 
 void Image::reset() {
-    if (!device_)
+    if (!context_)
         return;
-    vkDestroyImageView(device_, view_, nullptr);
-    vkDestroyImage(device_, image_, nullptr);
-    vkFreeMemory(device_, memory_, nullptr);
-    device_ = VK_NULL_HANDLE;
+    vkDestroyImageView(context_->device, view_, nullptr);
+    vkDestroyImage(context_->device, image_, nullptr);
+    context_->free_memory(memory_, memory_size_);
+    context_ = nullptr;
 }
 
 uint32_t full_mip_count(VkExtent2D extent) {

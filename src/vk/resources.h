@@ -24,10 +24,12 @@ public:
     void* mapped() const { return mapped_; } // nullptr unless host-visible
 
 private:
+    void create(VkBufferUsageFlags usage, VkMemoryPropertyFlags memory);
     void reset();
-    VkDevice device_ = VK_NULL_HANDLE;
+    const Context* context_ = nullptr;
     VkBuffer buffer_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkDeviceSize memory_size_ = 0;
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
 };
@@ -54,10 +56,12 @@ public:
     const ImageDesc& desc() const { return desc_; }
 
 private:
+    void create();
     void reset();
-    VkDevice device_ = VK_NULL_HANDLE;
+    const Context* context_ = nullptr;
     VkImage image_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkDeviceSize memory_size_ = 0;
     VkImageView view_ = VK_NULL_HANDLE;
     ImageDesc desc_;
 };

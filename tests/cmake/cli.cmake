@@ -17,6 +17,11 @@ vkphong_cli_failure(no_device 4 "apt-get install mesa-vulkan-drivers"
   ${CMAKE_COMMAND} -E env VK_ICD_FILENAMES=${CLI_OUT}/missing_icd.json -- ${VKPHONG_EXE} render -o ${CLI_OUT}/no_device.png)
 vkphong_cli_failure(no_such_device 4 "--device no-such-gpu: no usable device matches"
   ${VKPHONG_EXE} render --device no-such-gpu -o ${CLI_OUT}/no_such_device.png)
+# Out of device memory (an artificial budget far below the helmet's textures) is a Vulkan failure:
+# exit 4 with a message, nothing written, and no object leaked (validation is on).
+vkphong_cli_failure(out_of_device_memory 4 "out of device memory"
+  ${VKPHONG_EXE} render --validation --memory-budget 32
+  ${VKPHONG_SHARED}/corpus/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf -o ${CLI_OUT}/out_of_device_memory.png)
 vkphong_cli_failure(unknown_option 2 "error: The following argument was not expected: --bogus"
   ${VKPHONG_EXE} render --bogus -o ${CLI_OUT}/unknown_option.png)
 vkphong_cli_failure(no_subcommand 2 "error: A subcommand is required" ${VKPHONG_EXE})
