@@ -9,6 +9,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake)
 # Compiled once (it is the slowest file of the build) and linked into every target.
 add_library(vkphong_fuzz_deps OBJECT instrumented_deps.cpp)
 target_link_libraries(vkphong_fuzz_deps PRIVATE tinygltf nlohmann_json::nlohmann_json PkgConfig::STB)
+# stb_image's stbi__getn copies zero bytes from a null pointer on an empty IDAT chunk: undefined
+# by the letter of memcpy's contract, harmless in practice, and not ours to change. ASan still
+# checks every real access in stb.
+target_compile_options(vkphong_fuzz_deps PRIVATE -fno-sanitize=nonnull-attribute)
 foreach(target ${VKPHONG_FUZZ_TARGETS})
   vkphong_fuzz_executable(fuzz_${target} ${target} $<TARGET_OBJECTS:vkphong_fuzz_deps>)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -20,5 +20,5 @@ if [[ "${VKPHONG_TEST_RELEASE_ONLY:-0}" != 1 ]]; then
   # Every libFuzzer target for a short bounded time (tests/cmake/fuzz.cmake), seeded from the
   # shared corpus; a crash fails the run and the crasher is kept under build-fuzz/artifacts/.
   "$root/tools/fuzz.sh" build
-  (cd "$root/build-fuzz" && ctest --output-on-failure -j "$(nproc)" -R '^fuzz\.')
+  (cd "$root/build-fuzz" && ctest --output-on-failure -j "$(nproc)" -R '^fuzz\.run\.')
 fi

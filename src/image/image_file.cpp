@@ -19,14 +19,13 @@
 #include <zlib.h>
 
 #include "scene/input_error.h"
+#include "scene/png_chunks.h"
 
 namespace image {
 namespace {
 
 // Larger images are refused before decoding, so a forged header cannot make us allocate gigabytes.
 constexpr uint32_t MAX_DIMENSION = 16384;
-
-constexpr std::array<uint8_t, 8> PNG_SIGNATURE = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
 // Compressed data is emitted as one IDAT chunk per buffer fill, so memory stays bounded for any size.
 constexpr size_t IDAT_BUFFER_SIZE = 256 * 1024;
@@ -104,7 +103,7 @@ private:
 
 // No ancillary chunks (no time, no gamma), so the same pixels always give the same bytes.
 void encode_png(std::FILE* file, const Rgba8Image& image) {
-    std::fwrite(PNG_SIGNATURE.data(), 1, PNG_SIGNATURE.size(), file);
+    std::fwrite(scene::PNG_SIGNATURE.data(), 1, scene::PNG_SIGNATURE.size(), file);
 
     std::array<uint8_t, 13> header{};
     put_u32_be(&header[0], image.width);
@@ -191,8 +190,7 @@ Rgba8Image read_png(const std::filesystem::path& path) {
     if (in.bad()) {
         throw scene::InputError(name + ": cannot read file");
     }
-    if (bytes.size() < PNG_SIGNATURE.size() ||
-        !std::equal(PNG_SIGNATURE.begin(), PNG_SIGNATURE.end(), bytes.begin())) {
+    if (!scene::is_png(bytes)) {
         throw scene::InputError(name + ": not a PNG file");
     }
     // IHDR must come first (PNG specification, 5.6): the size is checked before stb allocates, and
@@ -209,6 +207,9 @@ Rgba8Image read_png(const std::filesystem::path& path) {
     }
     if (bytes.size() > INT_MAX) { // stb takes an int length
         throw scene::InputError(name + ": corrupt PNG (file too large)");
+    }
+    if (!scene::png_chunks_fit(bytes)) {
+        throw scene::InputError(name + ": corrupt PNG (a chunk runs past the end of the file)");
     }
 
     int width = 0;
