@@ -145,15 +145,15 @@ Renderer::~Renderer() {
     vkDestroyDescriptorSetLayout(device, material_layout_, nullptr);
 }
 
-VkPipeline Renderer::lit_pipeline(Variant variant, uint32_t debug_view) {
-    if (auto it = lit_pipelines_.find({variant, debug_view}); it != lit_pipelines_.end())
+VkPipeline Renderer::lit_pipeline(scene::AlphaMode alpha_mode, uint32_t debug_view) {
+    if (auto it = lit_pipelines_.find({alpha_mode, debug_view}); it != lit_pipelines_.end())
         return it->second;
-    VkPipeline pipeline = create_lit_pipeline(variant, debug_view);
-    lit_pipelines_.emplace(std::pair(variant, debug_view), pipeline);
+    VkPipeline pipeline = create_lit_pipeline(alpha_mode, debug_view);
+    lit_pipelines_.emplace(std::pair(alpha_mode, debug_view), pipeline);
     return pipeline;
 }
 
-VkPipeline Renderer::create_lit_pipeline(Variant variant, uint32_t debug_view) const {
+VkPipeline Renderer::create_lit_pipeline(scene::AlphaMode alpha_mode, uint32_t debug_view) const {
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = spv_phong_vert;
     desc.fragment_spirv = spv_phong_frag;
@@ -161,7 +161,7 @@ VkPipeline Renderer::create_lit_pipeline(Variant variant, uint32_t debug_view) c
         desc.vertex_spirv = reloaded_vertex_spirv_;
         desc.fragment_spirv = reloaded_fragment_spirv_;
     }
-    desc.constants = {{gpu::SPEC_ALPHA_MASK, variant == Variant::Mask ? 1u : 0u},
+    desc.constants = {{gpu::SPEC_ALPHA_MASK, alpha_mode == scene::AlphaMode::Mask ? 1u : 0u},
                       {gpu::SPEC_POINT_LIGHTS, point_lights_},
                       {gpu::SPEC_DEBUG_VIEW, debug_view}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -169,8 +169,9 @@ VkPipeline Renderer::create_lit_pipeline(Variant variant, uint32_t debug_view) c
     desc.layout = layout_;
     desc.color_format = color_format_;
     desc.depth_format = DEPTH_FORMAT;
-    desc.alpha_blend = variant == Variant::Blend;
-    desc.depth_write = variant != Variant::Blend; // blended surfaces must not hide what lies behind
+    desc.alpha_blend = alpha_mode == scene::AlphaMode::Blend;
+    desc.depth_write =
+        alpha_mode != scene::AlphaMode::Blend; // blended surfaces must not hide what lies behind
     return vk::create_graphics_pipeline(context_, cache_.handle(), desc);
 }
 
@@ -183,7 +184,7 @@ void Renderer::destroy_lit_pipelines() {
 void Renderer::reload_lit_shaders(std::vector<uint32_t> vertex_spirv, std::vector<uint32_t> fragment_spirv) {
     std::swap(reloaded_vertex_spirv_, vertex_spirv);
     std::swap(reloaded_fragment_spirv_, fragment_spirv);
-    std::map<std::pair<Variant, uint32_t>, VkPipeline> rebuilt;
+    std::map<std::pair<scene::AlphaMode, uint32_t>, VkPipeline> rebuilt;
     try {
         for (const auto& [key, old] : lit_pipelines_)
             rebuilt[key] = create_lit_pipeline(key.first, key.second);
@@ -250,20 +251,9 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model, u
         }
         PreparedDraw prepared{draw_push(draw.world), draw.primitive, primitive.material, draw.mirrored,
                               glm::vec3(draw.world * glm::vec4((lo + hi) * 0.5f, 1.0f))};
-        Variant variant = Variant::Opaque;
-        switch (gpu_model.materials()[primitive.material].alpha_mode) {
-        case scene::AlphaMode::Blend:
-            variant = Variant::Blend;
-            blend_draws_.push_back(prepared);
-            break;
-        case scene::AlphaMode::Mask:
-            variant = Variant::Mask;
-            opaque_draws_.push_back(prepared);
-            break;
-        default:
-            opaque_draws_.push_back(prepared);
-        }
-        lit_pipeline(variant, gpu::DEBUG_NONE);
+        scene::AlphaMode alpha_mode = gpu_model.materials()[primitive.material].alpha_mode;
+        (alpha_mode == scene::AlphaMode::Blend ? blend_draws_ : opaque_draws_).push_back(prepared);
+        lit_pipeline(alpha_mode, gpu::DEBUG_NONE);
     }
     // Opaque before masked (early depth first), then grouped by material to save rebinds.
     std::stable_sort(
@@ -353,10 +343,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     for (const auto* list : {&opaque_draws_, &blend_draws_}) {
         for (const PreparedDraw& draw : *list) {
             const GpuMaterial& material = gpu_model_->materials()[draw.material];
-            Variant variant = material.alpha_mode == scene::AlphaMode::Blend  ? Variant::Blend
-                              : material.alpha_mode == scene::AlphaMode::Mask ? Variant::Mask
-                                                                              : Variant::Opaque;
-            VkPipeline pipeline = lit_pipeline(variant, state.camera.options.y);
+            VkPipeline pipeline = lit_pipeline(material.alpha_mode, state.camera.options.y);
             if (pipeline != bound) {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
                 bound = pipeline;

@@ -64,10 +64,10 @@ public:
     void wait_idle();
 
 private:
-    enum class Variant { Opaque, Mask, Blend };
-    // Created on first use; keyed by alpha variant and debug view (gpu::DEBUG_*).
-    VkPipeline lit_pipeline(Variant variant, uint32_t debug_view);
-    VkPipeline create_lit_pipeline(Variant variant, uint32_t debug_view) const;
+    // Created on first use; keyed by the material's alpha mode (discard for Mask, blending and no
+    // depth writes for Blend) and the debug view (gpu::DEBUG_*).
+    VkPipeline lit_pipeline(scene::AlphaMode alpha_mode, uint32_t debug_view);
+    VkPipeline create_lit_pipeline(scene::AlphaMode alpha_mode, uint32_t debug_view) const;
     void destroy_lit_pipelines();
     void create_cube();
 
@@ -91,7 +91,7 @@ private:
     VkDescriptorSetLayout frame_layout_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE; // lit and light-cube pipelines
-    std::map<std::pair<Variant, uint32_t>, VkPipeline> lit_pipelines_;
+    std::map<std::pair<scene::AlphaMode, uint32_t>, VkPipeline> lit_pipelines_;
     uint32_t point_lights_ = 0;                   // the lit pipelines' SPEC_POINT_LIGHTS
     std::vector<uint32_t> reloaded_vertex_spirv_; // empty: the embedded shaders
     std::vector<uint32_t> reloaded_fragment_spirv_;
