@@ -66,6 +66,47 @@ void reload_shaders(render::Renderer& renderer, const std::string& shader_dir) {
     }
 }
 
+// Records the copy of the rendered swapchain image into `buffer`, leaving it in TRANSFER_SRC.
+void record_capture(VkCommandBuffer cmd, const render::Target& target, VkBuffer buffer) {
+    vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
+                   {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
+    VkBufferImageCopy copy{};
+    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.imageExtent = {target.extent.width, target.extent.height, 1};
+    vkCmdCopyImageToBuffer(cmd, target.color_image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &copy);
+}
+
+// Writes a captured frame (after its fence) as PNG; BGRA swapchain formats are swizzled to RGBA.
+void save_capture(const vk::Buffer& buffer, VkExtent2D extent, VkFormat format, const std::string& path) {
+    image::Rgba8Image picture{extent.width, extent.height, {}};
+    picture.pixels.resize(size_t(extent.width) * extent.height * 4);
+    std::memcpy(picture.pixels.data(), buffer.mapped(), picture.pixels.size());
+    if (format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_B8G8R8A8_UNORM) {
+        for (size_t i = 0; i < picture.pixels.size(); i += 4)
+            std::swap(picture.pixels[i], picture.pixels[i + 2]);
+    }
+    image::write_png(path, picture);
+    std::cout << "wrote " << path << "\n";
+}
+
+// The automation hooks (--resize-at, --reload-shaders-at, --iconify-at) due after `presented`.
+void apply_test_hooks(const ViewOptions& options, uint32_t presented, GLFWwindow* window, ViewerState& state,
+                      double& restore_at) {
+    for (const std::string& hook : options.resize_at) {
+        uint32_t at = 0, w = 0, h = 0;
+        if (std::sscanf(hook.c_str(), "%u:%ux%u", &at, &w, &h) == 3 && at == presented)
+            glfwSetWindowSize(window, int(w), int(h));
+    }
+    if (options.reload_shaders_at && *options.reload_shaders_at == presented)
+        state.shader_reload_requested = true;
+    if (options.iconify_at && *options.iconify_at == presented) {
+        glfwIconifyWindow(window);
+        restore_at = glfwGetTime() + 0.5;
+    }
+}
+
 } // namespace
 
 int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
@@ -204,16 +245,7 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
             renderer.record(cmd, slot, target, frame, frame_config.light_cubes);
             VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
             if (capture) {
-                vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
-                               {layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                VK_ACCESS_2_TRANSFER_READ_BIT});
-                VkBufferImageCopy copy{};
-                copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                copy.imageExtent = {extent.width, extent.height, 1};
-                vkCmdCopyImageToBuffer(cmd, target.color_image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                       screenshot_buffer.handle(), 1, &copy);
+                record_capture(cmd, target, screenshot_buffer.handle());
                 layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
             }
             vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
@@ -225,19 +257,10 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
             bool present_ok = swapchain.present(index);
             if (capture) {
                 renderer.wait_idle();
-                image::Rgba8Image picture{extent.width, extent.height, {}};
-                picture.pixels.resize(size_t(extent.width) * extent.height * 4);
-                std::memcpy(picture.pixels.data(), screenshot_buffer.mapped(), picture.pixels.size());
-                if (swapchain.format() == VK_FORMAT_B8G8R8A8_SRGB ||
-                    swapchain.format() == VK_FORMAT_B8G8R8A8_UNORM) {
-                    for (size_t i = 0; i < picture.pixels.size(); i += 4)
-                        std::swap(picture.pixels[i], picture.pixels[i + 2]);
-                }
                 std::string path = last_frame && !options.screenshot.empty()
                                        ? options.screenshot
                                        : "vkphong-screenshot-" + std::to_string(presented) + ".png";
-                image::write_png(path, picture);
-                std::cout << "wrote " << path << "\n";
+                save_capture(screenshot_buffer, extent, swapchain.format(), path);
                 state.screenshot_requested = false;
             }
             if (frame_ms) {
@@ -251,17 +274,7 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
             ++presented;
             slot = (slot + 1) % gpu::FRAMES_IN_FLIGHT;
 
-            for (const std::string& hook : options.resize_at) {
-                uint32_t at = 0, w = 0, h = 0;
-                if (std::sscanf(hook.c_str(), "%u:%ux%u", &at, &w, &h) == 3 && at == presented)
-                    glfwSetWindowSize(window, int(w), int(h));
-            }
-            if (options.reload_shaders_at && *options.reload_shaders_at == presented)
-                state.shader_reload_requested = true;
-            if (options.iconify_at && *options.iconify_at == presented) {
-                glfwIconifyWindow(window);
-                restore_at = glfwGetTime() + 0.5;
-            }
+            apply_test_hooks(options, presented, window, state, restore_at);
             if (last_frame)
                 break;
 
@@ -301,8 +314,18 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
         ->add_option("--shader-dir", options->shader_dir,
                      "GLSL sources that Ctrl+R recompiles (shaders_glsl/)")
         ->check(CLI::ExistingDirectory);
-    command->add_option("--resize-at", options->resize_at,
-                        "test hook FRAME:WxH: resize the window after that frame");
+    command
+        ->add_option("--resize-at", options->resize_at,
+                     "test hook FRAME:WxH: resize the window after that frame")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                uint32_t at = 0, w = 0, h = 0;
+                char extra = 0;
+                return std::sscanf(text.c_str(), "%u:%ux%u%c", &at, &w, &h, &extra) == 3 && w > 0 && h > 0
+                           ? std::string()
+                           : std::string("expected FRAME:WxH, e.g. 3:800x600");
+            },
+            "FRAME:WxH"));
     command->add_option("--reload-shaders-at", options->reload_shaders_at,
                         "test hook: Ctrl+R after that frame");
     command->add_option("--iconify-at", options->iconify_at,
