@@ -139,13 +139,15 @@ int run_bench(const BenchOptions& options) {
         view.present_mode = "immediate"; // measure the renderer, not the display's refresh
         view.frames = options.warmup + options.frames;
         view.paused = true;
-        std::vector<double> frame_ms;
-        int code = run_viewer(view, &frame_ms);
+        ViewerStats stats;
+        int code = run_viewer(view, &stats);
         if (code != EXIT_OK)
             return code;
-        frame_ms.erase(frame_ms.begin(),
-                       frame_ms.begin() + std::min<size_t>(options.warmup, frame_ms.size()));
-        result["frame_ms"] = {{"wall", summarise(frame_ms)}};
+        std::vector<double>& frames = stats.frame_ms;
+        frames.erase(frames.begin(), frames.begin() + std::min<size_t>(options.warmup, frames.size()));
+        result["device"] = stats.device;
+        result["driver"] = stats.driver;
+        result["frame_ms"] = {{"wall", summarise(frames)}};
     } else if (!options.load_only) {
         bench_headless(options, scene, validation_messages, result);
     }

@@ -109,7 +109,7 @@ void apply_test_hooks(const ViewOptions& options, uint32_t presented, GLFWwindow
 
 } // namespace
 
-int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
+int run_viewer(const ViewOptions& options, ViewerStats* stats) {
     LoadedScene scene = load_scene(options.scene);
     GlfwSession glfw;
     if (!glfwVulkanSupported())
@@ -137,6 +137,10 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
                        : VK_NULL_HANDLE;
         };
         vk::Context context(context_opts);
+        if (stats) {
+            stats->device = context.properties.deviceName;
+            stats->driver = context.driver_info;
+        }
         vk::PipelineCache cache(context);
         vk::Swapchain swapchain(context, parse_present_mode(options.present_mode));
         render::Renderer renderer(context, cache, swapchain.format());
@@ -263,9 +267,9 @@ int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms) {
                 save_capture(screenshot_buffer, extent, swapchain.format(), path);
                 state.screenshot_requested = false;
             }
-            if (frame_ms) {
+            if (stats) {
                 renderer.wait_idle();
-                frame_ms->push_back(
+                stats->frame_ms.push_back(
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
                         .count());
             }

@@ -20,8 +20,15 @@ struct ViewOptions {
     std::string shader_dir;                    // GLSL sources for Ctrl+R (e.g. the checkout's shaders_glsl)
 };
 
+// What `bench --window` reads back from a viewer run.
+struct ViewerStats {
+    std::string device;
+    std::string driver;
+    std::vector<double> frame_ms; // wall time of each frame, the queue drained after its present
+};
+
 // Runs the viewer until the window closes or `frames` are presented; returns the exit code.
-// With `frame_ms`, drains the queue after each present and records each frame's wall time.
-int run_viewer(const ViewOptions& options, std::vector<double>* frame_ms = nullptr);
+// With `stats`, drains the queue after each present and records each frame's wall time.
+int run_viewer(const ViewOptions& options, ViewerStats* stats = nullptr);
 
 } // namespace app
