@@ -164,7 +164,8 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
             VK_CHECK(vkCreateSemaphore(context.device, &info, nullptr, &semaphore));
         }
         vk::Image depth;
-        vk::Buffer screenshot_buffer; // host copy of the frame being captured
+        vk::Buffer screenshot_buffer;    // host copy of the frame being captured
+        scene::SceneConfig frame_config; // reused every frame
         bool swapchain_ok = false;
         uint32_t presented = 0, slot = 0;
         auto last = std::chrono::steady_clock::now();
@@ -241,7 +242,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
             bool capture = (state.screenshot_requested || (last_frame && !options.screenshot.empty())) &&
                            swapchain.extent().width > 0;
             VkExtent2D extent = swapchain.extent();
-            scene::SceneConfig frame_config = state.apply(scene.config);
+            state.apply(scene.config, frame_config);
             scene::FrameState frame = scene::evaluate_frame(
                 frame_config, float(state.time), float(extent.width) / float(extent.height), state.debug);
             render::Target target{swapchain.image(index), swapchain.view(index), VK_IMAGE_LAYOUT_UNDEFINED,

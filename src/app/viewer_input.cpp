@@ -138,8 +138,8 @@ void ViewerState::take_camera(const scene::SceneConfig& config) {
     auto_orbit = false;
 }
 
-scene::SceneConfig ViewerState::apply(const scene::SceneConfig& config) const {
-    scene::SceneConfig c = config;
+void ViewerState::apply(const scene::SceneConfig& config, scene::SceneConfig& c) const {
+    c = config;
     if (!auto_orbit) {
         c.camera.orbit.reset();
         c.camera.position = fly ? fly_position : target + orbit_offset(yaw, pitch, distance);
@@ -152,7 +152,6 @@ scene::SceneConfig ViewerState::apply(const scene::SceneConfig& config) const {
     if (c.spot)
         c.spot->on = c.spot->on && flashlight;
     c.shading = shading;
-    return c;
 }
 
 void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config) {

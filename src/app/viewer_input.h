@@ -28,8 +28,9 @@ struct ViewerState {
     bool reload_requested = false;        // R: the scene file and model
     bool shader_reload_requested = false; // Ctrl+R: the GLSL sources of --shader-dir
 
-    // Applies the state to a copy of the scene configuration for this frame.
-    scene::SceneConfig apply(const scene::SceneConfig& config) const;
+    // Writes this frame's configuration, the scene's with the state applied, into `out`; copy
+    // assignment into the same object each frame reuses its storage, so nothing is allocated.
+    void apply(const scene::SceneConfig& config, scene::SceneConfig& out) const;
     // Takes over the camera from the configuration's view at the current time.
     void take_camera(const scene::SceneConfig& config);
 };
