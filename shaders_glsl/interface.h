@@ -43,11 +43,20 @@ VKPHONG_CONST ATTR_UV1 = 3;
 VKPHONG_CONST ATTR_TANGENT = 4; // xyz tangent, w = bitangent sign (glTF convention)
 VKPHONG_CONST ATTR_COLOR = 5;
 
-// Specialization constant ids.
+// Specialization constant ids. Every choice that is the same for a whole draw is one, so the
+// compiled shader holds only the path taken: lavapipe runs both sides of a branch on a uniform
+// value (it masks lanes instead of jumping), so a uniform branch costs as much as both paths.
 VKPHONG_CONST SPEC_ALPHA_MASK = 0;   // bool: discard below alpha_cutoff (off keeps early depth)
-VKPHONG_CONST SPEC_POINT_LIGHTS = 1; // the scene's point-light count: loops unroll and the unused
+VKPHONG_CONST SPEC_POINT_LIGHTS = 1; // point lights lit this frame: loops unroll and the unused
                                      // tangent-space varyings are never interpolated
 VKPHONG_CONST SPEC_DEBUG_VIEW = 2;   // DEBUG_*: the world-space TBN varyings exist only in debug views
+VKPHONG_CONST SPEC_SHADING = 3;      // SHADING_*
+VKPHONG_CONST SPEC_LIGHT_KINDS = 4;  // LIGHT_* bits: the directional light and the spotlight
+VKPHONG_CONST SPEC_MATERIAL = 5;     // MATERIAL_* bits of the draw's material
+
+// SPEC_LIGHT_KINDS bits
+VKPHONG_CONST LIGHT_DIRECTIONAL = 1;
+VKPHONG_CONST LIGHT_SPOT = 2;
 
 // CameraBlock.options.x
 VKPHONG_CONST SHADING_PHONG = 0;
@@ -61,15 +70,16 @@ VKPHONG_CONST DEBUG_DIFFUSE = 4;
 VKPHONG_CONST DEBUG_SPECULAR = 5;
 VKPHONG_CONST DEBUG_LIGHTING = 6;
 
-// MaterialBlock.modes.x: what the specular map holds.
-VKPHONG_CONST SPECULAR_MAP_COLOR = 0;              // rgb = Ks (sRGB); a = glossiness when modes.w says so
-VKPHONG_CONST SPECULAR_MAP_METALLIC_ROUGHNESS = 1; // glTF core: g = roughness, b = metallic (linear)
-// MaterialBlock.modes.w bits
-VKPHONG_CONST MATERIAL_GLOSS_IN_SPECULAR_ALPHA = 1;
-VKPHONG_CONST MATERIAL_DOUBLE_SIDED = 2;
-VKPHONG_CONST MATERIAL_UNLIT_NORMALS = 4; // no normal map: skip the sample, use the vertex normal
+// SPEC_MATERIAL bits
+VKPHONG_CONST MATERIAL_METALLIC_ROUGHNESS = 1;     // specular map: glTF core, g = roughness, b = metallic
+                                                   // (linear); otherwise rgb = Ks (sRGB)
+VKPHONG_CONST MATERIAL_GLOSS_IN_SPECULAR_ALPHA = 2; // specular map's alpha = glossiness
+VKPHONG_CONST MATERIAL_DOUBLE_SIDED = 4;           // back faces are lit on their own side
+VKPHONG_CONST MATERIAL_UNLIT_NORMALS = 8;          // no normal map: skip the sample, use the vertex normal
+VKPHONG_CONST MATERIAL_EMISSIVE_MAP = 16;          // an emissive map to sample (else the factor alone)
+VKPHONG_CONST MATERIAL_UV1_SHIFT = 8;              // bits 8-11: slot s reads TEXCOORD_1 (bit 8 + s)
 
-// Texture slots inside MaterialBlock.uv_transform and the uv-set bits of modes.z.
+// Texture slots inside MaterialBlock.uv_transform and the uv-set bits of SPEC_MATERIAL.
 VKPHONG_CONST SLOT_DIFFUSE = 0;
 VKPHONG_CONST SLOT_SPECULAR = 1;
 VKPHONG_CONST SLOT_NORMAL = 2;
@@ -80,7 +90,7 @@ struct CameraBlock {
     mat4 view;
     mat4 projection;
     vec4 position; // xyz world position
-    uvec4 options; // x shading model, y debug view (the renderer picks the pipeline variant by it)
+    uvec4 options; // x shading model, y debug view (the renderer picks pipeline variants by both)
 };
 
 struct DirectionalBlock {
@@ -118,7 +128,6 @@ struct MaterialBlock {
     vec4 specular_factor; // rgb Ks factor, w glossiness factor
     vec4 emissive_factor; // rgb, w normal map scale
     vec4 params;          // x alpha cutoff, y metallic, z roughness, w shininess override (<= 0: none)
-    uvec4 modes;          // x specular map kind, y unused, z uv set per slot (1 bit each), w flags
     vec4 uv_transform[TEXTURE_SLOTS * 2]; // per slot two rows of the 2x3 KHR_texture_transform matrix
 };
 
@@ -142,7 +151,7 @@ static_assert(sizeof(DirectionalBlock) == 64);
 static_assert(sizeof(PointLight) == 80);
 static_assert(sizeof(PointLightsBlock) == 16 + MAX_POINT_LIGHTS * 80);
 static_assert(sizeof(SpotBlock) == 112);
-static_assert(sizeof(MaterialBlock) == 80 + TEXTURE_SLOTS * 2 * 16);
+static_assert(sizeof(MaterialBlock) == 64 + TEXTURE_SLOTS * 2 * 16);
 static_assert(sizeof(DrawPush) == 112 && sizeof(DrawPush) <= 128); // 128: guaranteed push-constant space
 static_assert(sizeof(CubePush) == 80);
 } // namespace gpu

@@ -11,6 +11,9 @@ layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_MAP) uniform sampler2D emi
 
 layout(constant_id = SPEC_ALPHA_MASK) const bool ALPHA_MASK = false;
 layout(constant_id = SPEC_DEBUG_VIEW) const uint DEBUG_VIEW = DEBUG_NONE;
+layout(constant_id = SPEC_SHADING) const uint SHADING = SHADING_PHONG;
+layout(constant_id = SPEC_LIGHT_KINDS) const uint LIGHT_KINDS = LIGHT_DIRECTIONAL | LIGHT_SPOT;
+layout(constant_id = SPEC_MATERIAL) const uint MATERIAL = 0;
 
 layout(location = 0) in TangentSpace ts;
 layout(location = 5) in vec4 in_uv;
@@ -22,7 +25,7 @@ layout(location = 0) out vec4 out_color;
 
 // The material's UV set and KHR_texture_transform for one texture slot.
 vec2 slot_uv(uint slot) {
-    vec2 uv = ((material.modes.z >> slot) & 1u) == 1u ? in_uv.zw : in_uv.xy;
+    vec2 uv = ((MATERIAL >> (MATERIAL_UV1_SHIFT + slot)) & 1u) == 1u ? in_uv.zw : in_uv.xy;
     vec3 h = vec3(uv, 1.0);
     return vec2(dot(material.uv_transform[slot * 2].xyz, h), dot(material.uv_transform[slot * 2 + 1].xyz, h));
 }
@@ -46,7 +49,7 @@ struct Surface {
 vec3 phong(Surface s, vec3 l, vec3 ambient, vec3 diffuse, vec3 specular, float cone) {
     float n_dot_l = max(dot(s.n, l), 0.0);
     float spec;
-    if (camera.options.x == SHADING_BLINN)
+    if (SHADING == SHADING_BLINN)
         spec = pow(max(dot(s.n, normalize(l + s.v)), 0.0), s.shininess);
     else
         spec = pow(max(dot(s.v, reflect(-l, s.n)), 0.0), s.shininess);
@@ -66,7 +69,7 @@ void main() {
 
     Surface s;
     vec4 spec_texel = texture(specular_map, slot_uv(SLOT_SPECULAR));
-    if (material.modes.x == SPECULAR_MAP_METALLIC_ROUGHNESS) {
+    if ((MATERIAL & MATERIAL_METALLIC_ROUGHNESS) != 0u) {
         float roughness = material.params.z * spec_texel.g;
         float metallic = material.params.y * spec_texel.b;
         // Dielectrics reflect about 4% at normal incidence, metals their own colour.
@@ -74,7 +77,7 @@ void main() {
         s.shininess = shininess_from_roughness(roughness);
     } else {
         s.ks = material.specular_factor.rgb * spec_texel.rgb;
-        bool gloss_in_alpha = (material.modes.w & MATERIAL_GLOSS_IN_SPECULAR_ALPHA) != 0u;
+        bool gloss_in_alpha = (MATERIAL & MATERIAL_GLOSS_IN_SPECULAR_ALPHA) != 0u;
         float gloss = material.specular_factor.w * (gloss_in_alpha ? spec_texel.a : 1.0);
         s.shininess = shininess_from_roughness(1.0 - gloss);
     }
@@ -82,7 +85,7 @@ void main() {
         s.shininess = material.params.w; // the scene file's material.shininess
     s.kd = kd.rgb;
 
-    if ((material.modes.w & MATERIAL_UNLIT_NORMALS) != 0u) {
+    if ((MATERIAL & MATERIAL_UNLIT_NORMALS) != 0u) {
         s.n = vec3(0.0, 0.0, 1.0);
     } else {
         // n = c * 2 - 1; glTF's green channel points toward image-up, which the tangent
@@ -91,8 +94,8 @@ void main() {
         s.n.xy *= material.emissive_factor.w;
         s.n = normalize(s.n);
     }
-    if (!gl_FrontFacing)
-        s.n = -s.n; // only double-sided materials reach here with back faces: light the far side
+    if ((MATERIAL & MATERIAL_DOUBLE_SIDED) != 0u && !gl_FrontFacing)
+        s.n = -s.n; // light the far side of a back face
     s.v = normalize(ts.view_pos - ts.frag_pos);
 
     const uint debug_view = DEBUG_VIEW;
@@ -102,16 +105,16 @@ void main() {
     }
 
     vec3 color = vec3(0.0);
-    if (directional.direction.w > 0.0)
+    if ((LIGHT_KINDS & LIGHT_DIRECTIONAL) != 0u)
         color += phong(s, normalize(-ts.directional_dir), directional.ambient.rgb, directional.diffuse.rgb,
                        directional.specular.rgb, 1.0);
-    for (uint i = 0; i < POINT_LIGHTS && i < points.count.x; ++i) {
+    for (uint i = 0; i < POINT_LIGHTS; ++i) {
         vec3 to_light = point_pos_ts[i] - ts.frag_pos;
         float d = length(to_light);
         PointLight p = points.lights[i];
         color += attenuation(p.attenuation, d) * phong(s, to_light / d, p.ambient.rgb, p.diffuse.rgb, p.specular.rgb, 1.0);
     }
-    if (spot.position.w > 0.0) {
+    if ((LIGHT_KINDS & LIGHT_SPOT) != 0u) {
         vec3 to_light = ts.spot_pos - ts.frag_pos;
         float d = length(to_light);
         vec3 l = to_light / d;
@@ -120,8 +123,12 @@ void main() {
         float cone = clamp((theta - spot.cone.y) / max(spot.cone.x - spot.cone.y, 1e-6), 0.0, 1.0);
         color += attenuation(spot.attenuation, d) * phong(s, l, spot.ambient.rgb, spot.diffuse.rgb, spot.specular.rgb, cone);
     }
-    if (debug_view != DEBUG_LIGHTING)
-        color += material.emissive_factor.rgb * texture(emissive_map, slot_uv(SLOT_EMISSIVE)).rgb;
+    if (debug_view != DEBUG_LIGHTING) {
+        vec3 emissive = material.emissive_factor.rgb;
+        if ((MATERIAL & MATERIAL_EMISSIVE_MAP) != 0u)
+            emissive *= texture(emissive_map, slot_uv(SLOT_EMISSIVE)).rgb;
+        color += emissive;
+    }
 
     // Data views store their value as the 8-bit code itself (pre-linearised for the sRGB target);
     // colour views are colours and go through the usual encoding.

@@ -73,7 +73,7 @@ nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& 
     for (double* ms : {&cold, &warm}) {
         auto start = Clock::now();
         render::Renderer renderer(session.context(), cache, render::OffscreenTarget::COLOR_FORMAT);
-        renderer.set_model(scene.model, session.gpu_model(), uint32_t(scene.config.points.size()));
+        renderer.set_model(scene.model, session.gpu_model(), scene.expected_frame());
         *ms = ms_since(start);
     }
     return {{"cold", cold},

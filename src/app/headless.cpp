@@ -13,7 +13,7 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
                  &timings_.upload),
       target_(context_, scene.size) {
     auto start = std::chrono::steady_clock::now();
-    renderer_.set_model(scene_.model, gpu_model_, uint32_t(scene_.config.points.size()));
+    renderer_.set_model(scene_.model, gpu_model_, scene_.expected_frame());
     timings_.pipelines_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 

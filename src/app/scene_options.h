@@ -45,6 +45,10 @@ struct LoadedScene {
     scene::DebugView debug = scene::DebugView::None;
     VkExtent2D size{1280, 720};
     scene::LoadTimings load_timings;
+
+    // A frame of this scene as the options set it up (lights, shading, debug view): what the
+    // renderer creates its pipelines for before the first frame.
+    scene::FrameState expected_frame() const { return scene::evaluate_frame(config, 0.0f, 1.0f, debug); }
 };
 
 // Parses the scene file and options, loads the model and fits the scene to it. Warnings go to

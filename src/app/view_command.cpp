@@ -146,7 +146,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
         render::Renderer renderer(context, cache, swapchain.format());
         auto gpu_model = std::make_unique<render::GpuModel>(context, scene.model, renderer.material_layout(),
                                                             scene.config.shininess);
-        renderer.set_model(scene.model, *gpu_model, uint32_t(scene.config.points.size()));
+        renderer.set_model(scene.model, *gpu_model, scene.expected_frame());
 
         ViewerState state;
         state.time = options.scene.time;
@@ -210,7 +210,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                     scene = std::move(reloaded);
                     gpu_model = std::make_unique<render::GpuModel>(
                         context, scene.model, renderer.material_layout(), scene.config.shininess);
-                    renderer.set_model(scene.model, *gpu_model, uint32_t(scene.config.points.size()));
+                    renderer.set_model(scene.model, *gpu_model, scene.expected_frame());
                     bind_input(window, state, scene.config);
                     std::cerr << "reloaded\n";
                 } catch (const scene::InputError& e) {

@@ -217,12 +217,13 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         block.emissive_factor = {material.emissive_factor, material.normal_scale};
         block.params = {material.alpha_cutoff, material.metallic_factor, material.roughness_factor,
                         shininess_override.value_or(0.0f)};
-        block.modes.x = material.workflow == scene::SpecularWorkflow::MetallicRoughness
-                            ? gpu::SPECULAR_MAP_METALLIC_ROUGHNESS
-                            : gpu::SPECULAR_MAP_COLOR;
-        block.modes.w = (material.gloss_in_specular_alpha ? gpu::MATERIAL_GLOSS_IN_SPECULAR_ALPHA : 0u) |
-                        (material.double_sided ? gpu::MATERIAL_DOUBLE_SIDED : 0u) |
-                        (material.normal.valid() ? 0u : gpu::MATERIAL_UNLIT_NORMALS);
+        uint32_t features =
+            (material.workflow == scene::SpecularWorkflow::MetallicRoughness ? gpu::MATERIAL_METALLIC_ROUGHNESS
+                                                                             : 0u) |
+            (material.gloss_in_specular_alpha ? gpu::MATERIAL_GLOSS_IN_SPECULAR_ALPHA : 0u) |
+            (material.double_sided ? gpu::MATERIAL_DOUBLE_SIDED : 0u) |
+            (material.normal.valid() ? 0u : gpu::MATERIAL_UNLIT_NORMALS) |
+            (material.emissive.valid() ? gpu::MATERIAL_EMISSIVE_MAP : 0u);
 
         VkDescriptorSet set = vk::allocate_set(context_.device, pool_, layout);
         writer.uniform_buffer(gpu::BINDING_MATERIAL, material_blocks_.handle(), stride * m,
@@ -244,7 +245,7 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         for (const Slot& slot : slots) {
             block.uv_transform[slot.slot * 2] = row(slot.ref.transform_row0);
             block.uv_transform[slot.slot * 2 + 1] = row(slot.ref.transform_row1);
-            block.modes.z |= (slot.ref.texcoord & 1u) << slot.slot;
+            features |= (slot.ref.texcoord & 1u) << (gpu::MATERIAL_UV1_SHIFT + slot.slot);
             VkImageView view = slot.neutral.view();
             VkSampler sampler = sampler_for(scene::Sampler{});
             if (slot.ref.valid()) {
@@ -256,7 +257,7 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         }
         writer.write(context_.device, set);
         std::memcpy(static_cast<uint8_t*>(material_blocks_.mapped()) + stride * m, &block, sizeof(block));
-        materials_.push_back({set, material.alpha_mode, material.double_sided});
+        materials_.push_back({set, material.alpha_mode, material.double_sided, features});
     }
 }
 

@@ -16,6 +16,7 @@ struct GpuMaterial {
     VkDescriptorSet set = VK_NULL_HANDLE;
     scene::AlphaMode alpha_mode = scene::AlphaMode::Opaque;
     bool double_sided = false;
+    uint32_t features = 0; // gpu::MATERIAL_* bits: the lit pipeline's SPEC_MATERIAL
 };
 
 struct UploadTimings {

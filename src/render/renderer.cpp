@@ -60,6 +60,12 @@ VkPipelineLayout create_pipeline_layout(VkDevice device, std::initializer_list<V
 
 } // namespace
 
+LitVariant::LitVariant(const GpuMaterial& gpu_material, const scene::FrameState& frame)
+    : alpha_mode(gpu_material.alpha_mode), material(gpu_material.features), point_lights(frame.points.count.x),
+      light_kinds((frame.directional.direction.w > 0.0f ? gpu::LIGHT_DIRECTIONAL : 0u) |
+                  (frame.spot.position.w > 0.0f ? gpu::LIGHT_SPOT : 0u)),
+      shading(frame.camera.options.x), debug_view(frame.camera.options.y) {}
+
 Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format)
     : context_(context), cache_(cache), color_format_(color_format) {
     VkDevice device = context.device;
@@ -145,15 +151,15 @@ Renderer::~Renderer() {
     vkDestroyDescriptorSetLayout(device, material_layout_, nullptr);
 }
 
-VkPipeline Renderer::lit_pipeline(scene::AlphaMode alpha_mode, uint32_t debug_view) {
-    if (auto it = lit_pipelines_.find({alpha_mode, debug_view}); it != lit_pipelines_.end())
+VkPipeline Renderer::lit_pipeline(const LitVariant& variant) {
+    if (auto it = lit_pipelines_.find(variant); it != lit_pipelines_.end())
         return it->second;
-    VkPipeline pipeline = create_lit_pipeline(alpha_mode, debug_view);
-    lit_pipelines_.emplace(std::pair(alpha_mode, debug_view), pipeline);
+    VkPipeline pipeline = create_lit_pipeline(variant);
+    lit_pipelines_.emplace(variant, pipeline);
     return pipeline;
 }
 
-VkPipeline Renderer::create_lit_pipeline(scene::AlphaMode alpha_mode, uint32_t debug_view) const {
+VkPipeline Renderer::create_lit_pipeline(const LitVariant& variant) const {
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = spv_phong_vert;
     desc.fragment_spirv = spv_phong_frag;
@@ -161,9 +167,13 @@ VkPipeline Renderer::create_lit_pipeline(scene::AlphaMode alpha_mode, uint32_t d
         desc.vertex_spirv = reloaded_vertex_spirv_;
         desc.fragment_spirv = reloaded_fragment_spirv_;
     }
+    const scene::AlphaMode alpha_mode = variant.alpha_mode;
     desc.constants = {{gpu::SPEC_ALPHA_MASK, alpha_mode == scene::AlphaMode::Mask ? 1u : 0u},
-                      {gpu::SPEC_POINT_LIGHTS, point_lights_},
-                      {gpu::SPEC_DEBUG_VIEW, debug_view}};
+                      {gpu::SPEC_POINT_LIGHTS, variant.point_lights},
+                      {gpu::SPEC_DEBUG_VIEW, variant.debug_view},
+                      {gpu::SPEC_SHADING, variant.shading},
+                      {gpu::SPEC_LIGHT_KINDS, variant.light_kinds},
+                      {gpu::SPEC_MATERIAL, variant.material}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_attributes();
     desc.layout = layout_;
@@ -184,10 +194,10 @@ void Renderer::destroy_lit_pipelines() {
 void Renderer::reload_lit_shaders(std::vector<uint32_t> vertex_spirv, std::vector<uint32_t> fragment_spirv) {
     std::swap(reloaded_vertex_spirv_, vertex_spirv);
     std::swap(reloaded_fragment_spirv_, fragment_spirv);
-    std::map<std::pair<scene::AlphaMode, uint32_t>, VkPipeline> rebuilt;
+    std::map<LitVariant, VkPipeline> rebuilt;
     try {
-        for (const auto& [key, old] : lit_pipelines_)
-            rebuilt[key] = create_lit_pipeline(key.first, key.second);
+        for (const auto& [variant, old] : lit_pipelines_)
+            rebuilt.emplace(variant, create_lit_pipeline(variant));
     } catch (const vk::VulkanError&) {
         for (auto& [key, pipeline] : rebuilt)
             vkDestroyPipeline(context_.device, pipeline, nullptr);
@@ -227,12 +237,8 @@ void Renderer::create_cube() {
     cube_pipeline_ = vk::create_graphics_pipeline(context_, cache_.handle(), desc);
 }
 
-void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model, uint32_t point_lights) {
-    if (point_lights != point_lights_) {
-        wait_idle();
-        destroy_lit_pipelines();
-        point_lights_ = point_lights;
-    }
+void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model,
+                         const scene::FrameState& expected) {
     model_ = &model;
     gpu_model_ = &gpu_model;
     opaque_draws_.clear();
@@ -251,9 +257,9 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model, u
         }
         PreparedDraw prepared{draw_push(draw.world), draw.primitive, primitive.material, draw.mirrored,
                               glm::vec3(draw.world * glm::vec4((lo + hi) * 0.5f, 1.0f))};
-        scene::AlphaMode alpha_mode = gpu_model.materials()[primitive.material].alpha_mode;
-        (alpha_mode == scene::AlphaMode::Blend ? blend_draws_ : opaque_draws_).push_back(prepared);
-        lit_pipeline(alpha_mode, gpu::DEBUG_NONE);
+        const GpuMaterial& material = gpu_model.materials()[primitive.material];
+        (material.alpha_mode == scene::AlphaMode::Blend ? blend_draws_ : opaque_draws_).push_back(prepared);
+        lit_pipeline(LitVariant(material, expected));
     }
     // Opaque before masked (early depth first), then grouped by material to save rebinds.
     std::stable_sort(
@@ -343,7 +349,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     for (const auto* list : {&opaque_draws_, &blend_draws_}) {
         for (const PreparedDraw& draw : *list) {
             const GpuMaterial& material = gpu_model_->materials()[draw.material];
-            VkPipeline pipeline = lit_pipeline(material.alpha_mode, state.camera.options.y);
+            VkPipeline pipeline = lit_pipeline(LitVariant(material, state));
             if (pipeline != bound) {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
                 bound = pipeline;

@@ -28,6 +28,20 @@ struct Target {
     VkExtent2D extent{};
 };
 
+// What a lit pipeline is specialised for (the SPEC_* constants of shaders_glsl/interface.h).
+struct LitVariant {
+    scene::AlphaMode alpha_mode = scene::AlphaMode::Opaque;
+    uint32_t material = 0; // gpu::MATERIAL_* bits
+    // From the frame: the lights that are on, the shading model and the debug view.
+    uint32_t point_lights = 0;
+    uint32_t light_kinds = 0; // gpu::LIGHT_* bits
+    uint32_t shading = gpu::SHADING_PHONG;
+    uint32_t debug_view = gpu::DEBUG_NONE;
+
+    LitVariant(const GpuMaterial& material, const scene::FrameState& frame);
+    auto operator<=>(const LitVariant&) const = default;
+};
+
 struct DrawStats {
     uint32_t draw_calls = 0;
     uint64_t triangles = 0;
@@ -45,9 +59,10 @@ public:
     VkDescriptorSetLayout material_layout() const { return material_layout_; }
 
     // Prepares the draw order for a model (opaque and masked first, by material; blended ones
-    // sorted back to front each frame) and creates the pipelines it needs, for scenes with up to
-    // `point_lights` point lights.
-    void set_model(const scene::Model& model, const GpuModel& gpu_model, uint32_t point_lights);
+    // sorted back to front each frame) and creates the pipelines its materials need for frames
+    // like `expected`. Other frames (a light toggled, another debug view) create theirs on first
+    // use, once each.
+    void set_model(const scene::Model& model, const GpuModel& gpu_model, const scene::FrameState& expected);
 
     // Replaces the lit pipelines' shaders (the viewer's hot reload). The pipelines in use are
     // rebuilt at once; if that fails the old shaders and pipelines stay and VulkanError is thrown.
@@ -64,10 +79,10 @@ public:
     void wait_idle();
 
 private:
-    // Created on first use; keyed by the material's alpha mode (discard for Mask, blending and no
-    // depth writes for Blend) and the debug view (gpu::DEBUG_*).
-    VkPipeline lit_pipeline(scene::AlphaMode alpha_mode, uint32_t debug_view);
-    VkPipeline create_lit_pipeline(scene::AlphaMode alpha_mode, uint32_t debug_view) const;
+    // Created on first use. The alpha mode also sets the fixed-function state: blending and no
+    // depth writes for Blend.
+    VkPipeline lit_pipeline(const LitVariant& variant);
+    VkPipeline create_lit_pipeline(const LitVariant& variant) const;
     void destroy_lit_pipelines();
     void create_cube();
 
@@ -91,8 +106,7 @@ private:
     VkDescriptorSetLayout frame_layout_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE; // lit and light-cube pipelines
-    std::map<std::pair<scene::AlphaMode, uint32_t>, VkPipeline> lit_pipelines_;
-    uint32_t point_lights_ = 0;                   // the lit pipelines' SPEC_POINT_LIGHTS
+    std::map<LitVariant, VkPipeline> lit_pipelines_;
     std::vector<uint32_t> reloaded_vertex_spirv_; // empty: the embedded shaders
     std::vector<uint32_t> reloaded_fragment_spirv_;
     VkPipeline cube_pipeline_ = VK_NULL_HANDLE;

@@ -44,7 +44,6 @@ const std::map<std::string, size_t>& expected_offsets() {
         {"material.specular_factor", offsetof(MaterialBlock, specular_factor)},
         {"material.emissive_factor", offsetof(MaterialBlock, emissive_factor)},
         {"material.params", offsetof(MaterialBlock, params)},
-        {"material.modes", offsetof(MaterialBlock, modes)},
         {"material.uv_transform", offsetof(MaterialBlock, uv_transform)},
         {"draw.model", offsetof(DrawPush, model)},
         {"draw.normal_matrix", offsetof(DrawPush, normal_matrix)},
