@@ -77,6 +77,9 @@ VKPHONG_CONST MATERIAL_GLOSS_IN_SPECULAR_ALPHA = 2; // specular map's alpha = gl
 VKPHONG_CONST MATERIAL_DOUBLE_SIDED = 4;           // back faces are lit on their own side
 VKPHONG_CONST MATERIAL_UNLIT_NORMALS = 8;          // no normal map: skip the sample, use the vertex normal
 VKPHONG_CONST MATERIAL_EMISSIVE_MAP = 16;          // an emissive map to sample (else the factor alone)
+VKPHONG_CONST MATERIAL_UV_TRANSFORM = 32;          // some slot has a KHR_texture_transform; without
+                                                   // one, slots on the same uv set share coordinates
+                                                   // and their derivatives
 VKPHONG_CONST MATERIAL_UV1_SHIFT = 8;              // bits 8-11: slot s reads TEXCOORD_1 (bit 8 + s)
 
 // Texture slots inside MaterialBlock.uv_transform and the uv-set bits of SPEC_MATERIAL.

@@ -26,6 +26,8 @@ layout(location = 0) out vec4 out_color;
 // The material's UV set and KHR_texture_transform for one texture slot.
 vec2 slot_uv(uint slot) {
     vec2 uv = ((MATERIAL >> (MATERIAL_UV1_SHIFT + slot)) & 1u) == 1u ? in_uv.zw : in_uv.xy;
+    if ((MATERIAL & MATERIAL_UV_TRANSFORM) == 0u)
+        return uv;
     vec3 h = vec3(uv, 1.0);
     return vec2(dot(material.uv_transform[slot * 2].xyz, h), dot(material.uv_transform[slot * 2 + 1].xyz, h));
 }

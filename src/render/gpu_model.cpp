@@ -246,6 +246,8 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
             block.uv_transform[slot.slot * 2] = row(slot.ref.transform_row0);
             block.uv_transform[slot.slot * 2 + 1] = row(slot.ref.transform_row1);
             features |= (slot.ref.texcoord & 1u) << (gpu::MATERIAL_UV1_SHIFT + slot.slot);
+            if (slot.ref.transform_row0 != glm::vec3(1, 0, 0) || slot.ref.transform_row1 != glm::vec3(0, 1, 0))
+                features |= gpu::MATERIAL_UV_TRANSFORM;
             VkImageView view = slot.neutral.view();
             VkSampler sampler = sampler_for(scene::Sampler{});
             if (slot.ref.valid()) {
