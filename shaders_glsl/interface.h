@@ -80,6 +80,8 @@ VKPHONG_CONST MATERIAL_EMISSIVE_MAP = 16;          // an emissive map to sample 
 VKPHONG_CONST MATERIAL_UV_TRANSFORM = 32;          // some slot has a KHR_texture_transform; without
                                                    // one, slots on the same uv set share coordinates
                                                    // and their derivatives
+VKPHONG_CONST MATERIAL_NORMAL_IN_SPECULAR_MAP = 64; // metallic-roughness packed with the normal map:
+                                                   // rg = normal xy, b = roughness, a = metallic
 VKPHONG_CONST MATERIAL_UV1_SHIFT = 8;              // bits 8-11: slot s reads TEXCOORD_1 (bit 8 + s)
 
 // Texture slots inside MaterialBlock.uv_transform and the uv-set bits of SPEC_MATERIAL.

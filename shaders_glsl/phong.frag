@@ -14,6 +14,7 @@ layout(constant_id = SPEC_DEBUG_VIEW) const uint DEBUG_VIEW = DEBUG_NONE;
 layout(constant_id = SPEC_SHADING) const uint SHADING = SHADING_PHONG;
 layout(constant_id = SPEC_LIGHT_KINDS) const uint LIGHT_KINDS = LIGHT_DIRECTIONAL | LIGHT_SPOT;
 layout(constant_id = SPEC_MATERIAL) const uint MATERIAL = 0;
+const bool PACKED_NORMAL = (MATERIAL & MATERIAL_NORMAL_IN_SPECULAR_MAP) != 0u;
 
 layout(location = 0) in TangentSpace ts;
 layout(location = 5) in vec4 in_uv;
@@ -72,8 +73,9 @@ void main() {
     Surface s;
     vec4 spec_texel = texture(specular_map, slot_uv(SLOT_SPECULAR));
     if ((MATERIAL & MATERIAL_METALLIC_ROUGHNESS) != 0u) {
-        float roughness = material.params.z * spec_texel.g;
-        float metallic = material.params.y * spec_texel.b;
+        vec2 roughness_metallic = PACKED_NORMAL ? spec_texel.ba : spec_texel.gb;
+        float roughness = material.params.z * roughness_metallic.x;
+        float metallic = material.params.y * roughness_metallic.y;
         // Dielectrics reflect about 4% at normal incidence, metals their own colour.
         s.ks = mix(vec3(0.04), kd.rgb, metallic);
         s.shininess = shininess_from_roughness(roughness);
@@ -92,7 +94,12 @@ void main() {
     } else {
         // n = c * 2 - 1; glTF's green channel points toward image-up, which the tangent
         // frame (B = cross(N, T) * w) already encodes, so no channel is flipped here.
-        s.n = texture(normal_map, slot_uv(SLOT_NORMAL)).rgb * 2.0 - 1.0;
+        if (PACKED_NORMAL) {
+            s.n.xy = spec_texel.rg * 2.0 - 1.0;
+            s.n.z = sqrt(max(1.0 - dot(s.n.xy, s.n.xy), 0.0)); // a unit normal facing out of the surface
+        } else {
+            s.n = texture(normal_map, slot_uv(SLOT_NORMAL)).rgb * 2.0 - 1.0;
+        }
         s.n.xy *= material.emissive_factor.w;
         s.n = normalize(s.n);
     }

@@ -1,6 +1,7 @@
 #include "render/gpu_model.h"
 
 #include <algorithm>
+#include <set>
 #include <chrono>
 #include <cstring>
 #include <span>
@@ -69,6 +70,36 @@ gpu::vec4 row(const glm::vec3& r) {
     return {r.x, r.y, r.z, 0.0f};
 }
 
+// A metallic-roughness material whose normal map and metallic-roughness map are sampled alike (same
+// size and mip levels, uv set, transform and sampler) gets them packed into one image: rg = the
+// normal's xy (z is rebuilt in the shader), b = roughness, a = metallic. One sample per pixel less,
+// and one image in memory less.
+bool packs_normal_with_metallic_roughness(const scene::Model& model, const scene::Material& material) {
+    const scene::TextureRef& normal = material.normal;
+    const scene::TextureRef& mr = material.specular;
+    if (material.workflow != scene::SpecularWorkflow::MetallicRoughness || !normal.valid() || !mr.valid() ||
+        normal.texcoord != mr.texcoord || normal.transform_row0 != mr.transform_row0 ||
+        normal.transform_row1 != mr.transform_row1)
+        return false;
+    const scene::Texture& normal_texture = model.textures[static_cast<size_t>(normal.texture)];
+    const scene::Texture& mr_texture = model.textures[static_cast<size_t>(mr.texture)];
+    const scene::Image& a = model.images[normal_texture.image];
+    const scene::Image& b = model.images[mr_texture.image];
+    return same_sampler(normal_texture.sampler, mr_texture.sampler) && a.width == b.width &&
+           a.height == b.height && a.linear_mips.size() == b.linear_mips.size();
+}
+
+// Interleaves `texels` RGBA8 texels of a normal map and a metallic-roughness map as
+// packs_normal_with_metallic_roughness describes.
+void pack_normal_with_metallic_roughness(uint8_t* out, const uint8_t* normal, const uint8_t* mr, size_t texels) {
+    for (size_t i = 0; i < texels; ++i) {
+        out[4 * i + 0] = normal[4 * i + 0];
+        out[4 * i + 1] = normal[4 * i + 1];
+        out[4 * i + 2] = mr[4 * i + 1];
+        out[4 * i + 3] = mr[4 * i + 2];
+    }
+}
+
 } // namespace
 
 GpuModel::GpuModel(const vk::Context& context, scene::Model& model, VkDescriptorSetLayout material_layout,
@@ -125,13 +156,46 @@ void GpuModel::upload_geometry(const scene::Model& model) {
     });
 }
 
+std::array<GpuModel::MaterialSlot, gpu::TEXTURE_SLOTS> GpuModel::slots_of(const scene::Material& material) {
+    bool specular_srgb = material.workflow != scene::SpecularWorkflow::MetallicRoughness;
+    return {{{material.diffuse, gpu::SLOT_DIFFUSE, gpu::BINDING_DIFFUSE_MAP, true},
+             {material.specular, gpu::SLOT_SPECULAR, gpu::BINDING_SPECULAR_MAP, specular_srgb},
+             {material.normal, gpu::SLOT_NORMAL, gpu::BINDING_NORMAL_MAP, false},
+             {material.emissive, gpu::SLOT_EMISSIVE, gpu::BINDING_EMISSIVE_MAP, true}}};
+}
+
+GpuModel::ImageKey GpuModel::image_key(const scene::Model& model, const scene::Material& material,
+                                       const MaterialSlot& slot) {
+    auto image_of = [&](const scene::TextureRef& ref) { return model.textures[size_t(ref.texture)].image; };
+    if (packs_normal_with_metallic_roughness(model, material) &&
+        (slot.slot == gpu::SLOT_NORMAL || slot.slot == gpu::SLOT_SPECULAR))
+        return {image_of(material.normal), image_of(material.specular), false};
+    return {image_of(slot.ref), ImageKey::SINGLE, slot.srgb};
+}
+
 void GpuModel::upload_images(scene::Model& model) {
-    // One staging buffer, as large as the largest image with its mips, reused for each upload in
-    // turn: peak memory stays near the images' own size instead of twice it.
+    // What the materials sample; each image's CPU pixels go once its last upload is done, so that
+    // the CPU and GPU copies of all images never coexist.
+    std::set<ImageKey> uploads;
+    for (const scene::Material& material : model.materials) {
+        for (const MaterialSlot& slot : slots_of(material)) {
+            if (slot.ref.valid())
+                uploads.insert(image_key(model, material, slot));
+        }
+    }
+    std::vector<uint32_t> pending(model.images.size(), 0);
     VkDeviceSize staging_size = 4;
-    for (const scene::Image& image : model.images)
+    for (const ImageKey& key : uploads) {
+        const scene::Image& image = model.images[key.image];
+        ++pending[key.image];
+        if (key.packed_with != ImageKey::SINGLE)
+            ++pending[key.packed_with];
         staging_size = std::max<VkDeviceSize>(
             staging_size, image.rgba.size() + std::max(image.srgb_mips.size(), image.linear_mips.size()));
+    }
+
+    // One staging buffer, as large as the largest image with its mips, reused for each upload in
+    // turn: peak memory stays near the images' own size instead of twice it.
     vk::Buffer staging(context_, staging_size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
@@ -143,7 +207,6 @@ void GpuModel::upload_images(scene::Model& model) {
             std::memcpy(mapped + level0.size(), mips.data(), mips.size());
         context_.submit_once([&](VkCommandBuffer cmd) { record_upload(cmd, staging.handle(), image); });
     };
-
     static const uint8_t white_texel[4] = {255, 255, 255, 255};
     static const uint8_t flat_normal_texel[4] = {128, 128, 255, 255};
     white_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
@@ -152,23 +215,39 @@ void GpuModel::upload_images(scene::Model& model) {
         vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
     upload(flat_normal_, flat_normal_texel, {});
 
-    for (uint32_t i = 0; i < model.images.size(); ++i) {
-        scene::Image& source = model.images[i];
-        for (bool srgb : {true, false}) {
-            if (srgb ? !source.used_as_srgb : !source.used_as_linear)
-                continue;
-            const std::vector<uint8_t>& mips = srgb ? source.srgb_mips : source.linear_mips;
-            VkExtent2D extent{source.width, source.height};
-            vk::ImageDesc desc{extent, srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, usage,
-                               VK_IMAGE_ASPECT_COLOR_BIT, mips.empty() ? 1 : vk::full_mip_count(extent)};
-            auto [it, inserted] = images_.emplace(ImageKey{i, srgb}, vk::Image(context_, desc));
-            upload(it->second, source.rgba, mips);
+    std::vector<uint8_t> packed, packed_mips;
+    for (const ImageKey& key : uploads) {
+        scene::Image& source = model.images[key.image];
+        const std::vector<uint8_t>* level0 = &source.rgba;
+        const std::vector<uint8_t>* mips = key.srgb ? &source.srgb_mips : &source.linear_mips;
+        if (key.packed_with != ImageKey::SINGLE) {
+            const scene::Image& mr = model.images[key.packed_with];
+            packed.resize(source.rgba.size());
+            packed_mips.resize(source.linear_mips.size());
+            pack_normal_with_metallic_roughness(packed.data(), source.rgba.data(), mr.rgba.data(), packed.size() / 4);
+            pack_normal_with_metallic_roughness(packed_mips.data(), source.linear_mips.data(),
+                                                mr.linear_mips.data(), packed_mips.size() / 4);
+            level0 = &packed;
+            mips = &packed_mips;
         }
-        // The GPU has its copy: the CPU one is not needed again.
-        std::vector<uint8_t>().swap(source.rgba);
-        std::vector<uint8_t>().swap(source.srgb_mips);
-        std::vector<uint8_t>().swap(source.linear_mips);
+        VkExtent2D extent{source.width, source.height};
+        vk::ImageDesc desc{extent, key.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, usage,
+                           VK_IMAGE_ASPECT_COLOR_BIT, mips->empty() ? 1 : vk::full_mip_count(extent)};
+        auto [it, inserted] = images_.emplace(key, vk::Image(context_, desc));
+        upload(it->second, *level0, *mips);
+
+        for (uint32_t index : {key.image, key.packed_with}) {
+            if (index == ImageKey::SINGLE || --pending[index] > 0)
+                continue;
+            // The GPU has every copy it needs: the CPU one is not needed again.
+            scene::Image& done = model.images[index];
+            std::vector<uint8_t>().swap(done.rgba);
+            std::vector<uint8_t>().swap(done.srgb_mips);
+            std::vector<uint8_t>().swap(done.linear_mips);
+        }
     }
+    std::vector<uint8_t>().swap(packed);
+    std::vector<uint8_t>().swap(packed_mips);
 }
 
 VkSampler GpuModel::sampler_for(const scene::Sampler& desc) {
@@ -223,37 +302,23 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
             (material.gloss_in_specular_alpha ? gpu::MATERIAL_GLOSS_IN_SPECULAR_ALPHA : 0u) |
             (material.double_sided ? gpu::MATERIAL_DOUBLE_SIDED : 0u) |
             (material.normal.valid() ? 0u : gpu::MATERIAL_UNLIT_NORMALS) |
-            (material.emissive.valid() ? gpu::MATERIAL_EMISSIVE_MAP : 0u);
+            (material.emissive.valid() ? gpu::MATERIAL_EMISSIVE_MAP : 0u) |
+            (packs_normal_with_metallic_roughness(model, material) ? gpu::MATERIAL_NORMAL_IN_SPECULAR_MAP : 0u);
 
         VkDescriptorSet set = vk::allocate_set(context_.device, pool_, layout);
         writer.uniform_buffer(gpu::BINDING_MATERIAL, material_blocks_.handle(), stride * m,
                               sizeof(gpu::MaterialBlock));
-        struct Slot {
-            const scene::TextureRef& ref;
-            uint32_t slot;
-            uint32_t binding;
-            bool srgb;
-            const vk::Image& neutral;
-        };
-        bool specular_srgb = material.workflow != scene::SpecularWorkflow::MetallicRoughness;
-        const Slot slots[] = {
-            {material.diffuse, gpu::SLOT_DIFFUSE, gpu::BINDING_DIFFUSE_MAP, true, white_},
-            {material.specular, gpu::SLOT_SPECULAR, gpu::BINDING_SPECULAR_MAP, specular_srgb, white_},
-            {material.normal, gpu::SLOT_NORMAL, gpu::BINDING_NORMAL_MAP, false, flat_normal_},
-            {material.emissive, gpu::SLOT_EMISSIVE, gpu::BINDING_EMISSIVE_MAP, true, white_},
-        };
-        for (const Slot& slot : slots) {
+        for (const MaterialSlot& slot : slots_of(material)) {
             block.uv_transform[slot.slot * 2] = row(slot.ref.transform_row0);
             block.uv_transform[slot.slot * 2 + 1] = row(slot.ref.transform_row1);
             features |= (slot.ref.texcoord & 1u) << (gpu::MATERIAL_UV1_SHIFT + slot.slot);
             if (slot.ref.transform_row0 != glm::vec3(1, 0, 0) || slot.ref.transform_row1 != glm::vec3(0, 1, 0))
                 features |= gpu::MATERIAL_UV_TRANSFORM;
-            VkImageView view = slot.neutral.view();
+            VkImageView view = (slot.slot == gpu::SLOT_NORMAL ? flat_normal_ : white_).view();
             VkSampler sampler = sampler_for(scene::Sampler{});
             if (slot.ref.valid()) {
-                const scene::Texture& texture = model.textures[static_cast<size_t>(slot.ref.texture)];
-                view = images_.at({texture.image, slot.srgb}).view();
-                sampler = sampler_for(texture.sampler);
+                view = images_.at(image_key(model, material, slot)).view();
+                sampler = sampler_for(model.textures[static_cast<size_t>(slot.ref.texture)].sampler);
             }
             writer.sampled_image(slot.binding, view, sampler);
         }

@@ -1,11 +1,13 @@
 // render::GpuModel: a scene::Model's GPU resources: vertex and index buffers, textures with full
 // mip chains, samplers, and one descriptor set (set 1) per material.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <vector>
 
+#include "interface.h"
 #include "scene/model.h"
 #include "vk/context.h"
 #include "vk/resources.h"
@@ -39,8 +41,25 @@ public:
     const std::vector<GpuMaterial>& materials() const { return materials_; }
 
 private:
-    // An image's upload in one colour space; key = (image index, srgb).
-    using ImageKey = std::pair<uint32_t, bool>;
+    // One uploaded image: model image `image` in one colour space, or packed with image
+    // `packed_with` (a normal map with a metallic-roughness map).
+    struct ImageKey {
+        static constexpr uint32_t SINGLE = UINT32_MAX;
+        uint32_t image = 0;
+        uint32_t packed_with = SINGLE;
+        bool srgb = false;
+        auto operator<=>(const ImageKey&) const = default;
+    };
+    // A material's texture slot: which texture, its shader slot and binding, and its colour space.
+    struct MaterialSlot {
+        const scene::TextureRef& ref;
+        uint32_t slot;
+        uint32_t binding;
+        bool srgb;
+    };
+    static std::array<MaterialSlot, gpu::TEXTURE_SLOTS> slots_of(const scene::Material& material);
+    // The image a valid slot samples.
+    static ImageKey image_key(const scene::Model& model, const scene::Material& material, const MaterialSlot& slot);
     VkSampler sampler_for(const scene::Sampler& sampler);
     void upload_geometry(const scene::Model& model);
     void upload_images(scene::Model& model);
