@@ -11,6 +11,9 @@
 #                         normal map, tangent.w = -1, no baseColorTexture)
 #   alpha_modes.gltf      an opaque back wall, a MASK quad (discs) and a BLEND quad (alpha 0.5)
 #   double_sided.gltf     a double-sided quad and a single-sided one, to be seen from behind
+#   mr_normal_quad*.gltf  normal_quad with a metallic-roughness map: on the normal map's uv set
+#                         (the renderer packs the two into one image) and on TEXCOORD_1, the
+#                         same coordinates (kept apart): the two must render alike
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -86,6 +89,16 @@ studs() {
     done
   done
 }
+# Metallic-roughness map: roughness (green) 0.19 on the left half, 0.75 on the right; metallic
+# (blue) 0 on the top half, 1 on the bottom.
+bands() {
+  local x y
+  for ((y = 0; y < SIZE; y++)); do
+    for ((x = 0; x < SIZE; x++)); do
+      printf 'ff%s%s' "$( ((x < SIZE / 2)) && echo 30 || echo c0)" "$( ((y < SIZE / 2)) && echo 00 || echo ff)"
+    done
+  done
+}
 # Orange discs on a transparent background, 4x4, for alphaMode MASK.
 discs() {
   local x y dx dy
@@ -103,6 +116,7 @@ quadrants > "$tmp/q"; write_png quadrants.png $SIZE $SIZE 2 "$tmp/q"
 studs 1 > "$tmp/s"; write_png studs_normal.png $SIZE $SIZE 2 "$tmp/s"
 studs 0 > "$tmp/f"; write_png studs_normal_green_down.png $SIZE $SIZE 2 "$tmp/f"
 discs > "$tmp/d"; write_png discs.png $SIZE $SIZE 6 "$tmp/d"
+bands > "$tmp/b"; write_png metal_rough_bands.png $SIZE $SIZE 2 "$tmp/b"
 
 # --- geometry: quads.bin ---------------------------------------------------------------------
 # offset 0 POSITION, 48 NORMAL, 96 TANGENT w=+1, 160 TANGENT w=-1, 224 TEXCOORD_0, 256 indices.
@@ -137,11 +151,13 @@ COMMON='"asset": {"version": "2.0", "generator": "vkphong tests/data/golden_mode
   ],
   "samplers": [{"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 10497}]'
 
-# A primitive with material M; TANGENT_ACCESSOR empty leaves the attribute out.
-primitive() { # primitive MATERIAL [TANGENT_ACCESSOR]
-  local tangent=${2:+, \"TANGENT\": $2}
-  printf '{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 4%s}, "indices": 5, "material": %s}' \
-    "$tangent" "$1"
+# A primitive with material M; TANGENT_ACCESSOR empty leaves the attribute out. TEXCOORD_1, when
+# asked for, repeats TEXCOORD_0.
+primitive() { # primitive MATERIAL [TANGENT_ACCESSOR] [WITH_TEXCOORD_1(0|1)]
+  local tangent=${2:+, \"TANGENT\": $2} texcoord1=''
+  ((${3:-0})) && texcoord1=', "TEXCOORD_1": 4'
+  printf '{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 4%s%s}, "indices": 5, "material": %s}' \
+    "$tangent" "$texcoord1" "$1"
 }
 
 # normal_quad: one quad; arguments pick the normal-map image, the tangent accessor and whether
@@ -167,6 +183,26 @@ normal_quad normal_quad.gltf studs_normal.png 2 1
 normal_quad normal_quad_green_down.gltf studs_normal_green_down.png 2 1
 normal_quad normal_quad_tangent_w_flipped.gltf studs_normal.png 3 1
 normal_quad normal_quad_no_base_colour.gltf studs_normal.png 2 0
+
+# mr_normal_quad: normal_quad's material with a metallic-roughness map read through TEXCOORD_N.
+mr_normal_quad() { # mr_normal_quad OUT N
+  cat > "$1" <<JSON
+{
+  $COMMON,
+  "images": [{"uri": "quadrants.png"}, {"uri": "studs_normal.png"}, {"uri": "metal_rough_bands.png"}],
+  "textures": [{"sampler": 0, "source": 0}, {"sampler": 0, "source": 1}, {"sampler": 0, "source": 2}],
+  "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+                                          "metallicRoughnessTexture": {"index": 2, "texCoord": $2}},
+                 "normalTexture": {"index": 1}}],
+  "meshes": [{"primitives": [$(primitive 0 2 1)]}],
+  "nodes": [{"mesh": 0}],
+  "scenes": [{"nodes": [0]}],
+  "scene": 0
+}
+JSON
+}
+mr_normal_quad mr_normal_quad.gltf 0
+mr_normal_quad mr_normal_quad_texcoord1.gltf 1
 
 cat > alpha_modes.gltf <<JSON
 {
