@@ -137,7 +137,7 @@ int run_bench(const BenchOptions& options) {
         ViewOptions view;
         view.scene = options.scene;
         view.present_mode = "immediate"; // measure the renderer, not the display's refresh
-        view.frames = options.warmup + options.frames;
+        view.frames = options.warmup + options.frames + 1; // N frame periods lie between N + 1 presents
         view.paused = true;
         ViewerStats stats;
         int code = run_viewer(view, &stats);

@@ -169,6 +169,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
         bool swapchain_ok = false;
         uint32_t presented = 0, slot = 0;
         auto last = std::chrono::steady_clock::now();
+        std::chrono::steady_clock::time_point last_present;
         double restore_at = -1.0, title_clock = 0.0;
         uint32_t title_frames = 0;
 
@@ -230,7 +231,6 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                 state.time += dt;
             poll_movement(window, state, dt);
 
-            auto frame_start = std::chrono::steady_clock::now();
             VkCommandBuffer cmd = renderer.begin_frame(slot);
             uint32_t index = 0;
             if (!swapchain.acquire(image_available[slot], index)) {
@@ -269,10 +269,11 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                 state.screenshot_requested = false;
             }
             if (stats) {
-                renderer.wait_idle();
-                stats->frame_ms.push_back(
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start)
-                        .count());
+                auto presented_at = std::chrono::steady_clock::now();
+                if (presented > 0)
+                    stats->frame_ms.push_back(
+                        std::chrono::duration<double, std::milli>(presented_at - last_present).count());
+                last_present = presented_at;
             }
             if (!present_ok)
                 swapchain_ok = false;

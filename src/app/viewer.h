@@ -24,7 +24,9 @@ struct ViewOptions {
 struct ViewerStats {
     std::string device;
     std::string driver;
-    std::vector<double> frame_ms; // wall time of each frame, the queue drained after its present
+    // Time from each present to the next, as the viewer runs (frames in flight, no draining): the
+    // frame period a user sees, which an fps counter inverts.
+    std::vector<double> frame_ms;
 };
 
 // Runs the viewer until the window closes or `frames` are presented; returns the exit code.

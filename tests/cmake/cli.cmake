@@ -53,3 +53,11 @@ set_tests_properties(cli.frame_sequence PROPERTIES PASS_REGULAR_EXPRESSION "seq_
 add_test(NAME cli.install
   COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CLI_OUT}/prefix
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_check.cmake)
+
+# `vkphong bench`: the JSON report, headless and through the viewer's swapchain under Xvfb.
+foreach(mode headless window)
+  add_test(NAME bench.report_${mode}
+    COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DMODE=${mode}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench_check.cmake)
+endforeach()
+set_tests_properties(bench.report_window PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
