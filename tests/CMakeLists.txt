@@ -29,6 +29,7 @@ endif()
 vkphong_unit_tests(scene vkphong_scene)
 vkphong_unit_tests(image vkphong_image)
 vkphong_unit_tests(vk vkphong_vk)
+vkphong_unit_tests(render vkphong_render)
 vkphong_unit_tests(app vkphong_app)
 
 # Command-line and end-to-end tests: each feature keeps its own tests/cmake/*.cmake.

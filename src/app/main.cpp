@@ -1,5 +1,12 @@
+#include <malloc.h>
+
 #include "app/cli.h"
 
 int main(int argc, char** argv) {
+    // Decoded images and their mip chains (megabytes each) are freed as soon as they are uploaded.
+    // glibc's default threshold rises after the first such free, after which big blocks come from
+    // heap arenas that keep freed pages; a fixed threshold keeps them in mappings that go back
+    // to the system at once, so they do not add to the peak memory of the upload that follows.
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
     return app::run(argc, argv);
 }

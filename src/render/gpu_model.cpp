@@ -7,6 +7,7 @@
 #include <span>
 
 #include "interface.h"
+#include "render/image_upload.h"
 #include "scene/mipmaps.h"
 #include "vk/check.h"
 #include "vk/descriptors.h"
@@ -38,33 +39,9 @@ VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
     return (value + alignment - 1) / alignment * alignment;
 }
 
-// Records the copy of every mip level, packed from the start of `staging` (level 0, then the
-// chain of scene/mipmaps.h), ending the whole image in SHADER_READ_ONLY_OPTIMAL.
-void record_upload(VkCommandBuffer cmd, VkBuffer staging, const vk::Image& target) {
-    const vk::ImageDesc& desc = target.desc();
-    VkImage image = target.handle();
-    vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                   {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
-                    VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
-    std::vector<VkBufferImageCopy> copies;
-    VkDeviceSize offset = 0;
-    for (uint32_t level = 0; level < desc.mip_levels; ++level) {
-        uint32_t width = scene::mip_size(desc.extent.width, level);
-        uint32_t height = scene::mip_size(desc.extent.height, level);
-        VkBufferImageCopy copy{};
-        copy.bufferOffset = offset;
-        copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-        copy.imageExtent = {width, height, 1};
-        copies.push_back(copy);
-        offset += VkDeviceSize(width) * height * 4;
-    }
-    vkCmdCopyBufferToImage(cmd, staging, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(copies.size()),
-                           copies.data());
-    vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                   {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-}
+// The staging buffer images go through: large images are copied in bands of rows, so its size,
+// not the largest image's, is what the upload adds to peak memory.
+constexpr VkDeviceSize STAGING_BYTES = 4u << 20;
 
 gpu::vec4 row(const glm::vec3& r) {
     return {r.x, r.y, r.z, 0.0f};
@@ -184,57 +161,47 @@ void GpuModel::upload_images(scene::Model& model) {
         }
     }
     std::vector<uint32_t> pending(model.images.size(), 0);
-    VkDeviceSize staging_size = 4;
+    VkDeviceSize largest_row = 4;
     for (const ImageKey& key : uploads) {
-        const scene::Image& image = model.images[key.image];
         ++pending[key.image];
         if (key.packed_with != ImageKey::SINGLE)
             ++pending[key.packed_with];
-        staging_size = std::max<VkDeviceSize>(
-            staging_size, image.rgba.size() + std::max(image.srgb_mips.size(), image.linear_mips.size()));
+        largest_row = std::max<VkDeviceSize>(largest_row, VkDeviceSize(model.images[key.image].width) * 4);
     }
-
-    // One staging buffer, as large as the largest image with its mips, reused for each upload in
-    // turn: peak memory stays near the images' own size instead of twice it.
-    vk::Buffer staging(context_, staging_size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+    vk::Buffer staging(context_, std::max(STAGING_BYTES, largest_row), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    auto upload = [&](const vk::Image& image, std::span<const uint8_t> level0,
-                      std::span<const uint8_t> mips) {
-        auto* mapped = static_cast<uint8_t*>(staging.mapped());
-        std::memcpy(mapped, level0.data(), level0.size());
-        if (!mips.empty())
-            std::memcpy(mapped + level0.size(), mips.data(), mips.size());
-        context_.submit_once([&](VkCommandBuffer cmd) { record_upload(cmd, staging.handle(), image); });
+    // A reader of the stream upload_levels asks for: level 0 from `level0`, the rest from `mips`.
+    auto stream = [](const std::vector<uint8_t>& level0, const std::vector<uint8_t>& mips) {
+        return [&level0, &mips](size_t offset) {
+            return offset < level0.size() ? level0.data() + offset : mips.data() + (offset - level0.size());
+        };
     };
-    static const uint8_t white_texel[4] = {255, 255, 255, 255};
-    static const uint8_t flat_normal_texel[4] = {128, 128, 255, 255};
-    white_ = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
-    upload(white_, white_texel, {});
-    flat_normal_ =
-        vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
-    upload(flat_normal_, flat_normal_texel, {});
+    static const std::vector<uint8_t> white_texel = {255, 255, 255, 255}, flat_normal_texel = {128, 128, 255, 255};
+    for (auto [image, texel] : {std::pair(&white_, &white_texel), std::pair(&flat_normal_, &flat_normal_texel)}) {
+        *image = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
+        upload_levels(context_, staging, *image,
+                      [&](uint8_t* out, size_t, size_t bytes) { std::memcpy(out, texel->data(), bytes); });
+    }
 
-    std::vector<uint8_t> packed, packed_mips;
     for (const ImageKey& key : uploads) {
         scene::Image& source = model.images[key.image];
-        const std::vector<uint8_t>* level0 = &source.rgba;
-        const std::vector<uint8_t>* mips = key.srgb ? &source.srgb_mips : &source.linear_mips;
-        if (key.packed_with != ImageKey::SINGLE) {
-            const scene::Image& mr = model.images[key.packed_with];
-            packed.resize(source.rgba.size());
-            packed_mips.resize(source.linear_mips.size());
-            pack_normal_with_metallic_roughness(packed.data(), source.rgba.data(), mr.rgba.data(), packed.size() / 4);
-            pack_normal_with_metallic_roughness(packed_mips.data(), source.linear_mips.data(),
-                                                mr.linear_mips.data(), packed_mips.size() / 4);
-            level0 = &packed;
-            mips = &packed_mips;
-        }
+        const std::vector<uint8_t>& mips = key.srgb ? source.srgb_mips : source.linear_mips;
         VkExtent2D extent{source.width, source.height};
         vk::ImageDesc desc{extent, key.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, usage,
-                           VK_IMAGE_ASPECT_COLOR_BIT, mips->empty() ? 1 : vk::full_mip_count(extent)};
+                           VK_IMAGE_ASPECT_COLOR_BIT, mips.empty() ? 1 : vk::full_mip_count(extent)};
         auto [it, inserted] = images_.emplace(key, vk::Image(context_, desc));
-        upload(it->second, *level0, *mips);
+        auto at = stream(source.rgba, mips);
+        if (key.packed_with == ImageKey::SINGLE) {
+            upload_levels(context_, staging, it->second,
+                          [&](uint8_t* out, size_t offset, size_t bytes) { std::memcpy(out, at(offset), bytes); });
+        } else {
+            const scene::Image& mr = model.images[key.packed_with];
+            auto mr_at = stream(mr.rgba, mr.linear_mips);
+            upload_levels(context_, staging, it->second, [&](uint8_t* out, size_t offset, size_t bytes) {
+                pack_normal_with_metallic_roughness(out, at(offset), mr_at(offset), bytes / 4);
+            });
+        }
 
         for (uint32_t index : {key.image, key.packed_with}) {
             if (index == ImageKey::SINGLE || --pending[index] > 0)
@@ -246,8 +213,6 @@ void GpuModel::upload_images(scene::Model& model) {
             std::vector<uint8_t>().swap(done.linear_mips);
         }
     }
-    std::vector<uint8_t>().swap(packed);
-    std::vector<uint8_t>().swap(packed_mips);
 }
 
 VkSampler GpuModel::sampler_for(const scene::Sampler& desc) {

@@ -1,0 +1,23 @@
+// render::upload_levels: an RGBA8 image and its mip chain copied to the device through a staging
+// buffer that may be much smaller than the image.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+#include "vk/context.h"
+#include "vk/resources.h"
+
+namespace render {
+
+// Writes `bytes` bytes of an image's level stream, from byte `offset`, to `out`.
+using LevelReader = std::function<void(uint8_t* out, size_t offset, size_t bytes)>;
+
+// Uploads every mip level of `target`, read as one stream of tightly packed RGBA8 rows (level 0,
+// then the chain of scene/mipmaps.h), and leaves the whole image in SHADER_READ_ONLY_OPTIMAL.
+// Rows go in bands that fill `staging` (at least one row of level 0 must fit), each band's copy
+// waited for before the next refills it; no reader call spans two levels.
+void upload_levels(const vk::Context& context, const vk::Buffer& staging, const vk::Image& target,
+                   const LevelReader& read);
+
+} // namespace render
