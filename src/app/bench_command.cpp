@@ -108,6 +108,14 @@ nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene,
         if (auto gpu_ms = session.last_gpu_ms())
             gpu.push_back(*gpu_ms);
     }
+    if (auto statistics = session.last_statistics()) {
+        VkExtent2D size = scene.size;
+        result["pipeline_statistics"] = {
+            {"rasterised_triangles", statistics->clipped_primitives},
+            {"fragment_invocations", statistics->fragment_invocations},
+            {"fragment_invocations_per_target_pixel",
+             double(statistics->fragment_invocations) / (double(size.width) * size.height)}};
+    }
     double median_frame = summarise(wall)["median"].get<double>();
     result["frame_ms"] = {{"wall", summarise(wall)}, {"gpu", summarise(gpu)}};
 

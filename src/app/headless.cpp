@@ -27,11 +27,20 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
         info.queryCount = 2;
         VK_CHECK(vkCreateQueryPool(context_.device, &info, nullptr, &timestamps_));
     }
+    if (context_.pipeline_statistics) {
+        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        info.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
+        info.queryCount = 1;
+        info.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT |
+                                  VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT;
+        VK_CHECK(vkCreateQueryPool(context_.device, &info, nullptr, &statistics_));
+    }
 }
 
 HeadlessSession::~HeadlessSession() {
     renderer_.wait_idle();
     vkDestroyQueryPool(context_.device, timestamps_, nullptr);
+    vkDestroyQueryPool(context_.device, statistics_, nullptr);
 }
 
 render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
@@ -43,7 +52,13 @@ render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
         vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
     }
+    if (statistics_) {
+        vkCmdResetQueryPool(cmd, statistics_, 0, 1);
+        vkCmdBeginQuery(cmd, statistics_, 0, 0);
+    }
     render::DrawStats stats = renderer_.record(cmd, 0, target_.target(), state, scene_.config.light_cubes);
+    if (statistics_)
+        vkCmdEndQuery(cmd, statistics_, 0);
     if (read_back)
         target_.record_readback(cmd);
     if (timestamps_)
@@ -67,6 +82,16 @@ std::optional<double> HeadlessSession::last_gpu_ms() const {
                               VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
         return std::nullopt;
     return double(ticks[1] - ticks[0]) * context_.properties.limits.timestampPeriod * 1e-6;
+}
+
+std::optional<HeadlessSession::Statistics> HeadlessSession::last_statistics() const {
+    if (!statistics_)
+        return std::nullopt;
+    uint64_t values[2] = {}; // in bit order: clipping primitives, then fragment shader invocations
+    if (vkGetQueryPoolResults(context_.device, statistics_, 0, 1, sizeof(values), values, sizeof(values),
+                              VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+        return std::nullopt;
+    return Statistics{values[0], values[1]};
 }
 
 } // namespace app

@@ -32,6 +32,12 @@ public:
     void read_pixels(image::Rgba8Image& image) const;
     // GPU time of the last frame from timestamp queries; empty when the queue has no timestamps.
     std::optional<double> last_gpu_ms() const;
+    // The last frame's pipeline statistics; empty when the device has no such queries.
+    struct Statistics {
+        uint64_t clipped_primitives = 0;     // triangles that reached the rasteriser
+        uint64_t fragment_invocations = 0;   // as the driver counts them (lavapipe: per shaded lane)
+    };
+    std::optional<Statistics> last_statistics() const;
 
     const vk::Context& context() const { return context_; }
     const vk::PipelineCache& pipeline_cache() const { return cache_; }
@@ -47,6 +53,7 @@ private:
     render::GpuModel gpu_model_;
     render::OffscreenTarget target_;
     VkQueryPool timestamps_ = VK_NULL_HANDLE;
+    VkQueryPool statistics_ = VK_NULL_HANDLE;
 };
 
 } // namespace app

@@ -305,6 +305,8 @@ void Context::create_device(const ContextOptions& options) {
     VkPhysicalDeviceFeatures supported{};
     vkGetPhysicalDeviceFeatures(physical_device, &supported);
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
+    features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
+    pipeline_statistics = supported.pipelineStatisticsQuery == VK_TRUE;
 
     std::vector<const char*> extensions;
     if (options.need_swapchain)

@@ -45,6 +45,7 @@ public:
     VkDevice device = VK_NULL_HANDLE;
     uint32_t queue_family = 0;
     VkQueue queue = VK_NULL_HANDLE;
+    bool pipeline_statistics = false; // the pipelineStatisticsQuery feature is on (bench uses it)
 
     // Records commands with `record`, submits them and waits for completion.
     void submit_once(const std::function<void(VkCommandBuffer)>& record) const;

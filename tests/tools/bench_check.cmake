@@ -62,4 +62,8 @@ if(MODE STREQUAL "headless")
   foreach(field cold with_cache at_startup)
     expect_number(0 pipelines_ms ${field})
   endforeach()
+  # lavapipe has pipeline statistics: the frame rasterises triangles and shades fragments.
+  expect_number(1 pipeline_statistics rasterised_triangles)
+  expect_number(1 pipeline_statistics fragment_invocations)
+  expect_number(0.01 pipeline_statistics fragment_invocations_per_target_pixel)
 endif()
