@@ -144,7 +144,7 @@ int run_bench(const BenchOptions& options) {
     if (options.window) {
         ViewOptions view;
         view.scene = options.scene;
-        view.present_mode = "immediate"; // measure the renderer, not the display's refresh
+        view.present_mode = "immediate";                   // measure the renderer, not the display's refresh
         view.frames = options.warmup + options.frames + 1; // N frame periods lie between N + 1 presents
         view.paused = true;
         ViewerStats stats;
@@ -175,7 +175,7 @@ void register_bench_command(CLI::App& root, CommandAction& selected) {
     command->add_option("--warmup", options->warmup, "frames drawn before measuring (default 10)")
         ->check(CLI::Range(0u, 100000u));
     command->add_flag("--window", options->window,
-                      "measure through the viewer's swapchain (needs a display)");
+                      "measure through the viewer's swapchain, present to present (needs a display)");
     command->add_flag("--load-only", options->load_only, "only load the model and time the load stages");
     command->callback([&selected, options] { selected = [options] { return run_bench(*options); }; });
 }

@@ -34,8 +34,8 @@ public:
     std::optional<double> last_gpu_ms() const;
     // The last frame's pipeline statistics; empty when the device has no such queries.
     struct Statistics {
-        uint64_t clipped_primitives = 0;     // triangles that reached the rasteriser
-        uint64_t fragment_invocations = 0;   // as the driver counts them (lavapipe: per shaded lane)
+        uint64_t clipped_primitives = 0;   // triangles that reached the rasteriser
+        uint64_t fragment_invocations = 0; // as the driver counts them (lavapipe: per shaded lane)
     };
     std::optional<Statistics> last_statistics() const;
 

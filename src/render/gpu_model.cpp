@@ -1,9 +1,9 @@
 #include "render/gpu_model.h"
 
 #include <algorithm>
-#include <set>
 #include <chrono>
 #include <cstring>
+#include <set>
 #include <span>
 
 #include "interface.h"
@@ -68,7 +68,8 @@ bool packs_normal_with_metallic_roughness(const scene::Model& model, const scene
 
 // Interleaves `texels` RGBA8 texels of a normal map and a metallic-roughness map as
 // packs_normal_with_metallic_roughness describes.
-void pack_normal_with_metallic_roughness(uint8_t* out, const uint8_t* normal, const uint8_t* mr, size_t texels) {
+void pack_normal_with_metallic_roughness(uint8_t* out, const uint8_t* normal, const uint8_t* mr,
+                                         size_t texels) {
     for (size_t i = 0; i < texels; ++i) {
         out[4 * i + 0] = normal[4 * i + 0];
         out[4 * i + 1] = normal[4 * i + 1];
@@ -177,8 +178,10 @@ void GpuModel::upload_images(scene::Model& model) {
             return offset < level0.size() ? level0.data() + offset : mips.data() + (offset - level0.size());
         };
     };
-    static const std::vector<uint8_t> white_texel = {255, 255, 255, 255}, flat_normal_texel = {128, 128, 255, 255};
-    for (auto [image, texel] : {std::pair(&white_, &white_texel), std::pair(&flat_normal_, &flat_normal_texel)}) {
+    static const std::vector<uint8_t> white_texel = {255, 255, 255, 255},
+                                      flat_normal_texel = {128, 128, 255, 255};
+    for (auto [image, texel] :
+         {std::pair(&white_, &white_texel), std::pair(&flat_normal_, &flat_normal_texel)}) {
         *image = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
         upload_levels(context_, staging, *image,
                       [&](uint8_t* out, size_t, size_t bytes) { std::memcpy(out, texel->data(), bytes); });
@@ -193,8 +196,9 @@ void GpuModel::upload_images(scene::Model& model) {
         auto [it, inserted] = images_.emplace(key, vk::Image(context_, desc));
         auto at = stream(source.rgba, mips);
         if (key.packed_with == ImageKey::SINGLE) {
-            upload_levels(context_, staging, it->second,
-                          [&](uint8_t* out, size_t offset, size_t bytes) { std::memcpy(out, at(offset), bytes); });
+            upload_levels(context_, staging, it->second, [&](uint8_t* out, size_t offset, size_t bytes) {
+                std::memcpy(out, at(offset), bytes);
+            });
         } else {
             const scene::Image& mr = model.images[key.packed_with];
             auto mr_at = stream(mr.rgba, mr.linear_mips);
@@ -262,13 +266,15 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         block.params = {material.alpha_cutoff, material.metallic_factor, material.roughness_factor,
                         shininess_override.value_or(0.0f)};
         uint32_t features =
-            (material.workflow == scene::SpecularWorkflow::MetallicRoughness ? gpu::MATERIAL_METALLIC_ROUGHNESS
-                                                                             : 0u) |
+            (material.workflow == scene::SpecularWorkflow::MetallicRoughness
+                 ? gpu::MATERIAL_METALLIC_ROUGHNESS
+                 : 0u) |
             (material.gloss_in_specular_alpha ? gpu::MATERIAL_GLOSS_IN_SPECULAR_ALPHA : 0u) |
             (material.double_sided ? gpu::MATERIAL_DOUBLE_SIDED : 0u) |
             (material.normal.valid() ? 0u : gpu::MATERIAL_UNLIT_NORMALS) |
             (material.emissive.valid() ? gpu::MATERIAL_EMISSIVE_MAP : 0u) |
-            (packs_normal_with_metallic_roughness(model, material) ? gpu::MATERIAL_NORMAL_IN_SPECULAR_MAP : 0u);
+            (packs_normal_with_metallic_roughness(model, material) ? gpu::MATERIAL_NORMAL_IN_SPECULAR_MAP
+                                                                   : 0u);
 
         VkDescriptorSet set = vk::allocate_set(context_.device, pool_, layout);
         writer.uniform_buffer(gpu::BINDING_MATERIAL, material_blocks_.handle(), stride * m,
@@ -277,7 +283,8 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
             block.uv_transform[slot.slot * 2] = row(slot.ref.transform_row0);
             block.uv_transform[slot.slot * 2 + 1] = row(slot.ref.transform_row1);
             features |= (slot.ref.texcoord & 1u) << (gpu::MATERIAL_UV1_SHIFT + slot.slot);
-            if (slot.ref.transform_row0 != glm::vec3(1, 0, 0) || slot.ref.transform_row1 != glm::vec3(0, 1, 0))
+            if (slot.ref.transform_row0 != glm::vec3(1, 0, 0) ||
+                slot.ref.transform_row1 != glm::vec3(0, 1, 0))
                 features |= gpu::MATERIAL_UV_TRANSFORM;
             VkImageView view = (slot.slot == gpu::SLOT_NORMAL ? flat_normal_ : white_).view();
             VkSampler sampler = sampler_for(scene::Sampler{});

@@ -59,7 +59,8 @@ private:
     };
     static std::array<MaterialSlot, gpu::TEXTURE_SLOTS> slots_of(const scene::Material& material);
     // The image a valid slot samples.
-    static ImageKey image_key(const scene::Model& model, const scene::Material& material, const MaterialSlot& slot);
+    static ImageKey image_key(const scene::Model& model, const scene::Material& material,
+                              const MaterialSlot& slot);
     VkSampler sampler_for(const scene::Sampler& sampler);
     void upload_geometry(const scene::Model& model);
     void upload_images(scene::Model& model);

@@ -23,16 +23,17 @@ void upload_levels(const vk::Context& context, const vk::Buffer& staging, const 
                            {first ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                             VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                             first ? VK_PIPELINE_STAGE_2_NONE : VK_PIPELINE_STAGE_2_COPY_BIT,
-                            first ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                            VK_ACCESS_2_TRANSFER_WRITE_BIT});
+                            first ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
             if (!copies.empty())
                 vkCmdCopyBufferToImage(cmd, staging.handle(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                        uint32_t(copies.size()), copies.data());
             if (last)
                 vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                               {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+                               {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
         });
         copies.clear();
         used = 0;
@@ -47,7 +48,8 @@ void upload_levels(const vk::Context& context, const vk::Buffer& staging, const 
         for (uint32_t row = 0; row < height;) {
             if (staging.size() - used < row_bytes)
                 flush(false);
-            uint32_t rows = uint32_t(std::min<VkDeviceSize>(height - row, (staging.size() - used) / row_bytes));
+            uint32_t rows =
+                uint32_t(std::min<VkDeviceSize>(height - row, (staging.size() - used) / row_bytes));
             VkDeviceSize bytes = rows * row_bytes;
             read(mapped + used, stream_offset, size_t(bytes));
             VkBufferImageCopy copy{};

@@ -61,7 +61,8 @@ VkPipelineLayout create_pipeline_layout(VkDevice device, std::initializer_list<V
 } // namespace
 
 LitVariant::LitVariant(const GpuMaterial& gpu_material, const scene::FrameState& frame)
-    : alpha_mode(gpu_material.alpha_mode), material(gpu_material.features), point_lights(frame.points.count.x),
+    : alpha_mode(gpu_material.alpha_mode), material(gpu_material.features),
+      point_lights(frame.points.count.x),
       light_kinds((frame.directional.direction.w > 0.0f ? gpu::LIGHT_DIRECTIONAL : 0u) |
                   (frame.spot.position.w > 0.0f ? gpu::LIGHT_SPOT : 0u)),
       shading(frame.camera.options.x), debug_view(frame.camera.options.y) {}

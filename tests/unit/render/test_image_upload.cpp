@@ -57,8 +57,8 @@ std::vector<Level> upload_and_compare(uint32_t width, uint32_t height, VkDeviceS
         context.submit_once([&](VkCommandBuffer cmd) {
             vk::transition(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
                            {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
-                            VK_ACCESS_2_TRANSFER_READ_BIT});
+                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                            VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
             std::vector<VkBufferImageCopy> copies;
             for (uint32_t level = 0; level < levels.size(); ++level) {
                 VkBufferImageCopy copy{};
@@ -67,8 +67,8 @@ std::vector<Level> upload_and_compare(uint32_t width, uint32_t height, VkDeviceS
                 copy.imageExtent = {scene::mip_size(width, level), scene::mip_size(height, level), 1};
                 copies.push_back(copy);
             }
-            vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(),
-                                   uint32_t(copies.size()), copies.data());
+            vkCmdCopyImageToBuffer(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                   readback.handle(), uint32_t(copies.size()), copies.data());
         });
         const auto* bytes = static_cast<const uint8_t*>(readback.mapped());
         size_t wrong = 0, first_wrong = total;
