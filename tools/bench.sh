@@ -50,8 +50,7 @@ for scene in default helmet stress; do
       done
       for b in "${!builds[@]}"; do
         col() { printf '%s' "${results[$b]}" | while read -r json; do field "$1" <<<"$json"; done | median; }
-        gpu='-'
-        [[ $mode == headless ]] && gpu=$(col 'd["frame_ms"]["gpu"]["median"] if d["frame_ms"]["gpu"] else -1')
+        gpu=$(col 'd["frame_ms"]["gpu"]["median"] if d["frame_ms"].get("gpu") else -1')
         first='-'; upload='-'
         [[ $mode == headless ]] && first=$(col 'd["first_frame_ms"]') && upload=$(col 'd["upload_ms"]')
         echo "| $scene | $size | $mode | $(basename "${builds[$b]}") | $(col 'd["triangles"]') |" \

@@ -151,11 +151,14 @@ int run_bench(const BenchOptions& options) {
         int code = run_viewer(view, &stats);
         if (code != EXIT_OK)
             return code;
+        // Period i ends with frame i + 1's present: both lists drop the warm-up frames.
         std::vector<double>& frames = stats.frame_ms;
         frames.erase(frames.begin(), frames.begin() + std::min<size_t>(options.warmup, frames.size()));
+        std::vector<double>& gpu = stats.gpu_ms;
+        gpu.erase(gpu.begin(), gpu.begin() + std::min<size_t>(options.warmup + 1, gpu.size()));
         result["device"] = stats.device;
         result["driver"] = stats.driver;
-        result["frame_ms"] = {{"wall", summarise(frames)}};
+        result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(gpu)}};
     } else if (!options.load_only) {
         bench_headless(options, scene, validation_messages, result);
     }

@@ -11,22 +11,12 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
       renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT),
       gpu_model_(context_, scene.model, renderer_.material_layout(), scene.config.shininess,
                  &timings_.upload),
-      target_(context_, scene.size) {
+      target_(context_, scene.size), timer_(context_, 1) {
     auto start = std::chrono::steady_clock::now();
     renderer_.set_model(scene_.model, gpu_model_, scene_.expected_frame());
     timings_.pipelines_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-    uint32_t family_count = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(context_.physical_device, &family_count, nullptr);
-    std::vector<VkQueueFamilyProperties> families(family_count);
-    vkGetPhysicalDeviceQueueFamilyProperties(context_.physical_device, &family_count, families.data());
-    if (families[context_.queue_family].timestampValidBits > 0) {
-        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-        info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        info.queryCount = 2;
-        VK_CHECK(vkCreateQueryPool(context_.device, &info, nullptr, &timestamps_));
-    }
     if (context_.pipeline_statistics) {
         VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         info.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
@@ -39,7 +29,6 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
 
 HeadlessSession::~HeadlessSession() {
     renderer_.wait_idle();
-    vkDestroyQueryPool(context_.device, timestamps_, nullptr);
     vkDestroyQueryPool(context_.device, statistics_, nullptr);
 }
 
@@ -48,10 +37,7 @@ render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
     scene::FrameState state = scene::evaluate_frame(scene_.config, static_cast<float>(seconds),
                                                     float(extent.width) / float(extent.height), scene_.debug);
     VkCommandBuffer cmd = renderer_.begin_frame(0);
-    if (timestamps_) {
-        vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
-        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
-    }
+    timer_.begin(cmd, 0);
     if (statistics_) {
         vkCmdResetQueryPool(cmd, statistics_, 0, 1);
         vkCmdBeginQuery(cmd, statistics_, 0, 0);
@@ -61,8 +47,7 @@ render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
         vkCmdEndQuery(cmd, statistics_, 0);
     if (read_back)
         target_.record_readback(cmd);
-    if (timestamps_)
-        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
+    timer_.end(cmd, 0);
     renderer_.submit(0);
     renderer_.wait_idle();
     return stats;
@@ -75,13 +60,7 @@ void HeadlessSession::read_pixels(image::Rgba8Image& image) const {
 }
 
 std::optional<double> HeadlessSession::last_gpu_ms() const {
-    if (!timestamps_)
-        return std::nullopt;
-    uint64_t ticks[2] = {};
-    if (vkGetQueryPoolResults(context_.device, timestamps_, 0, 2, sizeof(ticks), ticks, sizeof(uint64_t),
-                              VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
-        return std::nullopt;
-    return double(ticks[1] - ticks[0]) * context_.properties.limits.timestampPeriod * 1e-6;
+    return timer_.ms(0);
 }
 
 std::optional<HeadlessSession::Statistics> HeadlessSession::last_statistics() const {

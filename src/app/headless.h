@@ -9,6 +9,7 @@
 #include "render/offscreen.h"
 #include "render/renderer.h"
 #include "vk/context.h"
+#include "vk/gpu_timer.h"
 #include "vk/pipeline.h"
 
 namespace app {
@@ -52,7 +53,7 @@ private:
     render::Renderer renderer_;
     render::GpuModel gpu_model_;
     render::OffscreenTarget target_;
-    VkQueryPool timestamps_ = VK_NULL_HANDLE;
+    vk::GpuTimer timer_;
     VkQueryPool statistics_ = VK_NULL_HANDLE;
 };
 

@@ -1,4 +1,5 @@
 // `vkphong view`: the windowed viewer (GLFW + swapchain), sharing the renderer with `render`.
+#include <array>
 #include <chrono>
 #include <cstring>
 #include <iostream>
@@ -19,6 +20,7 @@
 #include "render/renderer.h"
 #include "scene/input_error.h"
 #include "vk/check.h"
+#include "vk/gpu_timer.h"
 #include "vk/pipeline.h"
 #include "vk/swapchain.h"
 
@@ -90,6 +92,47 @@ void save_capture(const vk::Buffer& buffer, VkExtent2D extent, VkFormat format, 
     image::write_png(path, picture);
     std::cout << "wrote " << path << "\n";
 }
+
+// The windowed bench's GPU time per frame: a timestamp pair per frame slot, read when the slot
+// comes round again (its fence has signalled), and for the frames still in flight at the end.
+class FrameGpuTimes {
+public:
+    FrameGpuTimes(const vk::Context& context, ViewerStats* stats) : stats_(stats) {
+        if (stats)
+            timer_.emplace(context, gpu::FRAMES_IN_FLIGHT);
+    }
+    // After the slot's fence: collects its previous frame, then starts timing this one.
+    void begin(VkCommandBuffer cmd, uint32_t slot) {
+        if (!timer_)
+            return;
+        collect(slot);
+        timer_->begin(cmd, slot);
+    }
+    void end(VkCommandBuffer cmd, uint32_t slot) {
+        if (!timer_)
+            return;
+        timer_->end(cmd, slot);
+        timed_[slot] = true;
+    }
+    // With the queue idle: the frames still unread, oldest first (`next_slot` holds the oldest).
+    void finish(uint32_t next_slot) {
+        for (uint32_t i = 0; timer_ && i < gpu::FRAMES_IN_FLIGHT; ++i)
+            collect((next_slot + i) % gpu::FRAMES_IN_FLIGHT);
+    }
+
+private:
+    void collect(uint32_t slot) {
+        if (!timed_[slot])
+            return;
+        timed_[slot] = false;
+        if (std::optional<double> ms = timer_->ms(slot))
+            stats_->gpu_ms.push_back(*ms);
+    }
+
+    ViewerStats* stats_;
+    std::optional<vk::GpuTimer> timer_;
+    std::array<bool, gpu::FRAMES_IN_FLIGHT> timed_{};
+};
 
 // The automation hooks (--resize-at, --reload-shaders-at, --iconify-at) due after `presented`.
 void apply_test_hooks(const ViewOptions& options, uint32_t presented, GLFWwindow* window, ViewerState& state,
@@ -170,6 +213,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
         uint32_t presented = 0, slot = 0;
         auto last = std::chrono::steady_clock::now();
         std::chrono::steady_clock::time_point last_present;
+        FrameGpuTimes gpu_times(context, stats);
         double restore_at = -1.0, title_clock = 0.0;
         uint32_t title_frames = 0;
 
@@ -238,6 +282,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                 swapchain_ok = false;
                 continue;
             }
+            gpu_times.begin(cmd, slot);
             bool last_frame = options.frames && presented + 1 >= *options.frames;
             bool capture = (state.screenshot_requested || (last_frame && !options.screenshot.empty())) &&
                            swapchain.extent().width > 0;
@@ -258,6 +303,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
                             VK_ACCESS_2_NONE});
+            gpu_times.end(cmd, slot);
             renderer.submit(slot, image_available[slot], swapchain.render_finished(index));
             bool present_ok = swapchain.present(index);
             if (capture) {
@@ -297,6 +343,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
             }
         }
         renderer.wait_idle();
+        gpu_times.finish(slot);
         for (VkSemaphore semaphore : image_available)
             vkDestroySemaphore(context.device, semaphore, nullptr);
     }

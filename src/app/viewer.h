@@ -27,6 +27,8 @@ struct ViewerStats {
     // Time from each present to the next, as the viewer runs (frames in flight, no draining): the
     // frame period a user sees, which an fps counter inverts.
     std::vector<double> frame_ms;
+    // GPU time of each frame from timestamp queries, where the queue has them (none otherwise).
+    std::vector<double> gpu_ms;
 };
 
 // Runs the viewer until the window closes or `frames` are presented; returns the exit code.

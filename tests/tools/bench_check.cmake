@@ -52,9 +52,10 @@ if(device STREQUAL "" OR driver STREQUAL "")
   message(FATAL_ERROR "bench report names no device or driver\n${report}")
 endif()
 
+# lavapipe has timestamp queries, so every measured frame also has a GPU time.
+expect_equal(4 frame_ms gpu count)
+expect_number(0 frame_ms gpu median)
 if(MODE STREQUAL "headless")
-  # lavapipe has timestamp queries, so every measured frame also has a GPU time.
-  expect_equal(4 frame_ms gpu count)
   expect_equal(4 draw_calls) # three lit draws and the point light's cube
   foreach(field upload_ms first_frame_ms readback_ms png_encode_ms device_setup_ms)
     expect_number(0 ${field})

@@ -1,0 +1,30 @@
+// vk::GpuTimer: GPU time of recorded work from a pair of timestamp queries per slot (a frame in
+// flight), on queues that have timestamps.
+#pragma once
+#include <cstdint>
+#include <optional>
+
+#include "vk/context.h"
+
+namespace vk {
+
+class GpuTimer {
+public:
+    // No queries, and every reading empty, when the context's queue has no timestamps.
+    GpuTimer(const Context& context, uint32_t slots);
+    ~GpuTimer();
+    GpuTimer(const GpuTimer&) = delete;
+    GpuTimer& operator=(const GpuTimer&) = delete;
+
+    // Around the commands to time, in one command buffer.
+    void begin(VkCommandBuffer cmd, uint32_t slot) const;
+    void end(VkCommandBuffer cmd, uint32_t slot) const;
+    // Milliseconds between the slot's begin and end; call once its commands have completed.
+    std::optional<double> ms(uint32_t slot) const;
+
+private:
+    const Context& context_;
+    VkQueryPool pool_ = VK_NULL_HANDLE;
+};
+
+} // namespace vk
