@@ -48,7 +48,7 @@ gpu::vec4 row(const glm::vec3& r) {
 }
 
 // A metallic-roughness material whose normal map and metallic-roughness map are sampled alike (same
-// size and mip levels, uv set, transform and sampler) gets them packed into one image: rg = the
+// size, uv set, transform and sampler) gets them packed into one image: rg = the
 // normal's xy (z is rebuilt in the shader), b = roughness, a = metallic. One sample per pixel less,
 // and one image in memory less.
 bool packs_normal_with_metallic_roughness(const scene::Model& model, const scene::Material& material) {
@@ -62,8 +62,10 @@ bool packs_normal_with_metallic_roughness(const scene::Model& model, const scene
     const scene::Texture& mr_texture = model.textures[static_cast<size_t>(mr.texture)];
     const scene::Image& a = model.images[normal_texture.image];
     const scene::Image& b = model.images[mr_texture.image];
+    // Equal sizes make equal mip chains (scene/mipmaps.h); the sizes outlive the pixels, so the
+    // answer is the same before and after the upload.
     return same_sampler(normal_texture.sampler, mr_texture.sampler) && a.width == b.width &&
-           a.height == b.height && a.linear_mips.size() == b.linear_mips.size();
+           a.height == b.height;
 }
 
 // Interleaves `texels` RGBA8 texels of a normal map and a metallic-roughness map as
