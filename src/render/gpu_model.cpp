@@ -298,7 +298,7 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         }
         writer.write(context_.device, set);
         std::memcpy(static_cast<uint8_t*>(material_blocks_.mapped()) + stride * m, &block, sizeof(block));
-        materials_.push_back({set, material.alpha_mode, material.double_sided, features});
+        materials_.push_back({set, material.alpha_mode, features});
     }
 }
 

@@ -17,8 +17,8 @@ namespace render {
 struct GpuMaterial {
     VkDescriptorSet set = VK_NULL_HANDLE;
     scene::AlphaMode alpha_mode = scene::AlphaMode::Opaque;
-    bool double_sided = false;
     uint32_t features = 0; // gpu::MATERIAL_* bits: the lit pipeline's SPEC_MATERIAL
+    bool double_sided() const { return (features & gpu::MATERIAL_DOUBLE_SIDED) != 0; }
 };
 
 struct UploadTimings {

@@ -360,7 +360,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
                                         &material.set, 0, nullptr);
                 bound_material = draw.material;
             }
-            vkCmdSetCullMode(cmd, material.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+            vkCmdSetCullMode(cmd, material.double_sided() ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
             // glTF front faces are counter-clockwise; the projection's Y flip keeps that true in
             // Vulkan's framebuffer space, and a mirroring world matrix reverses it.
             vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
