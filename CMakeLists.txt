@@ -8,15 +8,21 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(VKPHONG_WERROR "Treat warnings as errors" ON)
+# Off by default: a newer compiler than CI's may warn where GCC 12 does not, and that must not stop a
+# build. tools/setup.sh and tools/test.sh (CI) turn it on.
+option(VKPHONG_WERROR "Treat warnings as errors" OFF)
 option(VKPHONG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VKPHONG_SHADER_RELOAD "The viewer's Ctrl+R recompiles the GLSL sources (links the glslang library)" ON)
 
-# Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, zeroing the rest on
-# purpose; GCC 12's -Wrestrict misfires inside libstdc++'s std::string at -O3 (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
-if(VKPHONG_WERROR)
-  add_compile_options(-Werror)
-endif()
+# Warnings for the project's own code, target by target, so third-party code compiled here keeps
+# its authors' choices. Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`,
+# zeroing the rest on purpose; GCC 12's -Wrestrict misfires inside libstdc++'s std::string at -O3
+# (GCC bug 105329).
+function(vkphong_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${VKPHONG_WERROR}>:-Werror>)
+endfunction()
+
 if(VKPHONG_SANITIZE)
   # -fno-sanitize=vptr: Debian's glslang is built without RTTI, so UBSan's vptr check cannot link.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
@@ -32,7 +38,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(glslang REQUIRED) # the library, for the viewer's shader hot reload
+if(VKPHONG_SHADER_RELOAD)
+  find_package(glslang REQUIRED)
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
@@ -58,42 +66,86 @@ foreach(src ${SHADER_SOURCES})
 endforeach()
 add_custom_target(vkphong_shaders DEPENDS ${SHADER_SPV_HEADERS})
 
-# --- Libraries, one per layer of the architecture (shared/DESIGN.md). ---
-file(GLOB SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
-add_library(vkphong_scene STATIC ${SCENE_SOURCES})
-target_include_directories(vkphong_scene PUBLIC src shaders_glsl)
-target_link_libraries(vkphong_scene PUBLIC glm::glm PRIVATE tinygltf nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+# --- Libraries, one per layer, lowest first: base, image, scene, vk, render, app. ---
+# A layer's library exposes only its own headers: its public include directory, in the build tree,
+# holds one link named after the layer, to src/<layer>. "vk/context.h" is therefore found only by
+# code that links vkphong_vk (directly, or through a layer that passes it on), and a layer that
+# includes a header of a layer it does not link fails to compile. tests "layers.*" check each pair.
+set(VKPHONG_LAYER_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/layer-include)
+set(VKPHONG_LAYERS base image scene vk render app)
+
+# vkphong_layer(NAME [EXCLUDE FILE...]): library vkphong_NAME from src/NAME/*.cpp, less the files
+# given; a layer with no sources is an INTERFACE library of headers.
+function(vkphong_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" EXCLUDE)
+  set(include_dir ${VKPHONG_LAYER_INCLUDE}/${name})
+  file(MAKE_DIRECTORY ${include_dir})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/${name} ${include_dir}/${name} SYMBOLIC)
+  file(GLOB sources CONFIGURE_DEPENDS src/${name}/*.cpp)
+  foreach(file ${arg_EXCLUDE})
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/${file})
+  endforeach()
+  if(sources)
+    add_library(vkphong_${name} STATIC ${sources})
+    target_include_directories(vkphong_${name} PUBLIC ${include_dir})
+    vkphong_warnings(vkphong_${name})
+  else()
+    add_library(vkphong_${name} INTERFACE)
+    target_include_directories(vkphong_${name} INTERFACE ${include_dir})
+  endif()
+endfunction()
+
+# The shader interface (shaders_glsl/interface.h), shared by the shaders, scene and render.
+add_library(vkphong_interface INTERFACE)
+target_include_directories(vkphong_interface INTERFACE shaders_glsl)
+
+# The input-error type that image, scene and app throw and catch.
+vkphong_layer(base)
+
+vkphong_layer(image)
+target_link_libraries(vkphong_image PUBLIC vkphong_base PRIVATE PkgConfig::STB ZLIB::ZLIB)
+
+# Uses image only inside (the PNG chunk check before stb_image), so its users do not see image.
+vkphong_layer(scene)
+target_link_libraries(vkphong_scene PUBLIC vkphong_base vkphong_interface glm::glm
+                      PRIVATE vkphong_image tinygltf nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
 target_compile_definitions(vkphong_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
-file(GLOB IMAGE_SOURCES CONFIGURE_DEPENDS src/image/*.cpp)
-add_library(vkphong_image STATIC ${IMAGE_SOURCES})
-target_include_directories(vkphong_image PUBLIC src)
-target_link_libraries(vkphong_image PUBLIC vkphong_scene PRIVATE PkgConfig::STB ZLIB::ZLIB)
-
-file(GLOB VK_SOURCES CONFIGURE_DEPENDS src/vk/*.cpp)
-add_library(vkphong_vk STATIC ${VK_SOURCES})
-target_include_directories(vkphong_vk PUBLIC src)
+vkphong_layer(vk)
 target_link_libraries(vkphong_vk PUBLIC Vulkan::Vulkan)
 
-file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
-add_library(vkphong_render STATIC ${RENDER_SOURCES})
+vkphong_layer(render)
 add_dependencies(vkphong_render vkphong_shaders)
-target_include_directories(vkphong_render PUBLIC src PRIVATE ${SHADER_OUT})
-target_link_libraries(vkphong_render PUBLIC vkphong_vk vkphong_scene)
+target_include_directories(vkphong_render PRIVATE ${SHADER_OUT})
+target_link_libraries(vkphong_render PUBLIC vkphong_vk vkphong_scene vkphong_interface)
 
-file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
-list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/app/main.cpp)
-add_library(vkphong_app STATIC ${APP_SOURCES})
-target_include_directories(vkphong_app PUBLIC src)
-target_link_libraries(vkphong_app PUBLIC vkphong_render vkphong_image glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits glfw CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+# Without shader reload the stub compiler answers every Ctrl+R with "this build has no shader
+# reload", and glslang is neither found nor linked.
+if(VKPHONG_SHADER_RELOAD)
+  vkphong_layer(app EXCLUDE main.cpp shader_compiler_stub.cpp)
+  target_link_libraries(vkphong_app PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+else()
+  vkphong_layer(app EXCLUDE main.cpp shader_compiler.cpp)
+endif()
+target_link_libraries(vkphong_app PUBLIC vkphong_render vkphong_image vkphong_base glfw CLI11::CLI11
+                      nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+target_compile_definitions(vkphong_app PUBLIC VKPHONG_SHADER_RELOAD=$<BOOL:${VKPHONG_SHADER_RELOAD}>)
+
+include(GNUInstallDirs)
+# The installed executable finds its assets by this path from its own folder, so an installed tree
+# still works after its prefix moved; a build-tree executable falls back to the source checkout.
+file(RELATIVE_PATH VKPHONG_ASSETS_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/vkphong/assets)
 target_compile_definitions(vkphong_app PRIVATE VKPHONG_VERSION="${PROJECT_VERSION}"
-  VKPHONG_SOURCE_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+  VKPHONG_SOURCE_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets"
+  VKPHONG_ASSETS_FROM_BINDIR="${VKPHONG_ASSETS_FROM_BINDIR}")
 
 add_executable(vkphong src/app/main.cpp)
 target_link_libraries(vkphong PRIVATE vkphong_app)
+vkphong_warnings(vkphong)
 
-install(TARGETS vkphong RUNTIME DESTINATION bin)
-install(DIRECTORY assets/ DESTINATION share/vkphong/assets)
+install(TARGETS vkphong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vkphong/assets)
 
 # --- Fuzzing (issue 8): libFuzzer targets in fuzz/, clang only; tools/fuzz.sh builds and runs them.
 option(VKPHONG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
@@ -104,3 +156,39 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+
+# The unit tests, replay and fuzz executables are the project's code too; tests/ and fuzz/ define
+# them and they get their warnings here. vkphong_fuzz_deps compiles tinygltf's and stb's
+# implementations, which are not ours.
+set(VKPHONG_TARGET_DIRS tests)
+if(VKPHONG_FUZZ)
+  list(APPEND VKPHONG_TARGET_DIRS fuzz)
+endif()
+foreach(dir ${VKPHONG_TARGET_DIRS})
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target ${targets})
+    get_target_property(type ${target} TYPE)
+    if(type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|OBJECT_LIBRARY)$" AND NOT target STREQUAL "vkphong_fuzz_deps")
+      vkphong_warnings(${target})
+    endif()
+  endforeach()
+endforeach()
+
+# layers.NAME: a file compiled with layer NAME's include directories can include a header of each
+# layer it may use and of no other (cmake/check_layer_includes.cmake). base has no sources and
+# app may use everything, so neither has a test.
+set(VKPHONG_LAYER_USES_image base)
+set(VKPHONG_LAYER_USES_scene base image)
+set(VKPHONG_LAYER_USES_vk)
+set(VKPHONG_LAYER_USES_render base scene vk)
+foreach(layer image scene vk render)
+  set(hidden ${VKPHONG_LAYERS})
+  list(REMOVE_ITEM hidden ${layer} ${VKPHONG_LAYER_USES_${layer}})
+  add_test(NAME layers.${layer}
+    COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layer-check/${layer}
+            "-DINCLUDES=$<TARGET_PROPERTY:vkphong_${layer},INCLUDE_DIRECTORIES>"
+            "-DIMPLICIT=${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES}"
+            "-DVISIBLE=${layer};${VKPHONG_LAYER_USES_${layer}}" "-DHIDDEN=${hidden}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layer_includes.cmake)
+endforeach()

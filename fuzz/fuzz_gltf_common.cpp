@@ -1,8 +1,8 @@
 #include "fuzz_gltf_common.h"
 
+#include "base/input_error.h"
 #include "fuzz_input_file.h"
 #include "scene/gltf_loader.h"
-#include "scene/input_error.h"
 
 namespace fuzz {
 
@@ -26,7 +26,7 @@ void load_gltf_bytes(const char* name, const uint8_t* data, size_t size) {
     std::filesystem::path file = write_input_file(name, data, size);
     try {
         scene::load_gltf(file, options);
-    } catch (const scene::InputError&) {
+    } catch (const base::InputError&) {
         // The contract's answer to bad input (exit 2); anything else escaping is a finding.
     }
 }

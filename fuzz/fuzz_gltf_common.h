@@ -6,7 +6,7 @@
 
 namespace fuzz {
 
-// Loads the bytes as a model saved under `name`; bad input must end in scene::InputError.
+// Loads the bytes as a model saved under `name`; bad input must end in base::InputError.
 void load_gltf_bytes(const char* name, const uint8_t* data, size_t size);
 
 } // namespace fuzz

@@ -7,11 +7,12 @@ namespace {
 
 std::filesystem::path asset_path(const char* relative) {
     std::error_code error;
-    // An installed executable finds PREFIX/share/vkphong/assets beside its bin/ folder, wherever
-    // the prefix was moved; a build-tree executable falls back to the source checkout.
+    // An installed executable finds its assets by the path from the install's bin folder to them
+    // (GNUInstallDirs; "../share/vkphong/assets" by default), wherever the prefix was moved; a
+    // build-tree executable falls back to the source checkout.
     std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
     if (!error) {
-        auto installed = exe.parent_path().parent_path() / "share" / "vkphong" / "assets" / relative;
+        auto installed = exe.parent_path() / VKPHONG_ASSETS_FROM_BINDIR / relative;
         if (std::filesystem::exists(installed, error))
             return installed;
     }

@@ -5,7 +5,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "scene/input_error.h"
+#include "base/input_error.h"
 #include "vk/check.h"
 
 namespace app {
@@ -34,7 +34,7 @@ int run(int argc, const char* const* argv) {
     }
     try {
         return selected();
-    } catch (const scene::InputError& e) {
+    } catch (const base::InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return EXIT_BAD_INPUT;
     } catch (const vk::VulkanError& e) {

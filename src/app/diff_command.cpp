@@ -15,9 +15,9 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "base/input_error.h"
 #include "image/image_compare.h"
 #include "image/image_file.h"
-#include "scene/input_error.h"
 
 namespace app {
 namespace {
@@ -147,7 +147,7 @@ int run_diff(const DiffOptions& options) {
     const image::Rgba8Image a = image::read_png(options.a);
     const image::Rgba8Image b = image::read_png(options.b);
     if (a.width != b.width || a.height != b.height) {
-        throw scene::InputError(
+        throw base::InputError(
             options.a + " and " + options.b + " differ in size: " + std::to_string(a.width) + "x" +
             std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
     }

@@ -9,7 +9,7 @@
 #include "app/commands.h"
 #include "app/headless.h"
 #include "app/scene_options.h"
-#include "scene/input_error.h"
+#include "base/input_error.h"
 
 namespace app {
 namespace {
@@ -20,8 +20,8 @@ std::string frame_path(const std::string& pattern, uint32_t frames, uint32_t ind
         return pattern;
     static const std::regex one_conversion("([^%]|%%)*%0?[0-9]{0,2}d([^%]|%%)*");
     if (!std::regex_match(pattern, one_conversion))
-        throw scene::InputError("--output: with --frames " + std::to_string(frames) +
-                                " the path needs one %d-style frame number, e.g. out_%04d.png");
+        throw base::InputError("--output: with --frames " + std::to_string(frames) +
+                               " the path needs one %d-style frame number, e.g. out_%04d.png");
     std::vector<char> buffer(pattern.size() + 32);
     std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), index);
     return buffer.data();

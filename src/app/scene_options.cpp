@@ -7,7 +7,7 @@
 
 #include "app/assets.h"
 #include "app/exit_codes.h"
-#include "scene/input_error.h"
+#include "base/input_error.h"
 
 namespace app {
 namespace {
@@ -27,8 +27,8 @@ scene::DebugView parse_debug_view(const std::string& name) {
         if (name == view_name)
             return view;
     }
-    throw scene::InputError("--debug: unknown view '" + name +
-                            "' (expected normals, tangents, uv, diffuse, specular or lighting)");
+    throw base::InputError("--debug: unknown view '" + name +
+                           "' (expected normals, tangents, uv, diffuse, specular or lighting)");
 }
 
 // CLI::Range lets NaN through (every comparison with it is false), so finiteness is checked first.
@@ -88,13 +88,12 @@ VkExtent2D parse_size(const std::string& text) {
     static const std::regex pattern("([0-9]{1,6})x([0-9]{1,6})");
     std::smatch match;
     if (!std::regex_match(text, match, pattern))
-        throw scene::InputError("--size: expected WxH such as 1280x720, got '" + text + "'");
+        throw base::InputError("--size: expected WxH such as 1280x720, got '" + text + "'");
     uint32_t width = static_cast<uint32_t>(std::stoul(match[1]));
     uint32_t height = static_cast<uint32_t>(std::stoul(match[2]));
     if (width == 0 || height == 0 || width > MAX_TARGET_SIZE || height > MAX_TARGET_SIZE)
-        throw scene::InputError("--size: " + text + " is out of range (1x1 to " +
-                                std::to_string(MAX_TARGET_SIZE) + "x" + std::to_string(MAX_TARGET_SIZE) +
-                                ")");
+        throw base::InputError("--size: " + text + " is out of range (1x1 to " +
+                               std::to_string(MAX_TARGET_SIZE) + "x" + std::to_string(MAX_TARGET_SIZE) + ")");
     return {width, height};
 }
 

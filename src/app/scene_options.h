@@ -52,10 +52,10 @@ struct LoadedScene {
 };
 
 // Parses the scene file and options, loads the model and fits the scene to it. Warnings go to
-// stderr; throws scene::InputError on bad input.
+// stderr; throws base::InputError on bad input.
 LoadedScene load_scene(const SceneOptions& options);
 
-// WxH with both in 1..16384; throws scene::InputError naming the option.
+// WxH with both in 1..16384; throws base::InputError naming the option.
 VkExtent2D parse_size(const std::string& text);
 
 // Context options for the shared flags (--device, --validation or VKPHONG_VALIDATION=1, --verbose).

@@ -15,10 +15,10 @@
 #include "app/shader_compiler.h"
 #include "app/viewer.h"
 #include "app/viewer_input.h"
+#include "base/input_error.h"
 #include "image/image_file.h"
 #include "render/gpu_model.h"
 #include "render/renderer.h"
-#include "scene/input_error.h"
 #include "vk/check.h"
 #include "vk/gpu_timer.h"
 #include "vk/pipeline.h"
@@ -258,7 +258,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                     renderer.set_model(scene.model, *gpu_model, scene.expected_frame());
                     bind_input(window, state, scene.config);
                     std::cerr << "reloaded\n";
-                } catch (const scene::InputError& e) {
+                } catch (const base::InputError& e) {
                     std::cerr << "error: " << e.what() << " (keeping the previous scene)\n";
                 }
             }

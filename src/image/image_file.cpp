@@ -18,8 +18,8 @@
 #include <unistd.h>
 #include <zlib.h>
 
-#include "scene/input_error.h"
-#include "scene/png_chunks.h"
+#include "base/input_error.h"
+#include "image/png_chunks.h"
 
 namespace image {
 namespace {
@@ -103,7 +103,7 @@ private:
 
 // No ancillary chunks (no time, no gamma), so the same pixels always give the same bytes.
 void encode_png(std::FILE* file, const Rgba8Image& image) {
-    std::fwrite(scene::PNG_SIGNATURE.data(), 1, scene::PNG_SIGNATURE.size(), file);
+    std::fwrite(PNG_SIGNATURE.data(), 1, PNG_SIGNATURE.size(), file);
 
     std::array<uint8_t, 13> header{};
     put_u32_be(&header[0], image.width);
@@ -158,7 +158,7 @@ void write_png(const std::filesystem::path& path, const Rgba8Image& image) {
     auto fail = [&](const std::string& reason) {
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);
-        throw scene::InputError(path.string() + ": cannot write file (" + reason + ")");
+        throw base::InputError(path.string() + ": cannot write file (" + reason + ")");
     };
 
     errno = 0;
@@ -184,32 +184,32 @@ Rgba8Image read_png(const std::filesystem::path& path) {
     const std::string name = path.string();
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw scene::InputError(name + ": cannot read file");
+        throw base::InputError(name + ": cannot read file");
     }
     const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     if (in.bad()) {
-        throw scene::InputError(name + ": cannot read file");
+        throw base::InputError(name + ": cannot read file");
     }
-    if (!scene::is_png(bytes)) {
-        throw scene::InputError(name + ": not a PNG file");
+    if (!is_png(bytes)) {
+        throw base::InputError(name + ": not a PNG file");
     }
     // IHDR must come first (PNG specification, 5.6): the size is checked before stb allocates, and
     // reported as such (stb's own limit would only say "unknown image type").
     if (bytes.size() < 24 || std::memcmp(&bytes[12], "IHDR", 4) != 0) {
-        throw scene::InputError(name + ": corrupt PNG (no IHDR chunk)");
+        throw base::InputError(name + ": corrupt PNG (no IHDR chunk)");
     }
     const uint32_t header_width = get_u32_be(&bytes[16]);
     const uint32_t header_height = get_u32_be(&bytes[20]);
     if (header_width > MAX_DIMENSION || header_height > MAX_DIMENSION) {
-        throw scene::InputError(name + ": image too large (" + std::to_string(header_width) + "x" +
-                                std::to_string(header_height) + ", limit " + std::to_string(MAX_DIMENSION) +
-                                "x" + std::to_string(MAX_DIMENSION) + ")");
+        throw base::InputError(name + ": image too large (" + std::to_string(header_width) + "x" +
+                               std::to_string(header_height) + ", limit " + std::to_string(MAX_DIMENSION) +
+                               "x" + std::to_string(MAX_DIMENSION) + ")");
     }
     if (bytes.size() > INT_MAX) { // stb takes an int length
-        throw scene::InputError(name + ": corrupt PNG (file too large)");
+        throw base::InputError(name + ": corrupt PNG (file too large)");
     }
-    if (!scene::png_chunks_fit(bytes)) {
-        throw scene::InputError(name + ": corrupt PNG (a chunk runs past the end of the file)");
+    if (!png_chunks_fit(bytes)) {
+        throw base::InputError(name + ": corrupt PNG (a chunk runs past the end of the file)");
     }
 
     int width = 0;
@@ -219,7 +219,7 @@ Rgba8Image read_png(const std::filesystem::path& path) {
         stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4),
         stbi_image_free);
     if (!decoded) {
-        throw scene::InputError(name + ": corrupt PNG (" + stb_reason() + ")");
+        throw base::InputError(name + ": corrupt PNG (" + stb_reason() + ")");
     }
     Rgba8Image image;
     image.width = static_cast<uint32_t>(width);

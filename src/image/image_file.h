@@ -13,11 +13,11 @@ struct Rgba8Image {
 };
 
 // Writes atomically (temporary file then rename), so a failed run never leaves a partial PNG.
-// Throws scene::InputError "PATH: cannot write file (reason)"; std::invalid_argument for an
+// Throws base::InputError "PATH: cannot write file (reason)"; std::invalid_argument for an
 // empty image, a side over 16384 or a pixel buffer that does not match the size.
 void write_png(const std::filesystem::path& path, const Rgba8Image& image);
 
-// Throws scene::InputError "PATH: cannot read file", "PATH: not a PNG file",
+// Throws base::InputError "PATH: cannot read file", "PATH: not a PNG file",
 // "PATH: corrupt PNG (reason)" or "PATH: image too large (WxH, limit 16384x16384)".
 Rgba8Image read_png(const std::filesystem::path& path);
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/input_error.h"
+#include "base/input_error.h"
 
 namespace scene::gltf {
 
@@ -13,7 +13,7 @@ struct Context {
     std::vector<std::string> warnings;
 
     [[noreturn]] void fail(const std::string& json_path, const std::string& problem) const {
-        throw InputError(file_name + ": " + (json_path.empty() ? "" : json_path + ": ") + problem);
+        throw base::InputError(file_name + ": " + (json_path.empty() ? "" : json_path + ": ") + problem);
     }
     void warn(const std::string& json_path, const std::string& problem) {
         warnings.push_back(file_name + ": " + json_path + ": " + problem);

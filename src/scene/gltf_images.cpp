@@ -1,6 +1,6 @@
 #include "scene/gltf_images.h"
+#include "image/png_chunks.h"
 #include "scene/mipmaps.h"
-#include "scene/png_chunks.h"
 
 #include <atomic>
 #include <climits>
@@ -106,7 +106,7 @@ void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesy
         int h = 0;
         int channels = 0;
         std::span<const uint8_t> bytes = encoded[i]->bytes;
-        if (bytes.size() > size_t(INT_MAX) || !png_chunks_fit(bytes) ||
+        if (bytes.size() > size_t(INT_MAX) || !image::png_chunks_fit(bytes) ||
             !stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels) || w <= 0 || h <= 0) {
             ctx.warn(item("images", i), "'" + out.images[i].name +
                                             "' is not an image stb_image can read; "

@@ -56,8 +56,8 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     // stack frame per level, so a document nested ~50k deep overflowed the stack (fuzz finding,
     // tests/fuzz-regressions/gltf_json/deep_extras.gltf). Real files nest a few levels.
     if (json_nests_deeper_than(text, MAX_JSON_DEPTH)) {
-        throw InputError(ctx.file_name + ": JSON: nested deeper than " + std::to_string(MAX_JSON_DEPTH) +
-                         " levels");
+        throw base::InputError(ctx.file_name + ": JSON: nested deeper than " +
+                               std::to_string(MAX_JSON_DEPTH) + " levels");
     }
     nlohmann::json doc;
     try {
@@ -65,7 +65,7 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     } catch (const nlohmann::json::exception& e) {
         // Not only parse_error: a number too large for a double (1e400) is out_of_range.406
         // (fuzz finding, tests/fuzz-regressions/gltf_glb/number_overflow.glb).
-        throw InputError(ctx.file_name + ": JSON: " + e.what());
+        throw base::InputError(ctx.file_name + ": JSON: " + e.what());
     }
     gltf::DocumentSource source;
     source.model_dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
@@ -88,7 +88,7 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
                                                 unsigned(chunks.total_length), "")
                   : loader.LoadASCIIFromString(&model, &err, &warn, text.data(), unsigned(text.size()), "");
     if (!ok) {
-        throw InputError(ctx.file_name + ": glTF: " + first_line(err));
+        throw base::InputError(ctx.file_name + ": glTF: " + first_line(err));
     }
     // The later stages fetch image bytes themselves, from the URI as written in the file.
     for (size_t i = 0; i < model.images.size() && i < image_uris.size(); ++i) {
@@ -110,10 +110,10 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     std::optional<std::vector<uint8_t>> bytes =
         gltf::read_file(ctx, "file", file, options.limits.max_total_bytes);
     if (!bytes) {
-        throw InputError(ctx.file_name + ": cannot open the file");
+        throw base::InputError(ctx.file_name + ": cannot open the file");
     }
     if (bytes->empty()) {
-        throw InputError(ctx.file_name + ": the file is empty");
+        throw base::InputError(ctx.file_name + ": the file is empty");
     }
     tinygltf::Model model = parse(ctx, *bytes, file, options);
     bytes.reset();

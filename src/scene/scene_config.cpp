@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string_view>
 
-#include "scene/input_error.h"
+#include "base/input_error.h"
 #include "scene/scene_config.h"
 
 namespace scene {
@@ -149,8 +149,8 @@ void apply_light_filter(SceneConfig& config, const std::string& list) {
         } else if (name == "spot") {
             spot = true;
         } else {
-            throw InputError("--lights: unknown light kind '" + std::string(name) +
-                             "' (expected dir, point, spot)");
+            throw base::InputError("--lights: unknown light kind '" + std::string(name) +
+                                   "' (expected dir, point, spot)");
         }
         if (comma == std::string_view::npos) {
             break;
@@ -171,8 +171,8 @@ void apply_light_filter(SceneConfig& config, const std::string& list) {
 void use_model_camera(SceneConfig& config, const Model& model, uint32_t index) {
     if (index >= model.cameras.size()) {
         const size_t count = model.cameras.size();
-        throw InputError("--camera: model has " + std::to_string(count) +
-                         (count == 1 ? " camera" : " cameras"));
+        throw base::InputError("--camera: model has " + std::to_string(count) +
+                               (count == 1 ? " camera" : " cameras"));
     }
     const Camera& source = model.cameras[index];
     CameraConfig camera;

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scene/input_error.h"
+#include "base/input_error.h"
 #include "scene/json_nesting.h"
 #include "scene/scene_config.h"
 
@@ -41,7 +41,7 @@ public:
     Location index(size_t i) const { return {*file_, path_ + "[" + std::to_string(i) + "]"}; }
 
     [[noreturn]] void fail(std::string_view problem) const {
-        throw InputError(*file_ + ": " + (path_.empty() ? "" : path_ + ": ") + std::string(problem));
+        throw base::InputError(*file_ + ": " + (path_.empty() ? "" : path_ + ": ") + std::string(problem));
     }
     void require(bool ok, std::string_view problem) const {
         if (!ok) {
@@ -275,7 +275,7 @@ std::string line_and_column(const std::string& text, size_t position) {
 // Counted before nlohmann sees the text.
 void check_nesting(const std::string& text, const std::string& name) {
     if (json_nests_deeper_than(text, MAX_NESTING)) {
-        throw InputError(name + ": nested deeper than " + std::to_string(MAX_NESTING) + " levels");
+        throw base::InputError(name + ": nested deeper than " + std::to_string(MAX_NESTING) + " levels");
     }
 }
 
@@ -285,9 +285,9 @@ json parse_json(const std::string& text, const std::string& name) {
         return json::parse(text);
     } catch (const json::parse_error& error) {
         // error.byte is the 1-based position of the character that broke the parse.
-        throw InputError(name + ": invalid JSON at " + line_and_column(text, error.byte));
+        throw base::InputError(name + ": invalid JSON at " + line_and_column(text, error.byte));
     } catch (const json::out_of_range&) {
-        throw InputError(name + ": number out of range"); // e.g. 1e400: nlohmann reports no position
+        throw base::InputError(name + ": number out of range"); // e.g. 1e400: nlohmann reports no position
     }
 }
 
@@ -338,14 +338,14 @@ SceneConfig parse_scene_file(const std::filesystem::path& file) {
     const std::string name = file.string();
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error)) {
-        throw InputError(name + ": cannot open file");
+        throw base::InputError(name + ": cannot open file");
     }
     if (std::filesystem::file_size(file, error) > MAX_FILE_BYTES) {
-        throw InputError(name + ": file too large for a scene file");
+        throw base::InputError(name + ": file too large for a scene file");
     }
     std::ifstream in(file, std::ios::binary);
     if (!in.is_open()) {
-        throw InputError(name + ": cannot open file");
+        throw base::InputError(name + ": cannot open file");
     }
     const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     SceneConfig config = parse_scene_json(text, name);

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
 #include "image/image_file.h"
-#include "scene/input_error.h"
 #include "test_images.h"
 
 namespace {
@@ -42,12 +42,12 @@ void put_u32_be(uint8_t* out, uint32_t value) {
     }
 }
 
-// Expects read_png(path) to throw scene::InputError whose message starts with `expected`.
+// Expects read_png(path) to throw base::InputError whose message starts with `expected`.
 void expect_read_error(const std::filesystem::path& path, const std::string& expected) {
     try {
         image::read_png(path);
         FAIL() << "no error for " << path;
-    } catch (const scene::InputError& error) {
+    } catch (const base::InputError& error) {
         EXPECT_EQ(std::string(error.what()).rfind(expected, 0), 0u) << error.what();
     }
 }
@@ -95,7 +95,7 @@ TEST(ImageFile, WriteLeavesOnlyTheTarget) {
 TEST(ImageFile, WriteIntoMissingDirectoryThrowsInputError) {
     ScratchDir dir;
     EXPECT_THROW(image::write_png(dir / "missing" / "a.png", image_test::filled_image(1, 1, 0, 0, 0)),
-                 scene::InputError);
+                 base::InputError);
 }
 
 TEST(ImageFile, MissingFileCannotBeRead) {

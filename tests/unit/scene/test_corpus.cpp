@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
 #include "scene/gltf_loader.h"
-#include "scene/input_error.h"
 
 namespace {
 
@@ -66,7 +66,7 @@ TEST_P(Corpus, BehavesAsManifestSays) {
         try {
             scene::load_gltf(file, scene::LoadOptions{});
             FAIL() << c.path << " loaded but must be rejected";
-        } catch (const scene::InputError& e) {
+        } catch (const base::InputError& e) {
             std::string what = e.what();
             std::cout << "  " << what << "\n";
             EXPECT_EQ(what.rfind(file.filename().string() + ": ", 0), 0u) << what;
@@ -156,7 +156,7 @@ TEST(CorpusCounts, RejectMessagesNameTheProblem) {
     auto message = [](const std::string& path) {
         try {
             load_case(path);
-        } catch (const scene::InputError& e) {
+        } catch (const base::InputError& e) {
             return std::string(e.what());
         }
         return std::string("(loaded)");

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "base/input_error.h"
 #include "scene/gltf_loader.h"
 #include "scene/gltf_material.h"
-#include "scene/input_error.h"
 
 namespace {
 
@@ -107,7 +107,7 @@ protected:
     static std::string error_of(const std::filesystem::path& file, scene::LoadOptions options = {}) {
         try {
             scene::load_gltf(file, options);
-        } catch (const scene::InputError& e) {
+        } catch (const base::InputError& e) {
             return e.what();
         }
         return "(loaded)";

@@ -9,7 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "scene/input_error.h"
+#include "base/input_error.h"
 #include "scene/scene_config.h"
 
 namespace scene {
@@ -27,7 +27,7 @@ void expect_near(const glm::vec3& actual, const glm::vec3& expected, float eps =
 template <class Call> std::string error_of_call(Call call) {
     try {
         call();
-    } catch (const InputError& error) {
+    } catch (const base::InputError& error) {
         return error.what();
     }
     return "(no error)";

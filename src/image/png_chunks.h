@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <span>
 
-namespace scene {
+namespace image {
 
 inline constexpr std::array<uint8_t, 8> PNG_SIGNATURE = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
@@ -16,4 +16,4 @@ bool is_png(std::span<const uint8_t> bytes);
 // after IEND are ignored, as decoders do). Data that is not a PNG passes unchanged.
 bool png_chunks_fit(std::span<const uint8_t> bytes);
 
-} // namespace scene
+} // namespace image

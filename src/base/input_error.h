@@ -4,11 +4,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace scene {
+namespace base {
 
 class InputError : public std::runtime_error {
 public:
     explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
-} // namespace scene
+} // namespace base

@@ -1,9 +1,9 @@
-#include "scene/png_chunks.h"
+#include "image/png_chunks.h"
 
 #include <algorithm>
 #include <cstring>
 
-namespace scene {
+namespace image {
 namespace {
 
 uint32_t big_endian_u32(const uint8_t* p) {
@@ -34,4 +34,4 @@ bool png_chunks_fit(std::span<const uint8_t> bytes) {
     return true; // a truncated tail is the decoder's to report
 }
 
-} // namespace scene
+} // namespace image
