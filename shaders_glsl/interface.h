@@ -58,10 +58,10 @@ VKPHONG_CONST SPEC_MATERIAL = 5;     // MATERIAL_* bits of the draw's material
 VKPHONG_CONST LIGHT_DIRECTIONAL = 1;
 VKPHONG_CONST LIGHT_SPOT = 2;
 
-// CameraBlock.options.x
+// SPEC_SHADING
 VKPHONG_CONST SHADING_PHONG = 0;
 VKPHONG_CONST SHADING_BLINN = 1;
-// CameraBlock.options.y
+// SPEC_DEBUG_VIEW
 VKPHONG_CONST DEBUG_NONE = 0;
 VKPHONG_CONST DEBUG_NORMALS = 1;
 VKPHONG_CONST DEBUG_TANGENTS = 2;
@@ -69,13 +69,14 @@ VKPHONG_CONST DEBUG_UV = 3;
 VKPHONG_CONST DEBUG_DIFFUSE = 4;
 VKPHONG_CONST DEBUG_SPECULAR = 5;
 VKPHONG_CONST DEBUG_LIGHTING = 6;
+VKPHONG_CONST DEBUG_VIEW_COUNT = 7; // DEBUG_NONE included
 
 // SPEC_MATERIAL bits
 VKPHONG_CONST MATERIAL_METALLIC_ROUGHNESS = 1;     // specular map: glTF core, g = roughness, b = metallic
                                                    // (linear); otherwise rgb = Ks (sRGB)
 VKPHONG_CONST MATERIAL_GLOSS_IN_SPECULAR_ALPHA = 2; // specular map's alpha = glossiness
 VKPHONG_CONST MATERIAL_DOUBLE_SIDED = 4;           // back faces are lit on their own side
-VKPHONG_CONST MATERIAL_UNLIT_NORMALS = 8;          // no normal map: skip the sample, use the vertex normal
+VKPHONG_CONST MATERIAL_NO_NORMAL_MAP = 8;          // no normal map: skip the sample, use the vertex normal
 VKPHONG_CONST MATERIAL_EMISSIVE_MAP = 16;          // an emissive map to sample (else the factor alone)
 VKPHONG_CONST MATERIAL_UV_TRANSFORM = 32;          // some slot has a KHR_texture_transform; without
                                                    // one, slots on the same uv set share coordinates
@@ -95,11 +96,10 @@ struct CameraBlock {
     mat4 view;
     mat4 projection;
     vec4 position; // xyz world position
-    uvec4 options; // x shading model, y debug view (the renderer picks pipeline variants by both)
 };
 
 struct DirectionalBlock {
-    vec4 direction; // xyz towards the scene (as the original); w = 1 when on
+    vec4 direction; // xyz towards the scene (as the original)
     vec4 ambient;
     vec4 diffuse;
     vec4 specular;
@@ -113,13 +113,13 @@ struct PointLight {
     vec4 attenuation; // x Kc, y Kl, z Kq
 };
 
+// How many of the lights are lit is the pipeline's SPEC_POINT_LIGHTS, not uniform data.
 struct PointLightsBlock {
-    uvec4 count; // x = number of lights in use
     PointLight lights[MAX_POINT_LIGHTS];
 };
 
 struct SpotBlock {
-    vec4 position;  // xyz world; w = 1 when on
+    vec4 position;  // xyz world
     vec4 direction; // xyz where it points
     vec4 ambient;
     vec4 diffuse;
@@ -130,9 +130,16 @@ struct SpotBlock {
 
 struct MaterialBlock {
     vec4 diffuse_factor;  // rgba, linear
-    vec4 specular_factor; // rgb Ks factor, w glossiness factor
-    vec4 emissive_factor; // rgb, w normal map scale
-    vec4 params;          // x alpha cutoff, y metallic, z roughness, w shininess override (<= 0: none)
+    vec4 specular_factor; // rgb Ks factor
+    vec4 emissive_factor; // rgb
+    float glossiness_factor;  // KHR_materials_pbrSpecularGlossiness
+    float normal_scale;       // normalTexture.scale: multiplies the sampled normal's xy
+    float alpha_cutoff;       // alphaMode MASK
+    float metallic_factor;    // metallic-roughness workflow
+    float roughness_factor;   // metallic-roughness workflow
+    float shininess_override; // the scene file's material.shininess; <= 0: none
+    float padding0;           // std140 aligns the vec4 array below to 16 bytes; C++ does not
+    float padding1;
     vec4 uv_transform[TEXTURE_SLOTS * 2]; // per slot two rows of the 2x3 KHR_texture_transform matrix
 };
 
@@ -151,12 +158,12 @@ struct CubePush {
 #ifdef __cplusplus
 // std140 sizes worked out by hand (vec4 = 16 bytes, arrays of vec4 at stride 16); the test
 // tests/unit/interface/ also checks every offset against glslang's reflection of the shaders.
-static_assert(sizeof(CameraBlock) == 160);
+static_assert(sizeof(CameraBlock) == 144);
 static_assert(sizeof(DirectionalBlock) == 64);
 static_assert(sizeof(PointLight) == 80);
-static_assert(sizeof(PointLightsBlock) == 16 + MAX_POINT_LIGHTS * 80);
+static_assert(sizeof(PointLightsBlock) == MAX_POINT_LIGHTS * 80);
 static_assert(sizeof(SpotBlock) == 112);
-static_assert(sizeof(MaterialBlock) == 64 + TEXTURE_SLOTS * 2 * 16);
+static_assert(sizeof(MaterialBlock) == 80 + TEXTURE_SLOTS * 2 * 16);
 static_assert(sizeof(DrawPush) == 112 && sizeof(DrawPush) <= 128); // 128: guaranteed push-constant space
 static_assert(sizeof(CubePush) == 80);
 } // namespace gpu

@@ -67,29 +67,29 @@ vec3 srgb_to_linear(vec3 c) {
 
 void main() {
     vec4 kd = texture(diffuse_map, slot_uv(SLOT_DIFFUSE)) * material.diffuse_factor * in_color;
-    if (ALPHA_MASK && kd.a < material.params.x)
+    if (ALPHA_MASK && kd.a < material.alpha_cutoff)
         discard;
 
     Surface s;
     vec4 spec_texel = texture(specular_map, slot_uv(SLOT_SPECULAR));
     if ((MATERIAL & MATERIAL_METALLIC_ROUGHNESS) != 0u) {
         vec2 roughness_metallic = PACKED_NORMAL ? spec_texel.ba : spec_texel.gb;
-        float roughness = material.params.z * roughness_metallic.x;
-        float metallic = material.params.y * roughness_metallic.y;
+        float roughness = material.roughness_factor * roughness_metallic.x;
+        float metallic = material.metallic_factor * roughness_metallic.y;
         // Dielectrics reflect about 4% at normal incidence, metals their own colour.
         s.ks = mix(vec3(0.04), kd.rgb, metallic);
         s.shininess = shininess_from_roughness(roughness);
     } else {
         s.ks = material.specular_factor.rgb * spec_texel.rgb;
         bool gloss_in_alpha = (MATERIAL & MATERIAL_GLOSS_IN_SPECULAR_ALPHA) != 0u;
-        float gloss = material.specular_factor.w * (gloss_in_alpha ? spec_texel.a : 1.0);
+        float gloss = material.glossiness_factor * (gloss_in_alpha ? spec_texel.a : 1.0);
         s.shininess = shininess_from_roughness(1.0 - gloss);
     }
-    if (material.params.w > 0.0)
-        s.shininess = material.params.w; // the scene file's material.shininess
+    if (material.shininess_override > 0.0)
+        s.shininess = material.shininess_override; // the scene file's material.shininess
     s.kd = kd.rgb;
 
-    if ((MATERIAL & MATERIAL_UNLIT_NORMALS) != 0u) {
+    if ((MATERIAL & MATERIAL_NO_NORMAL_MAP) != 0u) {
         s.n = vec3(0.0, 0.0, 1.0);
     } else {
         // n = c * 2 - 1; glTF's green channel points toward image-up, which the tangent
@@ -100,7 +100,7 @@ void main() {
         } else {
             s.n = texture(normal_map, slot_uv(SLOT_NORMAL)).rgb * 2.0 - 1.0;
         }
-        s.n.xy *= material.emissive_factor.w;
+        s.n.xy *= material.normal_scale;
         s.n = normalize(s.n);
     }
     if ((MATERIAL & MATERIAL_DOUBLE_SIDED) != 0u && !gl_FrontFacing)

@@ -73,7 +73,7 @@ nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& 
     for (double* ms : {&cold, &warm}) {
         auto start = Clock::now();
         render::Renderer renderer(session.context(), cache, render::OffscreenTarget::COLOR_FORMAT);
-        renderer.set_model(scene.model, session.gpu_model(), scene.expected_frame());
+        renderer.set_model(scene.model, session.gpu_model(), scene.expected_features());
         *ms = ms_since(start);
     }
     return {{"cold", cold},
@@ -82,10 +82,9 @@ nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& 
             {"disk_cache_was_loaded", session.pipeline_cache().loaded_from_disk()}};
 }
 
-nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene,
-                              std::atomic<uint32_t>& validation_messages, nlohmann::json& result) {
+nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene, nlohmann::json& result) {
     auto start = Clock::now();
-    HeadlessSession session(scene, context_options(options.scene, validation_messages));
+    HeadlessSession session(scene, context_options(options.scene));
     double setup_ms = ms_since(start);
     result["device"] = session.context().properties.deviceName;
     result["driver"] = session.context().driver_info;
@@ -140,7 +139,6 @@ int run_bench(const BenchOptions& options) {
     result["size"] = std::to_string(scene.size.width) + "x" + std::to_string(scene.size.height);
     result["mode"] = options.load_only ? "load-only" : options.window ? "window" : "headless";
 
-    std::atomic<uint32_t> validation_messages{0};
     if (options.window) {
         ViewOptions view;
         view.scene = options.scene;
@@ -160,11 +158,11 @@ int run_bench(const BenchOptions& options) {
         result["driver"] = stats.driver;
         result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(gpu)}};
     } else if (!options.load_only) {
-        bench_headless(options, scene, validation_messages, result);
+        bench_headless(options, scene, result);
     }
     result["peak_rss_mib"] = peak_rss_mib();
     std::cout << result.dump(2) << "\n";
-    return exit_code_after(validation_messages);
+    return exit_code_after_validation();
 }
 
 } // namespace

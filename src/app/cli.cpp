@@ -1,10 +1,13 @@
 #include "app/cli.h"
 
+#include <exception>
+#include <filesystem>
 #include <iostream>
 #include <new>
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/scene_options.h"
 #include "base/input_error.h"
 #include "vk/check.h"
 
@@ -32,16 +35,29 @@ int run(int argc, const char* const* argv) {
         std::cerr << "error: " << e.what() << " (see vkphong --help)\n";
         return EXIT_BAD_INPUT;
     }
+    // Every failure becomes one "error:" line and a documented exit code (docs/command-line.md).
     try {
         return selected();
     } catch (const base::InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return EXIT_BAD_INPUT;
+    } catch (const std::filesystem::filesystem_error& e) {
+        std::cerr << "error: " << e.what() << "\n"; // a path that cannot be read or written
+        return EXIT_BAD_INPUT;
     } catch (const vk::VulkanError& e) {
         std::cerr << "error: " << e.what() << "\n";
+        // The validation layer's messages often explain the failure: still say there were some.
+        if (uint32_t messages = validation_message_count())
+            std::cerr << "error: the validation layer reported " << messages << " message(s)\n";
         return EXIT_VULKAN;
     } catch (const std::bad_alloc&) {
         std::cerr << "error: out of memory\n";
+        return EXIT_VULKAN;
+    } catch (const std::exception& e) {
+        std::cerr << "error: internal error: " << e.what() << "\n";
+        return EXIT_VULKAN;
+    } catch (...) {
+        std::cerr << "error: internal error: unknown exception\n";
         return EXIT_VULKAN;
     }
 }

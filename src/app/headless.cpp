@@ -13,7 +13,7 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
                  &timings_.upload),
       target_(context_, scene.size), timer_(context_, 1) {
     auto start = std::chrono::steady_clock::now();
-    renderer_.set_model(scene_.model, gpu_model_, scene_.expected_frame());
+    renderer_.set_model(scene_.model, gpu_model_, scene_.expected_features());
     timings_.pipelines_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
@@ -23,13 +23,14 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
         info.queryCount = 1;
         info.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT |
                                   VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT;
-        VK_CHECK(vkCreateQueryPool(context_.device, &info, nullptr, &statistics_));
+        VkQueryPool pool = VK_NULL_HANDLE;
+        VK_CHECK(vkCreateQueryPool(context_.device(), &info, nullptr, &pool));
+        statistics_ = {context_.device(), pool};
     }
 }
 
 HeadlessSession::~HeadlessSession() {
-    renderer_.wait_idle();
-    vkDestroyQueryPool(context_.device, statistics_, nullptr);
+    vkDeviceWaitIdle(context_.device()); // a failed frame may still be in flight
 }
 
 render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
@@ -39,12 +40,12 @@ render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
     VkCommandBuffer cmd = renderer_.begin_frame(0);
     timer_.begin(cmd, 0);
     if (statistics_) {
-        vkCmdResetQueryPool(cmd, statistics_, 0, 1);
-        vkCmdBeginQuery(cmd, statistics_, 0, 0);
+        vkCmdResetQueryPool(cmd, statistics_.get(), 0, 1);
+        vkCmdBeginQuery(cmd, statistics_.get(), 0, 0);
     }
     render::DrawStats stats = renderer_.record(cmd, 0, target_.target(), state, scene_.config.light_cubes);
     if (statistics_)
-        vkCmdEndQuery(cmd, statistics_, 0);
+        vkCmdEndQuery(cmd, statistics_.get(), 0);
     if (read_back)
         target_.record_readback(cmd);
     timer_.end(cmd, 0);
@@ -67,7 +68,7 @@ std::optional<HeadlessSession::Statistics> HeadlessSession::last_statistics() co
     if (!statistics_)
         return std::nullopt;
     uint64_t values[2] = {}; // in bit order: clipping primitives, then fragment shader invocations
-    if (vkGetQueryPoolResults(context_.device, statistics_, 0, 1, sizeof(values), values, sizeof(values),
+    if (vkGetQueryPoolResults(context_.device(), statistics_.get(), 0, 1, sizeof(values), values, sizeof(values),
                               VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
         return std::nullopt;
     return Statistics{values[0], values[1]};

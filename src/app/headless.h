@@ -10,6 +10,7 @@
 #include "render/renderer.h"
 #include "vk/context.h"
 #include "vk/gpu_timer.h"
+#include "vk/owned.h"
 #include "vk/pipeline.h"
 
 namespace app {
@@ -23,7 +24,7 @@ class HeadlessSession {
 public:
     // Uploads the scene's model, releasing its CPU image pixels.
     HeadlessSession(LoadedScene& scene, const vk::ContextOptions& options);
-    ~HeadlessSession();
+    ~HeadlessSession(); // waits for the device
     HeadlessSession(const HeadlessSession&) = delete;
     HeadlessSession& operator=(const HeadlessSession&) = delete;
 
@@ -54,7 +55,7 @@ private:
     render::GpuModel gpu_model_;
     render::OffscreenTarget target_;
     vk::GpuTimer timer_;
-    VkQueryPool statistics_ = VK_NULL_HANDLE;
+    vk::OwnedQueryPool statistics_;
 };
 
 } // namespace app

@@ -32,9 +32,8 @@ int run_render(const SceneOptions& options) {
     frame_path(output, options.frames, 0); // reject a bad pattern before any work
     LoadedScene scene = load_scene(options);
 
-    std::atomic<uint32_t> validation_messages{0};
     {
-        HeadlessSession session(scene, context_options(options, validation_messages));
+        HeadlessSession session(scene, context_options(options));
         bool progress = options.frames > 1 && isatty(STDERR_FILENO);
         image::Rgba8Image frame;
         for (uint32_t i = 0; i < options.frames; ++i) {
@@ -50,7 +49,7 @@ int run_render(const SceneOptions& options) {
         if (progress)
             std::cerr << "\n";
     }
-    return exit_code_after(validation_messages);
+    return exit_code_after_validation();
 }
 
 } // namespace

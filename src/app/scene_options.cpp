@@ -132,21 +132,27 @@ LoadedScene load_scene(const SceneOptions& options) {
     return loaded;
 }
 
-vk::ContextOptions context_options(const SceneOptions& options, std::atomic<uint32_t>& validation_messages) {
+std::atomic<uint32_t>& validation_message_count() {
+    static std::atomic<uint32_t> count{0};
+    return count;
+}
+
+vk::ContextOptions context_options(const SceneOptions& options) {
     vk::ContextOptions context;
     const char* env = std::getenv("VKPHONG_VALIDATION");
     context.validation = options.validation || (env && std::string(env) == "1");
     context.device_selector = options.device;
     context.verbose = options.verbose;
-    context.validation_messages = &validation_messages;
+    context.validation_messages = &validation_message_count();
     context.memory_budget = uint64_t(options.memory_budget_mib) << 20;
     return context;
 }
 
-int exit_code_after(const std::atomic<uint32_t>& validation_messages) {
-    if (validation_messages == 0)
+int exit_code_after_validation() {
+    uint32_t messages = validation_message_count();
+    if (messages == 0)
         return EXIT_OK;
-    std::cerr << "error: the validation layer reported " << validation_messages << " message(s)\n";
+    std::cerr << "error: the validation layer reported " << messages << " message(s)\n";
     return EXIT_VALIDATION;
 }
 

@@ -11,6 +11,7 @@
 
 #include "scene/gltf_loader.h"
 #include "scene/model.h"
+#include "scene/frame_state.h"
 #include "scene/scene_config.h"
 #include "vk/context.h"
 
@@ -46,9 +47,11 @@ struct LoadedScene {
     VkExtent2D size{1280, 720};
     scene::LoadTimings load_timings;
 
-    // A frame of this scene as the options set it up (lights, shading, debug view): what the
-    // renderer creates its pipelines for before the first frame.
-    scene::FrameState expected_frame() const { return scene::evaluate_frame(config, 0.0f, 1.0f, debug); }
+    // The features of this scene's frames as the options set it up (lights, shading, debug
+    // view): what the renderer creates its pipelines for before the first frame.
+    scene::FrameFeatures expected_features() const {
+        return scene::evaluate_frame(config, 0.0f, 1.0f, debug).features;
+    }
 };
 
 // Parses the scene file and options, loads the model and fits the scene to it. Warnings go to
@@ -58,11 +61,16 @@ LoadedScene load_scene(const SceneOptions& options);
 // WxH with both in 1..16384; throws base::InputError naming the option.
 VkExtent2D parse_size(const std::string& text);
 
-// Context options for the shared flags (--device, --validation or VKPHONG_VALIDATION=1, --verbose).
-vk::ContextOptions context_options(const SceneOptions& options, std::atomic<uint32_t>& validation_messages);
+// Context options for the shared flags (--device, --validation or VKPHONG_VALIDATION=1, --verbose);
+// validation messages are counted in validation_message_count().
+vk::ContextOptions context_options(const SceneOptions& options);
+
+// The validation messages seen in this process: kept beyond the context that saw them, so that a
+// command that fails with a Vulkan error still reports them.
+std::atomic<uint32_t>& validation_message_count();
 
 // What a command that finished its work returns: EXIT_VALIDATION (with a message) when the
 // validation layer reported anything, else EXIT_OK.
-int exit_code_after(const std::atomic<uint32_t>& validation_messages);
+int exit_code_after_validation();
 
 } // namespace app

@@ -18,6 +18,7 @@
 #include "base/input_error.h"
 #include "image/image_file.h"
 #include "render/gpu_model.h"
+#include "render/readback.h"
 #include "render/renderer.h"
 #include "vk/check.h"
 #include "vk/gpu_timer.h"
@@ -68,27 +69,10 @@ void reload_shaders(render::Renderer& renderer, const std::string& shader_dir) {
     }
 }
 
-// Records the copy of the rendered swapchain image into `buffer`, leaving it in TRANSFER_SRC.
-void record_capture(VkCommandBuffer cmd, const render::Target& target, VkBuffer buffer) {
-    vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
-                   {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});
-    VkBufferImageCopy copy{};
-    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    copy.imageExtent = {target.extent.width, target.extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, target.color_image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &copy);
-}
-
-// Writes a captured frame (after its fence) as PNG; BGRA swapchain formats are swizzled to RGBA.
-void save_capture(const vk::Buffer& buffer, VkExtent2D extent, VkFormat format, const std::string& path) {
-    image::Rgba8Image picture{extent.width, extent.height, {}};
-    picture.pixels.resize(size_t(extent.width) * extent.height * 4);
-    std::memcpy(picture.pixels.data(), buffer.mapped(), picture.pixels.size());
-    if (format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_B8G8R8A8_UNORM) {
-        for (size_t i = 0; i < picture.pixels.size(); i += 4)
-            std::swap(picture.pixels[i], picture.pixels[i + 2]);
-    }
+// Writes a captured frame (after its fence) as PNG.
+void save_capture(const render::Readback& capture, const std::string& path) {
+    image::Rgba8Image picture{capture.extent().width, capture.extent().height, {}};
+    capture.read(picture.pixels);
     image::write_png(path, picture);
     std::cout << "wrote " << path << "\n";
 }
@@ -166,9 +150,8 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
     if (!window)
         throw vk::VulkanError("could not create a window", VK_ERROR_INITIALIZATION_FAILED);
 
-    std::atomic<uint32_t> validation_messages{0};
     {
-        vk::ContextOptions context_opts = context_options(options.scene, validation_messages);
+        vk::ContextOptions context_opts = context_options(options.scene);
         uint32_t extension_count = 0;
         const char** extensions = glfwGetRequiredInstanceExtensions(&extension_count);
         context_opts.instance_extensions.assign(extensions, extensions + extension_count);
@@ -189,7 +172,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
         render::Renderer renderer(context, cache, swapchain.format());
         auto gpu_model = std::make_unique<render::GpuModel>(context, scene.model, renderer.material_layout(),
                                                             scene.config.shininess);
-        renderer.set_model(scene.model, *gpu_model, scene.expected_frame());
+        renderer.set_model(scene.model, *gpu_model, scene.expected_features());
 
         ViewerState state;
         state.time = options.scene.time;
@@ -201,13 +184,11 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
         bind_input(window, state, scene.config);
         std::cerr << VIEWER_CONTROLS_HELP;
 
-        std::array<VkSemaphore, gpu::FRAMES_IN_FLIGHT> image_available{};
-        for (VkSemaphore& semaphore : image_available) {
-            VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-            VK_CHECK(vkCreateSemaphore(context.device, &info, nullptr, &semaphore));
-        }
+        std::array<vk::OwnedSemaphore, gpu::FRAMES_IN_FLIGHT> image_available;
+        for (vk::OwnedSemaphore& semaphore : image_available)
+            semaphore = vk::create_semaphore(context.device());
         vk::Image depth;
-        vk::Buffer screenshot_buffer;    // host copy of the frame being captured
+        render::Readback screenshot;      // the copy of a captured frame
         scene::SceneConfig frame_config; // reused every frame
         bool swapchain_ok = false;
         uint32_t presented = 0, slot = 0;
@@ -237,10 +218,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                 depth = vk::Image(context, {swapchain.extent(), render::Renderer::DEPTH_FORMAT,
                                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                                             VK_IMAGE_ASPECT_DEPTH_BIT, 1});
-                screenshot_buffer = vk::Buffer(
-                    context, VkDeviceSize(swapchain.extent().width) * swapchain.extent().height * 4,
-                    VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                screenshot = render::Readback(context, swapchain.extent(), swapchain.format());
                 swapchain_ok = true;
                 if (options.scene.verbose)
                     std::cerr << "swapchain " << swapchain.extent().width << "x" << swapchain.extent().height
@@ -255,7 +233,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                     scene = std::move(reloaded);
                     gpu_model = std::make_unique<render::GpuModel>(
                         context, scene.model, renderer.material_layout(), scene.config.shininess);
-                    renderer.set_model(scene.model, *gpu_model, scene.expected_frame());
+                    renderer.set_model(scene.model, *gpu_model, scene.expected_features());
                     bind_input(window, state, scene.config);
                     std::cerr << "reloaded\n";
                 } catch (const base::InputError& e) {
@@ -277,7 +255,7 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
 
             VkCommandBuffer cmd = renderer.begin_frame(slot);
             uint32_t index = 0;
-            if (!swapchain.acquire(image_available[slot], index)) {
+            if (!swapchain.acquire(image_available[slot].get(), index)) {
                 VK_CHECK(vkEndCommandBuffer(cmd));
                 swapchain_ok = false;
                 continue;
@@ -290,12 +268,12 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
             state.apply(scene.config, frame_config);
             scene::FrameState frame = scene::evaluate_frame(
                 frame_config, float(state.time), float(extent.width) / float(extent.height), state.debug);
-            render::Target target{swapchain.image(index), swapchain.view(index), VK_IMAGE_LAYOUT_UNDEFINED,
-                                  depth.handle(),         depth.view(),          extent};
+            render::Target target{swapchain.image(index), swapchain.view(index), depth.handle(), depth.view(),
+                                  extent};
             renderer.record(cmd, slot, target, frame, frame_config.light_cubes);
             VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
             if (capture) {
-                record_capture(cmd, target, screenshot_buffer.handle());
+                screenshot.record(cmd, target.color_image);
                 layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
             }
             vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
@@ -304,14 +282,14 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
                             VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
                             VK_ACCESS_2_NONE});
             gpu_times.end(cmd, slot);
-            renderer.submit(slot, image_available[slot], swapchain.render_finished(index));
+            renderer.submit(slot, image_available[slot].get(), swapchain.render_finished(index));
             bool present_ok = swapchain.present(index);
             if (capture) {
                 renderer.wait_idle();
                 std::string path = last_frame && !options.screenshot.empty()
                                        ? options.screenshot
                                        : "vkphong-screenshot-" + std::to_string(presented) + ".png";
-                save_capture(screenshot_buffer, extent, swapchain.format(), path);
+                save_capture(screenshot, path);
                 state.screenshot_requested = false;
             }
             if (stats) {
@@ -344,11 +322,9 @@ int run_viewer(const ViewOptions& options, ViewerStats* stats) {
         }
         renderer.wait_idle();
         gpu_times.finish(slot);
-        for (VkSemaphore semaphore : image_available)
-            vkDestroySemaphore(context.device, semaphore, nullptr);
     }
     glfwDestroyWindow(window);
-    return exit_code_after(validation_messages);
+    return exit_code_after_validation();
 }
 
 void register_view_command(CLI::App& root, CommandAction& selected) {

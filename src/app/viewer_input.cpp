@@ -6,6 +6,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include "scene/frame_state.h"
+
 namespace app {
 
 const char* const VIEWER_CONTROLS_HELP =
@@ -73,7 +75,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
         std::cerr << (s.shading == scene::Shading::Blinn ? "shading: blinn\n" : "shading: phong\n");
         break;
     case GLFW_KEY_N:
-        s.debug = static_cast<scene::DebugView>((static_cast<int>(s.debug) + 1) % 7);
+        s.debug = static_cast<scene::DebugView>((static_cast<int>(s.debug) + 1) % scene::DEBUG_VIEW_COUNT);
         break;
     case GLFW_KEY_P:
         s.screenshot_requested = true;

@@ -94,12 +94,6 @@ GpuModel::GpuModel(const vk::Context& context, scene::Model& model, VkDescriptor
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-GpuModel::~GpuModel() {
-    vkDestroyDescriptorPool(context_.device, pool_, nullptr);
-    for (auto& [desc, sampler] : samplers_)
-        vkDestroySampler(context_.device, sampler, nullptr);
-}
-
 void GpuModel::upload_geometry(const scene::Model& model) {
     const VkBufferUsageFlags dst = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     VkDeviceSize vertex_bytes = model.vertices.size() * sizeof(scene::Vertex);
@@ -224,7 +218,7 @@ void GpuModel::upload_images(scene::Model& model) {
 VkSampler GpuModel::sampler_for(const scene::Sampler& desc) {
     for (auto& [known, sampler] : samplers_) {
         if (same_sampler(known, desc))
-            return sampler;
+            return sampler.get();
     }
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = to_vk(desc.mag_filter);
@@ -236,8 +230,8 @@ VkSampler GpuModel::sampler_for(const scene::Sampler& desc) {
     info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
     info.maxLod = desc.use_mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;
     VkSampler sampler = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateSampler(context_.device, &info, nullptr, &sampler));
-    samplers_.emplace_back(desc, sampler);
+    VK_CHECK(vkCreateSampler(context_.device(), &info, nullptr, &sampler));
+    samplers_.emplace_back(desc, vk::OwnedSampler(context_.device(), sampler));
     return sampler;
 }
 
@@ -255,7 +249,9 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
     pool_info.maxSets = count;
     pool_info.poolSizeCount = 2;
     pool_info.pPoolSizes = sizes;
-    VK_CHECK(vkCreateDescriptorPool(context_.device, &pool_info, nullptr, &pool_));
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(context_.device(), &pool_info, nullptr, &pool));
+    pool_ = {context_.device(), pool};
 
     scene::Material fallback;
     vk::DescriptorWriter writer;
@@ -263,22 +259,26 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         const scene::Material& material = m < model.materials.size() ? model.materials[m] : fallback;
         gpu::MaterialBlock block{};
         block.diffuse_factor = material.diffuse_factor;
-        block.specular_factor = {material.specular_factor, material.glossiness_factor};
-        block.emissive_factor = {material.emissive_factor, material.normal_scale};
-        block.params = {material.alpha_cutoff, material.metallic_factor, material.roughness_factor,
-                        shininess_override.value_or(0.0f)};
+        block.specular_factor = {material.specular_factor, 0.0f};
+        block.emissive_factor = {material.emissive_factor, 0.0f};
+        block.glossiness_factor = material.glossiness_factor;
+        block.normal_scale = material.normal_scale;
+        block.alpha_cutoff = material.alpha_cutoff;
+        block.metallic_factor = material.metallic_factor;
+        block.roughness_factor = material.roughness_factor;
+        block.shininess_override = shininess_override.value_or(0.0f);
         uint32_t features =
             (material.workflow == scene::SpecularWorkflow::MetallicRoughness
                  ? gpu::MATERIAL_METALLIC_ROUGHNESS
                  : 0u) |
             (material.gloss_in_specular_alpha ? gpu::MATERIAL_GLOSS_IN_SPECULAR_ALPHA : 0u) |
             (material.double_sided ? gpu::MATERIAL_DOUBLE_SIDED : 0u) |
-            (material.normal.valid() ? 0u : gpu::MATERIAL_UNLIT_NORMALS) |
+            (material.normal.valid() ? 0u : gpu::MATERIAL_NO_NORMAL_MAP) |
             (material.emissive.valid() ? gpu::MATERIAL_EMISSIVE_MAP : 0u) |
             (packs_normal_with_metallic_roughness(model, material) ? gpu::MATERIAL_NORMAL_IN_SPECULAR_MAP
                                                                    : 0u);
 
-        VkDescriptorSet set = vk::allocate_set(context_.device, pool_, layout);
+        VkDescriptorSet set = vk::allocate_set(context_.device(), pool_.get(), layout);
         writer.uniform_buffer(gpu::BINDING_MATERIAL, material_blocks_.handle(), stride * m,
                               sizeof(gpu::MaterialBlock));
         for (const MaterialSlot& slot : slots_of(material)) {
@@ -296,7 +296,7 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
             }
             writer.sampled_image(slot.binding, view, sampler);
         }
-        writer.write(context_.device, set);
+        writer.write(context_.device(), set);
         std::memcpy(static_cast<uint8_t*>(material_blocks_.mapped()) + stride * m, &block, sizeof(block));
         materials_.push_back({set, material.alpha_mode, features});
     }

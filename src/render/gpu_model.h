@@ -10,6 +10,7 @@
 #include "interface.h"
 #include "scene/model.h"
 #include "vk/context.h"
+#include "vk/owned.h"
 #include "vk/resources.h"
 
 namespace render {
@@ -32,7 +33,6 @@ public:
     // released once uploaded (Model::images keep their sizes and flags).
     GpuModel(const vk::Context& context, scene::Model& model, VkDescriptorSetLayout material_layout,
              std::optional<float> shininess_override, UploadTimings* timings = nullptr);
-    ~GpuModel();
     GpuModel(const GpuModel&) = delete;
     GpuModel& operator=(const GpuModel&) = delete;
 
@@ -74,8 +74,8 @@ private:
     std::map<ImageKey, vk::Image> images_;
     vk::Image white_;       // neutral diffuse / specular / emissive (1x1, value 1)
     vk::Image flat_normal_; // neutral normal map (0.5, 0.5, 1)
-    std::vector<std::pair<scene::Sampler, VkSampler>> samplers_;
-    VkDescriptorPool pool_ = VK_NULL_HANDLE;
+    std::vector<std::pair<scene::Sampler, vk::OwnedSampler>> samplers_;
+    vk::OwnedDescriptorPool pool_;
     std::vector<GpuMaterial> materials_;
 };
 

@@ -1,9 +1,10 @@
-// An offscreen R8G8B8A8_SRGB colour + depth target and the host-visible buffer its frames are
-// copied into: the headless path. The sRGB target makes the read-back bytes display-ready.
+// An offscreen R8G8B8A8_SRGB colour + depth target and the read-back of its frames: the headless
+// path. The sRGB target makes the read-back bytes display-ready.
 #pragma once
 #include <cstdint>
 #include <vector>
 
+#include "render/readback.h"
 #include "render/renderer.h"
 #include "vk/context.h"
 #include "vk/resources.h"
@@ -16,19 +17,18 @@ public:
 
     OffscreenTarget(const vk::Context& context, VkExtent2D extent);
 
-    Target target() const;
+    Target target() const { return {color_.handle(), color_.view(), depth_.handle(), depth_.view(), extent_}; }
     VkExtent2D extent() const { return extent_; }
-    // Records the copy of the rendered colour image into the read-back buffer.
-    void record_readback(VkCommandBuffer cmd);
-    // After the frame's fence: copies the pixels out (rows top to bottom, RGBA8).
-    void read_pixels(std::vector<uint8_t>& out) const;
+    // Records the copy of the rendered colour image to the host.
+    void record_readback(VkCommandBuffer cmd) const { readback_.record(cmd, color_.handle()); }
+    // After the frame's fence: the pixels (rows top to bottom, RGBA8).
+    void read_pixels(std::vector<uint8_t>& out) const { readback_.read(out); }
 
 private:
     VkExtent2D extent_;
     vk::Image color_;
     vk::Image depth_;
-    vk::Buffer readback_;
-    bool rendered_once_ = false;
+    Readback readback_;
 };
 
 } // namespace render

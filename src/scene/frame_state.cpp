@@ -4,7 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/scene_config.h"
+#include "scene/frame_state.h"
 
 namespace scene {
 namespace {
@@ -23,36 +23,15 @@ glm::vec3 unit(const glm::vec3& v) {
     return glm::normalize(v / largest);
 }
 
-glm::vec4 colour(const glm::vec3& c, bool on) {
-    return on ? glm::vec4(c, 0.0f) : glm::vec4(0.0f);
+glm::vec4 colour(const glm::vec3& c) {
+    return glm::vec4(c, 0.0f);
 }
 
 glm::vec4 attenuation(const Attenuation& a) {
     return {a.constant, a.linear, a.quadratic, 0.0f};
 }
 
-uint32_t debug_code(DebugView view) {
-    switch (view) {
-    case DebugView::None:
-        return gpu::DEBUG_NONE;
-    case DebugView::Normals:
-        return gpu::DEBUG_NORMALS;
-    case DebugView::Tangents:
-        return gpu::DEBUG_TANGENTS;
-    case DebugView::Uv:
-        return gpu::DEBUG_UV;
-    case DebugView::Diffuse:
-        return gpu::DEBUG_DIFFUSE;
-    case DebugView::Specular:
-        return gpu::DEBUG_SPECULAR;
-    case DebugView::Lighting:
-        return gpu::DEBUG_LIGHTING;
-    }
-    return gpu::DEBUG_NONE;
-}
-
-gpu::CameraBlock camera_block(const CameraConfig& camera, const glm::vec3& position, float aspect,
-                              Shading shading, DebugView debug) {
+gpu::CameraBlock camera_block(const CameraConfig& camera, const glm::vec3& position, float aspect) {
     const glm::vec3 forward = unit(camera.target - position);
     // lookAt needs an up that is not along the view: looking straight down (or up), use the up a
     // camera tilted from looking along -Z would have, -Z (or +Z).
@@ -65,18 +44,16 @@ gpu::CameraBlock camera_block(const CameraConfig& camera, const glm::vec3& posit
         glm::perspective(glm::radians(camera.fov_deg), aspect, camera.near_plane, camera.far_plane);
     block.projection[1][1] *= -1.0f; // Vulkan's clip-space y points down; keep world +Y up on screen
     block.position = glm::vec4(position, 1.0f);
-    block.options = glm::uvec4(shading == Shading::Blinn ? gpu::SHADING_BLINN : gpu::SHADING_PHONG,
-                               debug_code(debug), 0u, 0u);
     return block;
 }
 
 gpu::DirectionalBlock directional_block(const std::optional<DirectionalConfig>& light) {
     gpu::DirectionalBlock block{};
     if (light) {
-        block.direction = glm::vec4(unit(light->direction), 1.0f);
-        block.ambient = colour(light->ambient, true);
-        block.diffuse = colour(light->diffuse, true);
-        block.specular = colour(light->specular, true);
+        block.direction = glm::vec4(unit(light->direction), 0.0f);
+        block.ambient = colour(light->ambient);
+        block.diffuse = colour(light->diffuse);
+        block.specular = colour(light->specular);
     }
     return block;
 }
@@ -84,14 +61,12 @@ gpu::DirectionalBlock directional_block(const std::optional<DirectionalConfig>& 
 gpu::PointLightsBlock points_block(const std::vector<PointConfig>& points, float seconds) {
     gpu::PointLightsBlock block{};
     const size_t count = std::min<size_t>(points.size(), gpu::MAX_POINT_LIGHTS);
-    block.count.x = static_cast<uint32_t>(count);
     for (size_t i = 0; i < count; ++i) {
         const PointConfig& point = points[i];
         const glm::vec3 position =
             point.orbit ? orbit_position(*point.orbit, point.orbit_center, seconds) : point.position;
-        block.lights[i] = {glm::vec4(position, 1.0f), colour(point.ambient, true),
-                           colour(point.diffuse, true), colour(point.specular, true),
-                           attenuation(point.attenuation)};
+        block.lights[i] = {glm::vec4(position, 1.0f), colour(point.ambient), colour(point.diffuse),
+                           colour(point.specular), attenuation(point.attenuation)};
     }
     return block;
 }
@@ -99,17 +74,16 @@ gpu::PointLightsBlock points_block(const std::vector<PointConfig>& points, float
 gpu::SpotBlock spot_block(const std::optional<SpotConfig>& spot, const glm::vec3& camera_position,
                           const glm::vec3& camera_target) {
     gpu::SpotBlock block{};
-    if (!spot) {
+    if (!spot || !spot->on)
         return block;
-    }
     // The flashlight sits at the viewer and points where the viewer looks, every frame.
     const glm::vec3 position = spot->follow_camera ? camera_position : spot->position;
     const glm::vec3 direction = spot->follow_camera ? camera_target - camera_position : spot->direction;
-    block.position = glm::vec4(position, spot->on ? 1.0f : 0.0f);
+    block.position = glm::vec4(position, 0.0f);
     block.direction = glm::vec4(unit(direction), 0.0f);
-    block.ambient = colour(spot->ambient, spot->on);
-    block.diffuse = colour(spot->diffuse, spot->on);
-    block.specular = colour(spot->specular, spot->on);
+    block.ambient = colour(spot->ambient);
+    block.diffuse = colour(spot->diffuse);
+    block.specular = colour(spot->specular);
     block.attenuation = attenuation(spot->attenuation);
     block.cone = glm::vec4(std::cos(glm::radians(spot->cutoff_deg)),
                            std::cos(glm::radians(spot->outer_cutoff_deg)), 0.0f, 0.0f);
@@ -123,10 +97,16 @@ FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect
     const glm::vec3 position =
         camera.orbit ? orbit_position(*camera.orbit, camera.target, seconds) : camera.position;
     FrameState frame;
-    frame.camera = camera_block(camera, position, aspect, config.shading, debug);
+    frame.camera = camera_block(camera, position, aspect);
     frame.directional = directional_block(config.directional);
     frame.points = points_block(config.points, seconds);
     frame.spot = spot_block(config.spot, position, camera.target);
+    frame.features.point_lights =
+        static_cast<uint32_t>(std::min<size_t>(config.points.size(), gpu::MAX_POINT_LIGHTS));
+    frame.features.directional = config.directional.has_value();
+    frame.features.spot = config.spot && config.spot->on;
+    frame.features.shading = config.shading;
+    frame.features.debug = debug;
     frame.background = config.background;
     return frame;
 }

@@ -280,6 +280,13 @@ private:
         prim.vertex_count = uint32_t(vertices.size());
         prim.first_index = uint32_t(out_.indices.size());
         prim.index_count = uint32_t(indices.size());
+        if (!indices.empty()) {
+            prim.bounds = {vertices[indices[0]].position, vertices[indices[0]].position};
+            for (uint32_t index : indices) {
+                prim.bounds.min = glm::min(prim.bounds.min, vertices[index].position);
+                prim.bounds.max = glm::max(prim.bounds.max, vertices[index].position);
+            }
+        }
         out_.vertices.insert(out_.vertices.end(), vertices.begin(), vertices.end());
         out_.indices.insert(out_.indices.end(), indices.begin(), indices.end());
         out_.primitives.push_back(std::move(prim));

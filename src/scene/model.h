@@ -91,6 +91,13 @@ struct Material {
     bool double_sided = false;
 };
 
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+    float radius() const { return glm::length(max - min) * 0.5f; }
+};
+
 // A triangle list inside the model's shared vertex and index arrays.
 struct Primitive {
     uint32_t first_index = 0;
@@ -98,6 +105,7 @@ struct Primitive {
     int32_t vertex_offset = 0; // added to each index (vkCmdDrawIndexed's vertexOffset)
     uint32_t vertex_count = 0;
     uint32_t material = 0; // index into Model::materials (the loader adds a default material if needed)
+    Bounds bounds;         // object space, over the vertices the indices use
     bool tangents_generated = false; // false: read from TANGENT (or not needed)
     bool tangents_from_file = false; // TANGENT was read (and not replaced by generated ones)
     std::string mesh_name;
@@ -131,13 +139,6 @@ struct Camera {
     float yfov_deg = 45.0f;
     float znear = 0.1f;
     float zfar = 100.0f; // 0 for glTF's infinite projection; evaluated with a large far
-};
-
-struct Bounds {
-    glm::vec3 min{0.0f};
-    glm::vec3 max{0.0f};
-    glm::vec3 center() const { return (min + max) * 0.5f; }
-    float radius() const { return glm::length(max - min) * 0.5f; }
 };
 
 struct Model {

@@ -1,4 +1,5 @@
-// The scene file (JSON v1, shared/DESIGN.md) and its evaluation at time t.
+// The scene file (JSON v1, docs/scene-file.md) and what it configures; scene/frame_state.h
+// evaluates it at time t.
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -75,6 +76,7 @@ struct SpotConfig {
 enum class Shading { Phong, Blinn };
 
 enum class DebugView { None, Normals, Tangents, Uv, Diffuse, Specular, Lighting };
+inline constexpr int DEBUG_VIEW_COUNT = static_cast<int>(DebugView::Lighting) + 1; // None included
 
 struct SceneConfig {
     std::filesystem::path model; // empty: the built-in default scene (or MODEL on the command line)
@@ -110,19 +112,6 @@ void fit_to_model(SceneConfig& config, const Model& model);
 // Enables only the light kinds named in a comma-separated list of dir, point, spot (--lights).
 // Throws InputError on an unknown name.
 void apply_light_filter(SceneConfig& config, const std::string& list);
-
-// Everything the shaders need for one frame (the uniform blocks of interface.h).
-struct FrameState {
-    gpu::CameraBlock camera{};
-    gpu::DirectionalBlock directional{};
-    gpu::PointLightsBlock points{};
-    gpu::SpotBlock spot{};
-    glm::vec3 background{0.1f};
-};
-
-// Evaluates camera and lights at time `seconds` for a viewport of the given aspect ratio
-// (Vulkan clip space: y down, depth 0..1).
-FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect, DebugView debug);
 
 // Replaces the camera with the model's glTF camera `index` (--camera N); throws InputError when
 // the model has no such camera.

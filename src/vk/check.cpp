@@ -1,5 +1,7 @@
 #include "vk/check.h"
 
+#include <atomic>
+#include <cstdlib>
 #include <filesystem>
 
 namespace vk {
@@ -30,10 +32,62 @@ const char* result_name(VkResult result) {
         VKPHONG_RESULT(VK_ERROR_SURFACE_LOST_KHR)
         VKPHONG_RESULT(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR)
         VKPHONG_RESULT(VK_ERROR_OUT_OF_DATE_KHR)
+        VKPHONG_RESULT(VK_ERROR_UNKNOWN)
+        VKPHONG_RESULT(VK_ERROR_FRAGMENTATION)
+        VKPHONG_RESULT(VK_ERROR_INVALID_EXTERNAL_HANDLE)
+        VKPHONG_RESULT(VK_ERROR_INVALID_OPAQUE_CAPTURE_ADDRESS)
+        VKPHONG_RESULT(VK_ERROR_INCOMPATIBLE_DISPLAY_KHR)
+        VKPHONG_RESULT(VK_ERROR_VALIDATION_FAILED_EXT)
+        VKPHONG_RESULT(VK_ERROR_INVALID_SHADER_NV)
+        VKPHONG_RESULT(VK_ERROR_INVALID_DRM_FORMAT_MODIFIER_PLANE_LAYOUT_EXT)
+        VKPHONG_RESULT(VK_ERROR_NOT_PERMITTED_KHR)
+        VKPHONG_RESULT(VK_ERROR_FULL_SCREEN_EXCLUSIVE_MODE_LOST_EXT)
+        VKPHONG_RESULT(VK_ERROR_COMPRESSION_EXHAUSTED_EXT)
+        VKPHONG_RESULT(VK_ERROR_IMAGE_USAGE_NOT_SUPPORTED_KHR)
+        VKPHONG_RESULT(VK_ERROR_VIDEO_PICTURE_LAYOUT_NOT_SUPPORTED_KHR)
+        VKPHONG_RESULT(VK_ERROR_VIDEO_PROFILE_OPERATION_NOT_SUPPORTED_KHR)
+        VKPHONG_RESULT(VK_ERROR_VIDEO_PROFILE_FORMAT_NOT_SUPPORTED_KHR)
+        VKPHONG_RESULT(VK_ERROR_VIDEO_PROFILE_CODEC_NOT_SUPPORTED_KHR)
+        VKPHONG_RESULT(VK_ERROR_VIDEO_STD_VERSION_NOT_SUPPORTED_KHR)
+        VKPHONG_RESULT(VK_THREAD_IDLE_KHR)
+        VKPHONG_RESULT(VK_THREAD_DONE_KHR)
+        VKPHONG_RESULT(VK_OPERATION_DEFERRED_KHR)
+        VKPHONG_RESULT(VK_OPERATION_NOT_DEFERRED_KHR)
+        VKPHONG_RESULT(VK_PIPELINE_COMPILE_REQUIRED)
+        VKPHONG_RESULT(VK_EVENT_SET)
+        VKPHONG_RESULT(VK_EVENT_RESET)
 #undef VKPHONG_RESULT
     default:
-        return "VK_ERROR_UNKNOWN";
+        break;
     }
+    // A code newer than these headers' names: still say which one it was.
+    static thread_local std::string unnamed;
+    unnamed = "VkResult " + std::to_string(static_cast<int>(result));
+    return unnamed.c_str();
+}
+
+namespace {
+
+// 0: no fault injection. Read once; the tests set it per process.
+uint64_t failing_call() {
+    static const uint64_t n = [] {
+        const char* text = std::getenv("VKPHONG_FAIL_VK_CALL");
+        return text ? std::strtoull(text, nullptr, 10) : 0;
+    }();
+    return n;
+}
+
+std::atomic<uint64_t> calls_made{0};
+std::atomic<bool> failure_injected{false};
+
+} // namespace
+
+bool inject_failure() {
+    uint64_t n = failing_call();
+    if (n == 0 || calls_made.fetch_add(1, std::memory_order_relaxed) + 1 != n)
+        return false;
+    failure_injected = true;
+    return true;
 }
 
 void throw_vk_error(VkResult result, const char* call, const char* file, int line) {
@@ -43,6 +97,8 @@ void throw_vk_error(VkResult result, const char* call, const char* file, int lin
         hint = " (out of memory: try a smaller --size or model)";
     else if (result == VK_ERROR_DEVICE_LOST)
         hint = " (the GPU device was lost)";
+    if (failure_injected.exchange(false))
+        hint += " (injected by VKPHONG_FAIL_VK_CALL=" + std::to_string(failing_call()) + ")";
     throw VulkanError(std::string("Vulkan call failed: ") + call + " returned " + result_name(result) + hint +
                           " at " + where,
                       result);

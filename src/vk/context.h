@@ -4,10 +4,13 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include "vk/owned.h"
 
 namespace vk {
 
@@ -28,34 +31,38 @@ struct ContextOptions {
     uint64_t memory_budget = 0;
 };
 
-// Throws VulkanError when no usable device exists (with what to install) or a call fails.
+// Throws VulkanError when no usable device exists (with what to install) or a call fails; what
+// was created until then is destroyed, in reverse order.
 class Context {
 public:
     explicit Context(const ContextOptions& options);
-    ~Context();
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
 
-    VkInstance instance = VK_NULL_HANDLE;
-    VkSurfaceKHR surface = VK_NULL_HANDLE; // only when options.create_surface was given
-    VkPhysicalDevice physical_device = VK_NULL_HANDLE;
+    VkInstance instance() const { return instance_.get(); }
+    VkSurfaceKHR surface() const { return surface_.handle; } // only when options.create_surface was given
+    VkPhysicalDevice physical_device() const { return physical_device_; }
+    VkDevice device() const { return device_.get(); }
+    uint32_t queue_family() const { return queue_family_; }
+    VkQueue queue() const { return queue_; }
+
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory_properties{};
     std::string driver_info; // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
-    VkDevice device = VK_NULL_HANDLE;
-    uint32_t queue_family = 0;
-    VkQueue queue = VK_NULL_HANDLE;
     bool pipeline_statistics = false; // the pipelineStatisticsQuery feature is on (bench uses it)
 
     // Records commands with `record`, submits them and waits for completion.
     void submit_once(const std::function<void(VkCommandBuffer)>& record) const;
 
-    // Index of a memory type allowed by `type_bits` with all of `flags`; throws if none.
-    uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+    // Index of a memory type allowed by `type_bits` with all of `flags` and, where such a type
+    // exists, all of `preferred`; throws if none has `flags`.
+    uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags,
+                              VkMemoryPropertyFlags preferred = 0) const;
 
-    // Allocates memory for `requirements` within the memory budget; throws VulkanError.
-    VkDeviceMemory allocate_memory(const VkMemoryRequirements& requirements,
-                                   VkMemoryPropertyFlags flags) const;
+    // Allocates memory for `requirements` within the memory budget (of the type find_memory_type
+    // picks); throws VulkanError.
+    VkDeviceMemory allocate_memory(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags flags,
+                                   VkMemoryPropertyFlags preferred = 0, uint32_t* type_index = nullptr) const;
     void free_memory(VkDeviceMemory memory, VkDeviceSize size) const;
 
 private:
@@ -63,8 +70,40 @@ private:
     void choose_physical_device(const ContextOptions& options);
     void create_device(const ContextOptions& options);
 
-    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-    VkCommandPool one_shot_pool_ = VK_NULL_HANDLE;
+    struct DestroyInstance {
+        void operator()(VkInstance instance) const { vkDestroyInstance(instance, nullptr); }
+    };
+    struct DestroyDevice { // waits for the device first: nothing may be destroyed while in use
+        void operator()(VkDevice device) const {
+            vkDeviceWaitIdle(device);
+            vkDestroyDevice(device, nullptr);
+        }
+    };
+    // A handle made from the instance, with the function that destroys it (the messenger's is
+    // looked up at run time).
+    template <typename Handle>
+    struct InstanceChild {
+        VkInstance instance = VK_NULL_HANDLE;
+        Handle handle = VK_NULL_HANDLE;
+        void (*destroy)(VkInstance, Handle, const VkAllocationCallbacks*) = nullptr;
+        InstanceChild() = default;
+        InstanceChild(const InstanceChild&) = delete;
+        InstanceChild& operator=(const InstanceChild&) = delete;
+        ~InstanceChild() {
+            if (handle != VK_NULL_HANDLE)
+                destroy(instance, handle, nullptr);
+        }
+    };
+
+    // In the order of creation, so that they are destroyed in reverse.
+    std::unique_ptr<VkInstance_T, DestroyInstance> instance_;
+    InstanceChild<VkDebugUtilsMessengerEXT> messenger_;
+    InstanceChild<VkSurfaceKHR> surface_;
+    VkPhysicalDevice physical_device_ = VK_NULL_HANDLE; // owned by the instance
+    uint32_t queue_family_ = 0;
+    std::unique_ptr<VkDevice_T, DestroyDevice> device_;
+    VkQueue queue_ = VK_NULL_HANDLE; // owned by the device
+    OwnedCommandPool one_shot_pool_;
     uint64_t memory_budget_ = 0;
     mutable std::atomic<uint64_t> memory_in_use_{0};
 

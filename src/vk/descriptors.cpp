@@ -4,7 +4,7 @@
 
 namespace vk {
 
-VkDescriptorSetLayout create_set_layout(VkDevice device, std::initializer_list<LayoutBinding> bindings) {
+OwnedDescriptorSetLayout create_set_layout(VkDevice device, std::initializer_list<LayoutBinding> bindings) {
     std::vector<VkDescriptorSetLayoutBinding> vk_bindings;
     for (const LayoutBinding& b : bindings)
         vk_bindings.push_back({b.binding, b.type, 1, b.stages, nullptr});
@@ -13,7 +13,7 @@ VkDescriptorSetLayout create_set_layout(VkDevice device, std::initializer_list<L
     info.pBindings = vk_bindings.data();
     VkDescriptorSetLayout layout = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
-    return layout;
+    return {device, layout};
 }
 
 VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {

@@ -6,6 +6,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/owned.h"
+
 namespace vk {
 
 struct LayoutBinding {
@@ -14,7 +16,7 @@ struct LayoutBinding {
     VkShaderStageFlags stages;
 };
 
-VkDescriptorSetLayout create_set_layout(VkDevice device, std::initializer_list<LayoutBinding> bindings);
+OwnedDescriptorSetLayout create_set_layout(VkDevice device, std::initializer_list<LayoutBinding> bindings);
 
 VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 

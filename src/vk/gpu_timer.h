@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "vk/context.h"
+#include "vk/owned.h"
 
 namespace vk {
 
@@ -12,7 +13,6 @@ class GpuTimer {
 public:
     // No queries, and every reading empty, when the context's queue has no timestamps.
     GpuTimer(const Context& context, uint32_t slots);
-    ~GpuTimer();
     GpuTimer(const GpuTimer&) = delete;
     GpuTimer& operator=(const GpuTimer&) = delete;
 
@@ -24,7 +24,7 @@ public:
 
 private:
     const Context& context_;
-    VkQueryPool pool_ = VK_NULL_HANDLE;
+    OwnedQueryPool pool_;
 };
 
 } // namespace vk

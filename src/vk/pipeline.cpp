@@ -27,18 +27,18 @@ std::string hex(const uint8_t* bytes, size_t count) {
     return text;
 }
 
-VkShaderModule create_module(VkDevice device, std::span<const uint32_t> spirv) {
+OwnedShaderModule create_module(VkDevice device, std::span<const uint32_t> spirv) {
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = spirv.size_bytes();
     info.pCode = spirv.data();
     VkShaderModule module = VK_NULL_HANDLE;
     VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
-    return module;
+    return {device, module};
 }
 
 } // namespace
 
-PipelineCache::PipelineCache(const Context& context, bool persistent) : device_(context.device) {
+PipelineCache::PipelineCache(const Context& context, bool persistent) : device_(context.device()) {
     std::vector<char> data;
     if (auto dir = cache_directory(); persistent && !dir.empty()) {
         // The pipelineCacheUUID changes with the driver build, so a new Mesa gets a new file.
@@ -49,21 +49,24 @@ PipelineCache::PipelineCache(const Context& context, bool persistent) : device_(
     VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     info.initialDataSize = data.size();
     info.pInitialData = data.empty() ? nullptr : data.data();
-    if (vkCreatePipelineCache(device_, &info, nullptr, &cache_) != VK_SUCCESS) {
+    VkPipelineCache cache = VK_NULL_HANDLE;
+    if (VK_CALL(vkCreatePipelineCache(device_, &info, nullptr, &cache)) != VK_SUCCESS) {
         // The driver rejected the file's contents: start with an empty cache.
         info.initialDataSize = 0;
         info.pInitialData = nullptr;
         data.clear();
-        VK_CHECK(vkCreatePipelineCache(device_, &info, nullptr, &cache_));
+        VK_CHECK(vkCreatePipelineCache(device_, &info, nullptr, &cache));
     }
+    cache_ = {device_, cache};
     loaded_ = !data.empty();
 }
 
 PipelineCache::~PipelineCache() {
     size_t size = 0;
-    if (!file_.empty() && vkGetPipelineCacheData(device_, cache_, &size, nullptr) == VK_SUCCESS && size > 0) {
+    if (!file_.empty() && vkGetPipelineCacheData(device_, cache_.get(), &size, nullptr) == VK_SUCCESS &&
+        size > 0) {
         std::vector<char> data(size);
-        if (vkGetPipelineCacheData(device_, cache_, &size, data.data()) == VK_SUCCESS) {
+        if (vkGetPipelineCacheData(device_, cache_.get(), &size, data.data()) == VK_SUCCESS) {
             std::error_code ignored; // a read-only cache directory only costs start-up time
             std::filesystem::create_directories(file_.parent_path(), ignored);
             auto temporary = file_;
@@ -72,13 +75,12 @@ PipelineCache::~PipelineCache() {
             std::filesystem::rename(temporary, file_, ignored);
         }
     }
-    vkDestroyPipelineCache(device_, cache_, nullptr);
 }
 
-VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache,
-                                    const GraphicsPipelineDesc& desc) {
-    VkShaderModule vertex = create_module(context.device, desc.vertex_spirv);
-    VkShaderModule fragment = create_module(context.device, desc.fragment_spirv);
+OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache,
+                                       const GraphicsPipelineDesc& desc) {
+    OwnedShaderModule vertex = create_module(context.device(), desc.vertex_spirv);
+    OwnedShaderModule fragment = create_module(context.device(), desc.fragment_spirv);
 
     std::vector<VkSpecializationMapEntry> entries;
     std::vector<uint32_t> values;
@@ -93,11 +95,11 @@ VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cach
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vertex;
+    stages[0].module = vertex.get();
     stages[0].pName = "main";
     stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = fragment;
+    stages[1].module = fragment.get();
     stages[1].pName = "main";
     stages[0].pSpecializationInfo = entries.empty() ? nullptr : &specialization;
     stages[1].pSpecializationInfo = stages[0].pSpecializationInfo;
@@ -171,11 +173,8 @@ VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cach
     info.layout = desc.layout;
 
     VkPipeline pipeline = VK_NULL_HANDLE;
-    VkResult result = vkCreateGraphicsPipelines(context.device, cache, 1, &info, nullptr, &pipeline);
-    vkDestroyShaderModule(context.device, vertex, nullptr);
-    vkDestroyShaderModule(context.device, fragment, nullptr);
-    VK_CHECK(result);
-    return pipeline;
+    VK_CHECK(vkCreateGraphicsPipelines(context.device(), cache, 1, &info, nullptr, &pipeline));
+    return {context.device(), pipeline};
 }
 
 } // namespace vk

@@ -8,6 +8,7 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/context.h"
+#include "vk/owned.h"
 
 namespace vk {
 
@@ -21,12 +22,12 @@ public:
     ~PipelineCache(); // saves
     PipelineCache(const PipelineCache&) = delete;
     PipelineCache& operator=(const PipelineCache&) = delete;
-    VkPipelineCache handle() const { return cache_; }
+    VkPipelineCache handle() const { return cache_.get(); }
     bool loaded_from_disk() const { return loaded_; }
 
 private:
     VkDevice device_;
-    VkPipelineCache cache_ = VK_NULL_HANDLE;
+    OwnedPipelineCache cache_;
     std::filesystem::path file_;
     bool loaded_ = false;
 };
@@ -51,7 +52,7 @@ struct GraphicsPipelineDesc {
     // viewport and scissor are dynamic so one pipeline serves every target size.
 };
 
-VkPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache,
-                                    const GraphicsPipelineDesc& desc);
+OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache,
+                                       const GraphicsPipelineDesc& desc);
 
 } // namespace vk

@@ -8,18 +8,18 @@
 namespace vk {
 
 Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
-               VkMemoryPropertyFlags memory)
+               VkMemoryPropertyFlags memory, VkMemoryPropertyFlags preferred)
     : context_(&context), size_(size) {
     try {
-        create(usage, memory);
+        create(usage, memory, preferred);
     } catch (...) {
         reset(); // a failed allocation must not leak the buffer it was for
         throw;
     }
 }
 
-void Buffer::create(VkBufferUsageFlags usage, VkMemoryPropertyFlags memory) {
-    VkDevice device = context_->device;
+void Buffer::create(VkBufferUsageFlags usage, VkMemoryPropertyFlags memory, VkMemoryPropertyFlags preferred) {
+    VkDevice device = context_->device();
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size_;
     info.usage = usage;
@@ -27,8 +27,10 @@ void Buffer::create(VkBufferUsageFlags usage, VkMemoryPropertyFlags memory) {
     VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer_));
     VkMemoryRequirements requirements;
     vkGetBufferMemoryRequirements(device, buffer_, &requirements);
-    memory_ = context_->allocate_memory(requirements, memory);
+    uint32_t type = 0;
+    memory_ = context_->allocate_memory(requirements, memory, preferred, &type);
     memory_size_ = requirements.size;
+    coherent_ = context_->memory_properties.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     VK_CHECK(vkBindBufferMemory(device, buffer_, memory_, 0));
     if (memory & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
         VK_CHECK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
@@ -43,14 +45,25 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
         memory_size_ = std::exchange(other.memory_size_, 0);
         size_ = std::exchange(other.size_, 0);
         mapped_ = std::exchange(other.mapped_, nullptr);
+        coherent_ = other.coherent_;
     }
     return *this;
+}
+
+void Buffer::invalidate() const {
+    if (coherent_ || !mapped_)
+        return;
+    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+    range.memory = memory_;
+    range.offset = 0;
+    range.size = VK_WHOLE_SIZE;
+    VK_CHECK(vkInvalidateMappedMemoryRanges(context_->device(), 1, &range));
 }
 
 void Buffer::reset() {
     if (!context_)
         return;
-    vkDestroyBuffer(context_->device, buffer_, nullptr);
+    vkDestroyBuffer(context_->device(), buffer_, nullptr);
     context_->free_memory(memory_, memory_size_);
     context_ = nullptr;
 }
@@ -66,7 +79,7 @@ Image::Image(const Context& context, const ImageDesc& desc) : context_(&context)
 
 void Image::create() {
     const ImageDesc& desc = desc_;
-    VkDevice device = context_->device;
+    VkDevice device = context_->device();
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = desc.format;
@@ -108,8 +121,8 @@ Image& Image::operator=(Image&& other) noexcept {
 void Image::reset() {
     if (!context_)
         return;
-    vkDestroyImageView(context_->device, view_, nullptr);
-    vkDestroyImage(context_->device, image_, nullptr);
+    vkDestroyImageView(context_->device(), view_, nullptr);
+    vkDestroyImage(context_->device(), image_, nullptr);
     context_->free_memory(memory_, memory_size_);
     context_ = nullptr;
 }

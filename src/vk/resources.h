@@ -13,8 +13,10 @@ namespace vk {
 class Buffer {
 public:
     Buffer() = default;
+    // The memory type has all of `memory` and, where one is offered, all of `preferred` too.
     // Host-visible memory is mapped for the buffer's whole life (persistently mapped).
-    Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags memory);
+    Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags memory,
+           VkMemoryPropertyFlags preferred = 0);
     ~Buffer() { reset(); }
     Buffer(Buffer&& other) noexcept { *this = std::move(other); }
     Buffer& operator=(Buffer&& other) noexcept;
@@ -22,9 +24,12 @@ public:
     VkBuffer handle() const { return buffer_; }
     VkDeviceSize size() const { return size_; }
     void* mapped() const { return mapped_; } // nullptr unless host-visible
+    // Makes device writes visible to the host's reads of the mapping (after a HOST_READ barrier
+    // and the fence); a no-op for host-coherent memory.
+    void invalidate() const;
 
 private:
-    void create(VkBufferUsageFlags usage, VkMemoryPropertyFlags memory);
+    void create(VkBufferUsageFlags usage, VkMemoryPropertyFlags memory, VkMemoryPropertyFlags preferred);
     void reset();
     const Context* context_ = nullptr;
     VkBuffer buffer_ = VK_NULL_HANDLE;
@@ -32,6 +37,7 @@ private:
     VkDeviceSize memory_size_ = 0;
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
+    bool coherent_ = true;
 };
 
 struct ImageDesc {

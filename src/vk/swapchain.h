@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include "vk/context.h"
+#include "vk/owned.h"
 
 namespace vk {
 
@@ -22,9 +23,9 @@ public:
     VkPresentModeKHR present_mode() const { return present_mode_; }
     uint32_t image_count() const { return static_cast<uint32_t>(images_.size()); }
     VkImage image(uint32_t i) const { return images_[i]; }
-    VkImageView view(uint32_t i) const { return views_[i]; }
+    VkImageView view(uint32_t i) const { return views_[i].get(); }
     // Signalled when image i may be presented (one per image: presentation holds it until reuse).
-    VkSemaphore render_finished(uint32_t i) const { return render_finished_[i]; }
+    VkSemaphore render_finished(uint32_t i) const { return render_finished_[i].get(); }
 
     // (Re)creates for the window's framebuffer size; returns false while that size is 0x0
     // (minimised), in which case the caller waits and tries again.
@@ -35,16 +36,15 @@ public:
     bool present(uint32_t index);
 
 private:
-    void destroy_views();
     const Context& context_;
-    VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+    OwnedSwapchain swapchain_; // declared before its views: destroyed after them
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     VkColorSpaceKHR color_space_ = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     VkPresentModeKHR present_mode_ = VK_PRESENT_MODE_FIFO_KHR;
     VkExtent2D extent_{};
     std::vector<VkImage> images_;
-    std::vector<VkImageView> views_;
-    std::vector<VkSemaphore> render_finished_;
+    std::vector<OwnedImageView> views_;
+    std::vector<OwnedSemaphore> render_finished_;
 };
 
 } // namespace vk

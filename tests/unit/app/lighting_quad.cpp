@@ -355,8 +355,9 @@ QuadSession::QuadSession(const std::filesystem::path& gltf, const scene::SceneCo
     scene_.size = {size, size};
     app::SceneOptions options;
     options.validation = true; // these tests exist to run clean under the layer, whatever the environment
-    session_ =
-        std::make_unique<app::HeadlessSession>(scene_, app::context_options(options, validation_messages));
+    vk::ContextOptions context = app::context_options(options);
+    context.validation_messages = &validation_messages; // this session's own count
+    session_ = std::make_unique<app::HeadlessSession>(scene_, context);
 }
 
 QuadSession::~QuadSession() = default;

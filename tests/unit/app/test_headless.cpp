@@ -15,7 +15,9 @@ TEST(Headless, DefaultSceneIsNotBlank) {
     std::atomic<uint32_t> messages{0};
     image::Rgba8Image image;
     {
-        app::HeadlessSession session(scene, app::context_options(options, messages));
+        vk::ContextOptions context = app::context_options(options);
+        context.validation_messages = &messages;
+        app::HeadlessSession session(scene, context);
         session.draw(options.time, true);
         session.read_pixels(image);
     }

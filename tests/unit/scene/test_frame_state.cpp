@@ -1,11 +1,11 @@
 // evaluate_frame: orbits at hand-computed times, the flashlight, Vulkan clip space, and the
-// uniform-block encoding of switched-off lights and options.
+// features a frame is drawn with (which lights are lit, shading model, debug view).
 #include <cmath>
 
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
-#include "scene/scene_config.h"
+#include "scene/frame_state.h"
 
 namespace scene {
 namespace {
@@ -18,7 +18,7 @@ void expect_near(const glm::vec3& actual, const glm::vec3& expected, float eps =
     EXPECT_NEAR(actual.y, expected.y, eps);
     EXPECT_NEAR(actual.z, expected.z, eps);
 }
-// The xyz of a uniform-block vec4 (w is checked on its own where it means something).
+// The xyz of a uniform-block vec4 (w is padding, except camera.position's 1).
 void expect_near(const glm::vec4& actual, const glm::vec3& expected) {
     expect_near(glm::vec3(actual), expected);
 }
@@ -55,7 +55,7 @@ TEST(FrameState, PointLightsOrbitTheOrigin) {
     config.points.push_back(fixed);
 
     const FrameState start = frame_at(config, 0.0f);
-    ASSERT_EQ(start.points.count.x, 2u);
+    ASSERT_EQ(start.features.point_lights, 2u);
     expect_near(start.points.lights[0].position, {0.0f, 1.0f, 2.0f});
     expect_near(frame_at(config, HALF_PI).points.lights[0].position, {2.0f, 1.0f, 0.0f});
     expect_near(frame_at(config, HALF_PI).points.lights[1].position, {-1.0f, 2.0f, -3.0f});
@@ -77,7 +77,7 @@ TEST(FrameState, FlashlightFollowsTheCamera) {
     const FrameState frame = frame_at(config, t);
     const glm::vec3 eye = frame.camera.position;
     expect_near(frame.spot.position, eye);
-    EXPECT_FLOAT_EQ(frame.spot.position.w, 1.0f);
+    EXPECT_TRUE(frame.features.spot);
     expect_near(frame.spot.direction, glm::normalize(config.camera.target - eye));
     EXPECT_NEAR(frame.spot.cone.x, std::cos(glm::radians(12.5f)), EPS);
     EXPECT_NEAR(frame.spot.cone.y, std::cos(glm::radians(15.0f)), EPS);
@@ -99,7 +99,9 @@ TEST(FrameState, SwitchedOffLightsAreDark) {
     SceneConfig config = default_scene_config();
     config.spot->on = false;
     FrameState frame = frame_at(config, 0.0f);
-    EXPECT_FLOAT_EQ(frame.spot.position.w, 0.0f);
+    EXPECT_FALSE(frame.features.spot);
+    EXPECT_TRUE(frame.features.directional);
+    EXPECT_EQ(frame.features.point_lights, 1u);
     expect_near(frame.spot.diffuse, glm::vec3(0.0f));
     expect_near(frame.spot.specular, glm::vec3(0.0f));
 
@@ -107,10 +109,10 @@ TEST(FrameState, SwitchedOffLightsAreDark) {
     config.spot.reset();
     config.points.clear();
     frame = frame_at(config, 0.0f);
-    EXPECT_FLOAT_EQ(frame.directional.direction.w, 0.0f);
+    EXPECT_FALSE(frame.features.directional);
     expect_near(frame.directional.diffuse, glm::vec3(0.0f));
-    EXPECT_FLOAT_EQ(frame.spot.position.w, 0.0f);
-    EXPECT_EQ(frame.points.count.x, 0u);
+    EXPECT_FALSE(frame.features.spot);
+    EXPECT_EQ(frame.features.point_lights, 0u);
 }
 
 TEST(FrameState, DirectionalIsNormalized) {
@@ -118,7 +120,6 @@ TEST(FrameState, DirectionalIsNormalized) {
     config.directional->direction = {0.0f, -1e30f, 0.0f}; // huge components must not overflow
     const FrameState frame = frame_at(config, 0.0f);
     expect_near(frame.directional.direction, {0.0f, -1.0f, 0.0f});
-    EXPECT_FLOAT_EQ(frame.directional.direction.w, 1.0f);
     expect_near(frame.directional.ambient, glm::vec3(0.05f));
     expect_near(frame.directional.specular, glm::vec3(0.5f));
 }
@@ -148,24 +149,20 @@ TEST(FrameState, LookingStraightDownStaysFinite) {
     EXPECT_LT(ndc_of(frame_at(config, 0.0f).camera, {0.0f, 0.0f, -1.0f}).y, 0.0f);
 }
 
-TEST(FrameState, OptionsCarryShadingAndDebugView) {
+TEST(FrameState, FeaturesCarryShadingAndDebugView) {
     SceneConfig config = default_scene_config();
-    EXPECT_EQ(frame_at(config, 0.0f).camera.options.x, gpu::SHADING_PHONG);
-    EXPECT_EQ(frame_at(config, 0.0f).camera.options.y, gpu::DEBUG_NONE);
+    EXPECT_EQ(frame_at(config, 0.0f).features.shading, Shading::Phong);
+    EXPECT_EQ(frame_at(config, 0.0f).features.debug, DebugView::None);
     config.shading = Shading::Blinn;
-    const std::pair<DebugView, uint32_t> views[] = {
-        {DebugView::Normals, gpu::DEBUG_NORMALS},
-        {DebugView::Tangents, gpu::DEBUG_TANGENTS},
-        {DebugView::Uv, gpu::DEBUG_UV},
-        {DebugView::Diffuse, gpu::DEBUG_DIFFUSE},
-        {DebugView::Specular, gpu::DEBUG_SPECULAR},
-        {DebugView::Lighting, gpu::DEBUG_LIGHTING},
-    };
-    for (const auto& [view, code] : views) {
-        const FrameState frame = evaluate_frame(config, 0.0f, 1.0f, view);
-        EXPECT_EQ(frame.camera.options.x, gpu::SHADING_BLINN);
-        EXPECT_EQ(frame.camera.options.y, code);
-    }
+    const FrameState frame = evaluate_frame(config, 0.0f, 1.0f, DebugView::Tangents);
+    EXPECT_EQ(frame.features.shading, Shading::Blinn);
+    EXPECT_EQ(frame.features.debug, DebugView::Tangents);
+}
+
+TEST(FrameState, PointLightsBeyondTheLimitAreNotLit) {
+    SceneConfig config = default_scene_config();
+    config.points.resize(gpu::MAX_POINT_LIGHTS + 3);
+    EXPECT_EQ(frame_at(config, 0.0f).features.point_lights, gpu::MAX_POINT_LIGHTS);
 }
 
 TEST(FrameState, BackgroundIsCopied) {

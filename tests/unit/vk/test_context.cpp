@@ -41,8 +41,8 @@ TEST(Context, ValidationErrorsAreCounted) {
         info.size = 0;
         info.usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
         VkBuffer buffer = VK_NULL_HANDLE;
-        if (vkCreateBuffer(context.device, &info, nullptr, &buffer) == VK_SUCCESS)
-            vkDestroyBuffer(context.device, buffer, nullptr);
+        if (vkCreateBuffer(context.device(), &info, nullptr, &buffer) == VK_SUCCESS)
+            vkDestroyBuffer(context.device(), buffer, nullptr);
     }
     EXPECT_GE(messages.load(), 1u);
 }

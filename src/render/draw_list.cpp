@@ -1,0 +1,45 @@
+#include "render/draw_list.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace render {
+namespace {
+
+gpu::DrawPush draw_push(const glm::mat4& world) {
+    gpu::DrawPush push{};
+    push.model = world;
+    glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
+    for (int i = 0; i < 3; ++i)
+        push.normal_matrix[i] = glm::vec4(normal_matrix[i], 0.0f);
+    push.normal_matrix[0].w = glm::determinant(glm::mat3(world)) < 0.0f ? -1.0f : 1.0f;
+    return push;
+}
+
+} // namespace
+
+DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
+    const std::vector<GpuMaterial>& materials = gpu_model.materials();
+    for (const scene::Draw& draw : model.draws) {
+        const scene::Primitive& primitive = model.primitives[draw.primitive];
+        PreparedDraw prepared{draw_push(draw.world), draw.primitive, primitive.material, draw.mirrored,
+                              glm::vec3(draw.world * glm::vec4(primitive.bounds.center(), 1.0f))};
+        (materials[primitive.material].alpha_mode == scene::AlphaMode::Blend ? blended_ : opaque_)
+            .push_back(prepared);
+    }
+    std::stable_sort(opaque_.begin(), opaque_.end(), [&](const PreparedDraw& a, const PreparedDraw& b) {
+        auto key = [&](const PreparedDraw& d) {
+            return std::pair(materials[d.material].alpha_mode == scene::AlphaMode::Mask, d.material);
+        };
+        return key(a) < key(b);
+    });
+}
+
+std::span<const PreparedDraw> DrawList::blended_back_to_front(const glm::vec3& eye) {
+    std::sort(blended_.begin(), blended_.end(), [&](const PreparedDraw& a, const PreparedDraw& b) {
+        return glm::dot(a.center - eye, a.center - eye) > glm::dot(b.center - eye, b.center - eye);
+    });
+    return blended_;
+}
+
+} // namespace render

@@ -1,0 +1,42 @@
+// The draws of a model in the order the renderer records them: opaque before alpha-masked (early
+// depth first), grouped by material; blended ones sorted back to front from the eye each frame.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "interface.h"
+#include "render/gpu_model.h"
+#include "scene/model.h"
+
+namespace render {
+
+struct DrawStats {
+    uint32_t draw_calls = 0;
+    uint64_t triangles = 0;
+};
+
+struct PreparedDraw {
+    gpu::DrawPush push; // model and normal matrices
+    uint32_t primitive;
+    uint32_t material;
+    bool mirrored;      // the world matrix flips the winding
+    glm::vec3 center;   // world-space centre of the primitive's bounds, for sorting blended draws
+};
+
+class DrawList {
+public:
+    DrawList(const scene::Model& model, const GpuModel& gpu_model);
+
+    const std::vector<PreparedDraw>& opaque() const { return opaque_; }
+    // The blended draws, farthest centre from `eye` first (sorted in place: no allocation).
+    std::span<const PreparedDraw> blended_back_to_front(const glm::vec3& eye);
+
+private:
+    std::vector<PreparedDraw> opaque_;
+    std::vector<PreparedDraw> blended_;
+};
+
+} // namespace render

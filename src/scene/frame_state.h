@@ -1,0 +1,37 @@
+// A scene configuration evaluated at time t: the uniform blocks the shaders read, and the
+// features the frame is drawn with, which the renderer's pipelines are specialised by.
+#pragma once
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "interface.h"
+#include "scene/scene_config.h"
+
+namespace scene {
+
+// What a frame draws with, beside its uniform data (render::LitVariant is keyed by it).
+struct FrameFeatures {
+    uint32_t point_lights = 0; // lights [0, point_lights) of the points block are lit
+    bool directional = false;
+    bool spot = false;
+    Shading shading = Shading::Phong;
+    DebugView debug = DebugView::None;
+    auto operator<=>(const FrameFeatures&) const = default;
+};
+
+// Everything one frame needs: the uniform blocks of interface.h, what is lit, the clear colour.
+struct FrameState {
+    gpu::CameraBlock camera{};
+    gpu::DirectionalBlock directional{};
+    gpu::PointLightsBlock points{};
+    gpu::SpotBlock spot{};
+    FrameFeatures features;
+    glm::vec3 background{0.1f};
+};
+
+// Evaluates camera and lights at time `seconds` for a viewport of the given aspect ratio
+// (Vulkan clip space: y down, depth 0..1).
+FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect, DebugView debug);
+
+} // namespace scene
