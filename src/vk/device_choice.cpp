@@ -57,12 +57,14 @@ Verdict judge(const DeviceDescription& device, const DeviceNeeds& needs) {
         return {"lacks dynamic rendering or synchronization2"};
     if (needs.swapchain && !device.swapchain)
         return {"has no VK_KHR_swapchain"};
+    bool graphics = false;
     for (uint32_t i = 0; i < device.queue_families.size(); ++i) {
         const QueueFamilyDescription& family = device.queue_families[i];
         if (family.graphics && (!needs.present || family.present))
             return {"", i};
+        graphics = graphics || family.graphics;
     }
-    return {needs.present ? "has no graphics queue that can present to the window" : "has no graphics queue"};
+    return {graphics ? "has no graphics queue that can present to the window" : "has no graphics queue"};
 }
 
 } // namespace
