@@ -13,7 +13,6 @@ namespace {
 
 constexpr int MODE_TRIANGLES = 4;
 constexpr int MODE_TRIANGLE_STRIP = 5;
-constexpr int MODE_TRIANGLE_FAN = 6;
 
 constexpr int BYTE = TINYGLTF_COMPONENT_TYPE_BYTE;
 constexpr int UBYTE = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
@@ -51,7 +50,7 @@ std::vector<uint32_t> to_triangle_list(const Context& ctx, int mode, std::vector
             // p_i = {v_i, v_(i+(1+i%2)), v_(i+(2-i%2))}
             out.insert(out.end(), {seq[i], seq[i + 1 + i % 2], seq[i + 2 - i % 2]});
         } else {
-            // p_i = {v_(i+1), v_(i+2), v_0}
+            // TRIANGLE_FAN (6), the only mode left: p_i = {v_(i+1), v_(i+2), v_0}
             out.insert(out.end(), {seq[i + 1], seq[i + 2], seq[0]});
         }
     }

@@ -1,6 +1,7 @@
 #include "vk/check.h"
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -87,6 +88,9 @@ bool inject_failure() {
     if (n == 0 || calls_made.fetch_add(1, std::memory_order_relaxed) + 1 != n)
         return false;
     failure_injected = true;
+    // Tells the test that drives the hook that this run reached call N (some failures are
+    // recovered from, so the exit code alone does not say).
+    std::fprintf(stderr, "fault injection: failing Vulkan call %llu\n", static_cast<unsigned long long>(n));
     return true;
 }
 

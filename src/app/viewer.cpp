@@ -1,0 +1,402 @@
+// The windowed viewer: a GLFW window, the swapchain and the shared renderer, one frame per step.
+#include "app/viewer.h"
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include "app/shader_compiler.h"
+#include "app/viewer_input.h"
+#include "base/input_error.h"
+#include "image/image_file.h"
+#include "render/gpu_model.h"
+#include "render/readback.h"
+#include "render/renderer.h"
+#include "vk/check.h"
+#include "vk/gpu_timer.h"
+#include "vk/owned.h"
+#include "vk/pipeline.h"
+#include "vk/swapchain.h"
+
+namespace app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+VkPresentModeKHR parse_present_mode(const std::string& name) {
+    if (name == "mailbox")
+        return VK_PRESENT_MODE_MAILBOX_KHR;
+    if (name == "immediate")
+        return VK_PRESENT_MODE_IMMEDIATE_KHR;
+    return VK_PRESENT_MODE_FIFO_KHR;
+}
+
+// GLFW's library state and the window, released in reverse order.
+class Window {
+public:
+    Window(VkExtent2D size, const std::string& title) {
+        if (!glfwInit())
+            throw vk::VulkanError(
+                "vkphong view needs a display (set DISPLAY or WAYLAND_DISPLAY, or run under "
+                "xvfb-run); use 'vkphong render' for headless output",
+                VK_ERROR_INITIALIZATION_FAILED);
+        if (!glfwVulkanSupported()) {
+            glfwTerminate();
+            throw vk::VulkanError("GLFW found no Vulkan loader: apt-get install libvulkan1 mesa-vulkan-drivers",
+                                  VK_ERROR_INITIALIZATION_FAILED);
+        }
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+        glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+        window_ = glfwCreateWindow(int(size.width), int(size.height), title.c_str(), nullptr, nullptr);
+        if (!window_) {
+            glfwTerminate();
+            throw vk::VulkanError("could not create a window", VK_ERROR_INITIALIZATION_FAILED);
+        }
+    }
+    ~Window() {
+        glfwDestroyWindow(window_);
+        glfwTerminate();
+    }
+    Window(const Window&) = delete;
+    Window& operator=(const Window&) = delete;
+    GLFWwindow* get() const { return window_; }
+
+private:
+    GLFWwindow* window_ = nullptr;
+};
+
+vk::ContextOptions windowed_context_options(const SceneOptions& options, GLFWwindow* window) {
+    vk::ContextOptions context = context_options(options);
+    uint32_t extension_count = 0;
+    const char** extensions = glfwGetRequiredInstanceExtensions(&extension_count);
+    context.instance_extensions.assign(extensions, extensions + extension_count);
+    context.need_swapchain = true;
+    context.create_surface = [window](VkInstance instance) {
+        VkSurfaceKHR surface = VK_NULL_HANDLE;
+        return glfwCreateWindowSurface(instance, window, nullptr, &surface) == VK_SUCCESS ? surface
+                                                                                          : VK_NULL_HANDLE;
+    };
+    return context;
+}
+
+// The windowed bench's GPU time per frame: a timestamp pair per frame slot, read when the slot
+// comes round again (its fence has signalled), and for the frames still in flight at the end.
+class FrameGpuTimes {
+public:
+    FrameGpuTimes(const vk::Context& context, ViewerStats* stats) : stats_(stats) {
+        if (stats)
+            timer_.emplace(context, gpu::FRAMES_IN_FLIGHT);
+    }
+    // After the slot's fence: collects its previous frame, then starts timing this one.
+    void begin(VkCommandBuffer cmd, uint32_t slot) {
+        if (!timer_)
+            return;
+        collect(slot);
+        timer_->begin(cmd, slot);
+    }
+    void end(VkCommandBuffer cmd, uint32_t slot) {
+        if (!timer_)
+            return;
+        timer_->end(cmd, slot);
+        timed_[slot] = true;
+    }
+    // With the queue idle: the frames still unread, oldest first (`next_slot` holds the oldest).
+    void finish(uint32_t next_slot) {
+        for (uint32_t i = 0; timer_ && i < gpu::FRAMES_IN_FLIGHT; ++i)
+            collect((next_slot + i) % gpu::FRAMES_IN_FLIGHT);
+    }
+
+private:
+    void collect(uint32_t slot) {
+        if (!timed_[slot])
+            return;
+        timed_[slot] = false;
+        if (std::optional<double> ms = timer_->ms(slot))
+            stats_->gpu_ms.push_back(*ms);
+    }
+
+    ViewerStats* stats_;
+    std::optional<vk::GpuTimer> timer_;
+    std::array<bool, gpu::FRAMES_IN_FLIGHT> timed_{};
+};
+
+class Viewer {
+public:
+    Viewer(const ViewOptions& options, ViewerStats* stats);
+    ~Viewer();
+    Viewer(const Viewer&) = delete;
+    Viewer& operator=(const Viewer&) = delete;
+
+    // One iteration of the loop: input, pending reloads, then a frame drawn and presented when
+    // the window is visible. Returns false once the viewer should stop.
+    bool step();
+    // After the last step: the GPU times of the frames still in flight.
+    void finish();
+
+private:
+    bool ensure_swapchain(); // false while the window has no size (minimised)
+    void reload_scene();
+    void reload_shaders();
+    bool draw_and_present(); // false when the swapchain was out of date: nothing was drawn
+    void apply_test_hooks();
+    void update_title(float dt);
+
+    const ViewOptions& options_;
+    ViewerStats* stats_;
+    LoadedScene scene_;
+    std::string title_base_;
+    // Declared in the order they are made; the destructor waits for the device before any goes.
+    Window window_;
+    vk::Context context_;
+    vk::PipelineCache cache_;
+    vk::Swapchain swapchain_;
+    render::Renderer renderer_;
+    std::unique_ptr<render::GpuModel> gpu_model_;
+    std::array<vk::OwnedSemaphore, gpu::FRAMES_IN_FLIGHT> image_available_;
+    vk::Image depth_;
+    render::Readback screenshot_; // the copy of a captured frame
+    FrameGpuTimes gpu_times_;
+
+    ViewerState state_;
+    scene::SceneConfig frame_config_; // reused every frame: assigning into it does not allocate
+    bool swapchain_ok_ = false;
+    uint32_t presented_ = 0;
+    uint32_t slot_ = 0;
+    Clock::time_point last_step_ = Clock::now();
+    Clock::time_point last_present_;
+    double restore_at_ = -1.0; // --iconify-at: when to restore the window
+    double title_clock_ = 0.0;
+    uint32_t title_frames_ = 0;
+};
+
+Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
+    : options_(options), stats_(stats), scene_(load_scene(options.scene)),
+      title_base_("vkphong - " + scene_.model.path), window_(scene_.size, title_base_),
+      context_(windowed_context_options(options.scene, window_.get())), cache_(context_),
+      swapchain_(context_, parse_present_mode(options.present_mode)),
+      renderer_(context_, cache_, swapchain_.format()),
+      gpu_model_(std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
+                                                    scene_.config.shininess)),
+      gpu_times_(context_, stats) {
+    renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
+    for (vk::OwnedSemaphore& semaphore : image_available_)
+        semaphore = vk::create_semaphore(context_.device());
+    if (stats) {
+        stats->device = context_.properties.deviceName;
+        stats->driver = context_.driver_info;
+    }
+    state_.time = options.scene.time;
+    state_.paused = options.paused;
+    state_.shading = scene_.config.shading;
+    state_.debug = scene_.debug;
+    if (scene_.config.spot)
+        state_.flashlight = scene_.config.spot->on;
+    bind_input(window_.get(), state_, scene_.config);
+    std::cerr << VIEWER_CONTROLS_HELP;
+}
+
+Viewer::~Viewer() {
+    vkDeviceWaitIdle(context_.device()); // frames in flight use the model, depth and semaphores
+}
+
+bool Viewer::step() {
+    GLFWwindow* window = window_.get();
+    if (glfwWindowShouldClose(window))
+        return false;
+    glfwPollEvents();
+    if (restore_at_ >= 0.0 && glfwGetTime() >= restore_at_) {
+        glfwRestoreWindow(window);
+        restore_at_ = -1.0;
+    }
+    if (!ensure_swapchain()) {
+        glfwWaitEventsTimeout(0.05); // minimised: sleep, don't spin
+        return true;
+    }
+    if (state_.reload_requested)
+        reload_scene();
+    if (state_.shader_reload_requested)
+        reload_shaders();
+
+    auto now = Clock::now();
+    float dt = std::chrono::duration<float>(now - last_step_).count();
+    last_step_ = now;
+    if (!state_.paused)
+        state_.time += dt;
+    poll_movement(window, state_, dt);
+
+    if (!draw_and_present())
+        return true; // the next step recreates the swapchain
+    apply_test_hooks();
+    if (options_.frames && presented_ >= *options_.frames)
+        return false;
+    update_title(dt);
+    return true;
+}
+
+bool Viewer::ensure_swapchain() {
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_.get(), &width, &height);
+    if (width == 0 || height == 0 || glfwGetWindowAttrib(window_.get(), GLFW_ICONIFIED))
+        return false;
+    VkExtent2D size{uint32_t(width), uint32_t(height)};
+    if (swapchain_ok_ && size.width == swapchain_.extent().width && size.height == swapchain_.extent().height)
+        return true;
+    if (!swapchain_.recreate(size))
+        return false;
+    depth_ = vk::Image(context_, {swapchain_.extent(), render::Renderer::DEPTH_FORMAT,
+                                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT, 1});
+    screenshot_ = render::Readback(context_, swapchain_.extent(), swapchain_.format());
+    swapchain_ok_ = true;
+    if (options_.scene.verbose)
+        std::cerr << "swapchain " << swapchain_.extent().width << "x" << swapchain_.extent().height << "\n";
+    return true;
+}
+
+// R: reloads the scene file and model; a scene that fails to load leaves the current one.
+void Viewer::reload_scene() {
+    state_.reload_requested = false;
+    try {
+        LoadedScene reloaded = load_scene(options_.scene);
+        renderer_.wait_idle();
+        gpu_model_.reset();
+        scene_ = std::move(reloaded);
+        gpu_model_ = std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
+                                                        scene_.config.shininess);
+        renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
+        bind_input(window_.get(), state_, scene_.config);
+        std::cerr << "reloaded\n";
+    } catch (const base::InputError& e) {
+        std::cerr << "error: " << e.what() << " (keeping the previous scene)\n";
+    }
+}
+
+// Ctrl+R: recompiles phong.vert and phong.frag; any failure is printed and the running shaders stay.
+void Viewer::reload_shaders() {
+    state_.shader_reload_requested = false;
+    if (options_.shader_dir.empty()) {
+        std::cerr << "shader reload needs --shader-dir (e.g. the checkout's shaders_glsl)\n";
+        return;
+    }
+    CompiledShader vertex = compile_shader(std::filesystem::path(options_.shader_dir) / "phong.vert");
+    CompiledShader fragment = compile_shader(std::filesystem::path(options_.shader_dir) / "phong.frag");
+    for (const CompiledShader* shader : {&vertex, &fragment}) {
+        if (!shader->ok) {
+            std::cerr << shader->log << "shader reload failed; keeping the running shaders\n";
+            return;
+        }
+    }
+    try {
+        renderer_.reload_lit_shaders(std::move(vertex.spirv), std::move(fragment.spirv));
+        std::cerr << "shaders reloaded from " << options_.shader_dir << "\n";
+    } catch (const vk::VulkanError& e) {
+        std::cerr << e.what() << "\nshader reload failed; keeping the running shaders\n";
+    }
+}
+
+bool Viewer::draw_and_present() {
+    VkCommandBuffer cmd = renderer_.begin_frame(slot_);
+    uint32_t index = 0;
+    if (!swapchain_.acquire(image_available_[slot_].get(), index)) {
+        VK_CHECK(vkEndCommandBuffer(cmd));
+        swapchain_ok_ = false;
+        return false;
+    }
+    gpu_times_.begin(cmd, slot_);
+    bool last_frame = options_.frames && presented_ + 1 >= *options_.frames;
+    bool capture = state_.screenshot_requested || (last_frame && !options_.screenshot.empty());
+    VkExtent2D extent = swapchain_.extent();
+    state_.apply(scene_.config, frame_config_);
+    scene::FrameState frame = scene::evaluate_frame(frame_config_, float(state_.time),
+                                                    float(extent.width) / float(extent.height), state_.debug);
+    render::Target target{swapchain_.image(index), swapchain_.view(index), depth_.handle(), depth_.view(), extent};
+    renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes);
+    VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    if (capture) {
+        screenshot_.record(cmd, target.color_image);
+        layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    }
+    vk::transition(cmd, target.color_image, VK_IMAGE_ASPECT_COLOR_BIT,
+                   {layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE});
+    gpu_times_.end(cmd, slot_);
+    renderer_.submit(slot_, image_available_[slot_].get(), swapchain_.render_finished(index));
+    bool present_ok = swapchain_.present(index);
+    if (capture) {
+        renderer_.wait_idle();
+        std::string path = last_frame && !options_.screenshot.empty()
+                               ? options_.screenshot
+                               : "vkphong-screenshot-" + std::to_string(presented_) + ".png";
+        image::Rgba8Image picture{extent.width, extent.height, {}};
+        screenshot_.read(picture.pixels);
+        image::write_png(path, picture);
+        std::cout << "wrote " << path << "\n";
+        state_.screenshot_requested = false;
+    }
+    if (stats_) {
+        auto presented_at = Clock::now();
+        if (presented_ > 0)
+            stats_->frame_ms.push_back(std::chrono::duration<double, std::milli>(presented_at - last_present_).count());
+        last_present_ = presented_at;
+    }
+    if (!present_ok)
+        swapchain_ok_ = false;
+    ++presented_;
+    slot_ = (slot_ + 1) % gpu::FRAMES_IN_FLIGHT;
+    return true;
+}
+
+// The automation hooks (--resize-at, --reload-shaders-at, --iconify-at) due after this present.
+void Viewer::apply_test_hooks() {
+    for (const std::string& hook : options_.resize_at) {
+        uint32_t at = 0, w = 0, h = 0;
+        if (std::sscanf(hook.c_str(), "%u:%ux%u", &at, &w, &h) == 3 && at == presented_)
+            glfwSetWindowSize(window_.get(), int(w), int(h));
+    }
+    if (options_.reload_shaders_at && *options_.reload_shaders_at == presented_)
+        state_.shader_reload_requested = true;
+    if (options_.iconify_at && *options_.iconify_at == presented_) {
+        glfwIconifyWindow(window_.get());
+        restore_at_ = glfwGetTime() + 0.5;
+    }
+}
+
+void Viewer::update_title(float dt) {
+    title_clock_ += dt;
+    ++title_frames_;
+    if (title_clock_ < 0.5)
+        return;
+    std::ostringstream title;
+    title.precision(1);
+    title << std::fixed << title_base_ << " - " << title_frames_ / title_clock_ << " fps, "
+          << 1000.0 * title_clock_ / title_frames_ << " ms";
+    glfwSetWindowTitle(window_.get(), title.str().c_str());
+    title_clock_ = 0.0;
+    title_frames_ = 0;
+}
+
+void Viewer::finish() {
+    renderer_.wait_idle();
+    gpu_times_.finish(slot_);
+}
+
+} // namespace
+
+int run_viewer(const ViewOptions& options, ViewerStats* stats) {
+    {
+        Viewer viewer(options, stats);
+        while (viewer.step()) {
+        }
+        viewer.finish();
+    }
+    return exit_code_after_validation();
+}
+
+} // namespace app
