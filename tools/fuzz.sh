@@ -9,7 +9,8 @@
 # shared corpus, the project's test data and assets); inputs that add coverage accumulate in
 # build-fuzz/corpus/TARGET and crashers land in build-fuzz/artifacts/TARGET/. Extra arguments go
 # to libFuzzer, e.g. -jobs=2 -workers=2 or -max_len=100000. VKPHONG_FUZZ_BUILD picks another
-# build folder; VKPHONG_FUZZ_NO_BUILD=1 runs what is there without building.
+# build folder; VKPHONG_FUZZ_NO_BUILD=1 runs what is there without building; VKPHONG_WERROR=ON
+# treats warnings as errors (tools/test.sh sets it).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,11 +28,11 @@ build_fuzzers() {
         return
     fi
     # RelWithDebInfo: optimised like the release build (the code paths fuzzed are the shipped
-    # ones) and with line numbers in the stacks. -Werror off: clang warns where GCC, the
-    # project's compiler, does not, and a warning must not stop a fuzzing session.
+    # ones) and with line numbers in the stacks. -Werror only when asked: clang warns where GCC,
+    # the project's compiler, does not, and outside CI a warning must not stop a fuzzing session.
     cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
-        -DVKPHONG_SANITIZE=ON -DVKPHONG_WERROR=OFF -DVKPHONG_FUZZ=ON >/dev/null
+        -DVKPHONG_SANITIZE=ON -DVKPHONG_WERROR="${VKPHONG_WERROR:-OFF}" -DVKPHONG_FUZZ=ON >/dev/null
     cmake --build "$build" --target fuzz_gltf_glb fuzz_gltf_json fuzz_scene_file fuzz_png
 }
 

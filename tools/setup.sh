@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Shared first step of tools/demo.sh and tools/test.sh: installs the Debian 12 packages the build
-# and the tests need (only those missing), then configures and builds Release in build/.
-# Idempotent: a second run installs nothing and rebuilds only what changed.
+# and the tests need (only those missing), then configures and builds Release in build/ with
+# warnings as errors. Idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -36,7 +36,7 @@ if [[ -z "${XDG_RUNTIME_DIR:-}" || ! -d "${XDG_RUNTIME_DIR}" ]]; then
   mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
 fi
 
-if [[ ! -f "$root/build/build.ninja" ]]; then
-  cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
-fi
+# Configured on every run (a second or two when nothing changed), so that a build/ made before an
+# option was set here gets it as well.
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DVKPHONG_WERROR=ON >/dev/null
 cmake --build "$root/build"

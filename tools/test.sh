@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start 2: set up (packages, Release build) and run the whole test suite through CTest,
 # then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer (Debug, in
-# build-asan/), then a short run of every fuzz target (clang, build-fuzz/).
+# build-asan/), then a short run of every fuzz target (clang, build-fuzz/). Every build treats
+# warnings as errors.
 # VKPHONG_TEST_RELEASE_ONLY=1 skips the sanitizer and fuzz passes for a quick local run.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -9,9 +10,8 @@ source "$root/tools/setup.sh"
 (cd "$root/build" && ctest --output-on-failure -j "$(nproc)" "$@")
 
 if [[ "${VKPHONG_TEST_RELEASE_ONLY:-0}" != 1 ]]; then
-  if [[ ! -f "$root/build-asan/build.ninja" ]]; then
-    cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVKPHONG_SANITIZE=ON
-  fi
+  cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVKPHONG_SANITIZE=ON \
+    -DVKPHONG_WERROR=ON >/dev/null
   cmake --build "$root/build-asan"
   # Leak checking is off for the tests that load a Vulkan driver (lavapipe and the validation
   # layer are unloaded before LeakSanitizer looks); the CPU-only tests and one render turn it on.
@@ -19,6 +19,6 @@ if [[ "${VKPHONG_TEST_RELEASE_ONLY:-0}" != 1 ]]; then
 
   # Every libFuzzer target for a short bounded time (tests/cmake/fuzz.cmake), seeded from the
   # shared corpus; a crash fails the run and the crasher is kept under build-fuzz/artifacts/.
-  "$root/tools/fuzz.sh" build
+  VKPHONG_WERROR=ON "$root/tools/fuzz.sh" build
   (cd "$root/build-fuzz" && ctest --output-on-failure -j "$(nproc)" -R '^fuzz\.run\.')
 fi

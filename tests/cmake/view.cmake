@@ -23,3 +23,6 @@ add_test(NAME view.no_display
           -- ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VKPHONG_EXE} view --frames 1)
 # xvfb-run -a picks a free display number by probing, which races when two start at once.
 set_tests_properties(view.screenshot_matches_render view.resize_and_minimise view.shader_reload PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+if(NOT VKPHONG_SHADER_RELOAD)
+  set_tests_properties(view.shader_reload PROPERTIES DISABLED TRUE) # the build has no glslang library
+endif()

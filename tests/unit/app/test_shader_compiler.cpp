@@ -12,7 +12,15 @@ namespace {
 const std::filesystem::path shader_dir = std::filesystem::path(VKPHONG_SOURCE_DIR) / "shaders_glsl";
 constexpr uint32_t SPIRV_MAGIC = 0x07230203;
 
-TEST(ShaderCompiler, CompilesTheProjectShadersWithTheirIncludes) {
+class ShaderCompiler : public testing::Test {
+protected:
+    void SetUp() override {
+        if (!VKPHONG_SHADER_RELOAD)
+            GTEST_SKIP() << "configured with -DVKPHONG_SHADER_RELOAD=OFF: no glslang library";
+    }
+};
+
+TEST_F(ShaderCompiler, CompilesTheProjectShadersWithTheirIncludes) {
     for (const char* name : {"phong.vert", "phong.frag", "light_cube.vert", "light_cube.frag"}) {
         app::CompiledShader shader = app::compile_shader(shader_dir / name);
         ASSERT_TRUE(shader.ok) << name << ": " << shader.log;
@@ -21,7 +29,7 @@ TEST(ShaderCompiler, CompilesTheProjectShadersWithTheirIncludes) {
     }
 }
 
-TEST(ShaderCompiler, ReportsTheFileAndLineOfAnError) {
+TEST_F(ShaderCompiler, ReportsTheFileAndLineOfAnError) {
     auto dir = std::filesystem::temp_directory_path() / ("vkphong-shader-" + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "broken.frag")
@@ -33,7 +41,7 @@ TEST(ShaderCompiler, ReportsTheFileAndLineOfAnError) {
     std::filesystem::remove_all(dir);
 }
 
-TEST(ShaderCompiler, MissingFileIsAnErrorNotACrash) {
+TEST_F(ShaderCompiler, MissingFileIsAnErrorNotACrash) {
     app::CompiledShader shader = app::compile_shader(shader_dir / "no_such.frag");
     EXPECT_FALSE(shader.ok);
     EXPECT_NE(shader.log.find("cannot read file"), std::string::npos);
