@@ -1,6 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# LeakSanitizer in a process that loads a Vulkan driver (sanitizer builds): lavapipe and the
+# validation layer are preloaded, so that the loader's dlclose at vkDestroyInstance does not turn
+# their one-time allocations into "<unknown module>" leaks; tests/sanitizers/lsan.supp says why
+# each remaining suppression is the driver's, not ours.
+set(VKPHONG_LSAN_VULKAN_ENVIRONMENT
+  "LD_PRELOAD=/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so /usr/lib/x86_64-linux-gnu/libVkLayer_khronos_validation.so"
+  "ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0"
+  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp")
+
 # Unit tests: one GoogleTest executable per layer (tests/unit/<layer>/*.cpp), each TEST a CTest
 # test. Layers link only what they test, so scene tests need no Vulkan.
 function(vkphong_unit_tests layer)
@@ -14,10 +23,12 @@ function(vkphong_unit_tests layer)
     VKPHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set(environment VKPHONG_VALIDATION=1)
-  # In sanitizer builds the layers that never load a Vulkan driver also check for leaks (the
-  # drivers' own one-time allocations would be reported; see tests/sanitizers/lsan.supp).
+  # In sanitizer builds every layer's tests check for leaks; those that load a Vulkan driver
+  # with the driver preloaded (above).
   if(VKPHONG_SANITIZE AND layer MATCHES "^(scene|image|interface)$")
     list(APPEND environment ASAN_OPTIONS=detect_leaks=1)
+  elseif(VKPHONG_SANITIZE AND layer MATCHES "^(vk|render)$")
+    list(APPEND environment ${VKPHONG_LSAN_VULKAN_ENVIRONMENT})
   endif()
   gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "${layer}."
     PROPERTIES ENVIRONMENT "${environment}")

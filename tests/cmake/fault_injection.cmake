@@ -1,7 +1,7 @@
 # Each Vulkan call of a whole headless render and of a whole viewer run (start, frames, a
 # screenshot, shutdown) is made to fail in turn; every run must fail cleanly with nothing left
-# alive (tests/tools/fault_injection.cmake). In sanitizer builds LeakSanitizer is on as in
-# sanitize.cmake: lavapipe and the validation layer preloaded, their one-time allocations suppressed.
+# alive (tests/tools/fault_injection.cmake). In sanitizer builds LeakSanitizer is on
+# (VKPHONG_LSAN_VULKAN_ENVIRONMENT in tests/CMakeLists.txt).
 set(FAULT_OUT ${CMAKE_CURRENT_BINARY_DIR}/fault_injection)
 file(MAKE_DIRECTORY ${FAULT_OUT})
 set(FAULT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_injection.cmake)
@@ -16,7 +16,6 @@ add_test(NAME fault_injection.view
 set_tests_properties(fault_injection.view PROPERTIES RESOURCE_LOCK xvfb)
 set_tests_properties(fault_injection.render fault_injection.view PROPERTIES TIMEOUT 1500)
 if(VKPHONG_SANITIZE)
-  set(driver_dir /usr/lib/x86_64-linux-gnu)
   set_tests_properties(fault_injection.render fault_injection.view PROPERTIES ENVIRONMENT
-    "LD_PRELOAD=${driver_dir}/libvulkan_lvp.so ${driver_dir}/libVkLayer_khronos_validation.so;ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp")
+    "${VKPHONG_LSAN_VULKAN_ENVIRONMENT}")
 endif()
