@@ -31,8 +31,8 @@ struct ViewerStats {
     std::vector<double> gpu_ms;
 };
 
-// Runs the viewer until the window closes or `frames` are presented; returns the exit code.
-// With `stats`, drains the queue after each present and records each frame's wall time.
+// Runs the viewer (app/viewer.cpp) until the window closes or `frames` are presented; returns the
+// exit code. With `stats`, records each frame period and GPU time.
 int run_viewer(const ViewOptions& options, ViewerStats* stats = nullptr);
 
 } // namespace app
