@@ -265,15 +265,15 @@ void Context::submit_once(const std::function<void(VkCommandBuffer)>& record) co
     VK_CHECK_RESULT(result, "submit_once");
 }
 
-uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags,
-                                   VkMemoryPropertyFlags preferred) const {
-    for (VkMemoryPropertyFlags wanted : {flags | preferred, flags}) {
-        for (uint32_t i = 0; i < memory_properties.memoryTypeCount; ++i) {
-            if ((type_bits & (1u << i)) && (memory_properties.memoryTypes[i].propertyFlags & wanted) == wanted)
+std::optional<uint32_t> choose_memory_type(const VkPhysicalDeviceMemoryProperties& properties, uint32_t type_bits,
+                                           VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred) {
+    for (VkMemoryPropertyFlags wanted : {required | preferred, required}) {
+        for (uint32_t i = 0; i < properties.memoryTypeCount; ++i) {
+            if ((type_bits & (1u << i)) && (properties.memoryTypes[i].propertyFlags & wanted) == wanted)
                 return i;
         }
     }
-    throw VulkanError("no Vulkan memory type with the required properties", VK_ERROR_OUT_OF_DEVICE_MEMORY);
+    return std::nullopt;
 }
 
 VkDeviceMemory Context::allocate_memory(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags flags,
@@ -285,7 +285,11 @@ VkDeviceMemory Context::allocate_memory(const VkMemoryRequirements& requirements
                           VK_ERROR_OUT_OF_DEVICE_MEMORY);
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = requirements.size;
-    info.memoryTypeIndex = find_memory_type(requirements.memoryTypeBits, flags, preferred);
+    std::optional<uint32_t> type =
+        choose_memory_type(memory_properties, requirements.memoryTypeBits, flags, preferred);
+    if (!type)
+        throw VulkanError("no Vulkan memory type with the required properties", VK_ERROR_OUT_OF_DEVICE_MEMORY);
+    info.memoryTypeIndex = *type;
     if (type_index)
         *type_index = info.memoryTypeIndex;
     VkDeviceMemory memory = VK_NULL_HANDLE;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,11 @@ struct ContextOptions {
     uint64_t memory_budget = 0;
 };
 
+// The first memory type allowed by `type_bits` with all of `required` and all of `preferred`,
+// else the first with all of `required`; empty when none has `required`.
+std::optional<uint32_t> choose_memory_type(const VkPhysicalDeviceMemoryProperties& properties, uint32_t type_bits,
+                                           VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0);
+
 // Throws VulkanError when no usable device exists (with what to install) or a call fails; what
 // was created until then is destroyed, in reverse order.
 class Context {
@@ -54,13 +60,8 @@ public:
     // Records commands with `record`, submits them and waits for completion.
     void submit_once(const std::function<void(VkCommandBuffer)>& record) const;
 
-    // Index of a memory type allowed by `type_bits` with all of `flags` and, where such a type
-    // exists, all of `preferred`; throws if none has `flags`.
-    uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags,
-                              VkMemoryPropertyFlags preferred = 0) const;
-
-    // Allocates memory for `requirements` within the memory budget (of the type find_memory_type
-    // picks); throws VulkanError.
+    // Allocates memory for `requirements` within the memory budget, of the type
+    // choose_memory_type picks; throws VulkanError.
     VkDeviceMemory allocate_memory(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags flags,
                                    VkMemoryPropertyFlags preferred = 0, uint32_t* type_index = nullptr) const;
     void free_memory(VkDeviceMemory memory, VkDeviceSize size) const;
