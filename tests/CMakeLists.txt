@@ -1,5 +1,31 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(${CMAKE_CURRENT_SOURCE_DIR}/tools/validation_messages.cmake)
+
+# Third-party test models (the corpus: MANIFEST.tsv and the models it lists) are not part of the
+# repository. The tests that read them are added only when this names a corpus folder; without
+# one, configure says in one line which tests are left out, and the rest of the suite stands alone.
+set(default_corpus "")
+if(EXISTS ${CMAKE_SOURCE_DIR}/../shared/corpus/MANIFEST.tsv)
+  get_filename_component(default_corpus ${CMAKE_SOURCE_DIR}/../shared/corpus ABSOLUTE)
+endif()
+set(VKPHONG_CORPUS_DIR "${default_corpus}" CACHE PATH
+    "Folder of the third-party test models (MANIFEST.tsv); empty: leave out the tests that need them")
+if(VKPHONG_CORPUS_DIR AND NOT EXISTS ${VKPHONG_CORPUS_DIR}/MANIFEST.tsv)
+  message(FATAL_ERROR "VKPHONG_CORPUS_DIR=${VKPHONG_CORPUS_DIR} has no MANIFEST.tsv; "
+                      "name a corpus folder, or set it empty to leave out the tests that need one")
+endif()
+# CI runs everything: with this on (or VKPHONG_REQUIRE_CORPUS=1 in the environment of the first
+# configure) a missing corpus is an error instead of a shorter suite.
+option(VKPHONG_REQUIRE_CORPUS "Fail to configure when there is no test corpus" "$ENV{VKPHONG_REQUIRE_CORPUS}")
+if(VKPHONG_REQUIRE_CORPUS AND NOT VKPHONG_CORPUS_DIR)
+  message(FATAL_ERROR "VKPHONG_REQUIRE_CORPUS is on but VKPHONG_CORPUS_DIR is empty "
+                      "(and ${CMAKE_SOURCE_DIR}/../shared/corpus has no MANIFEST.tsv)")
+endif()
+# vkphong_left_out(NAME...): tests that need the corpus and are not added without one.
+function(vkphong_left_out)
+  set_property(GLOBAL APPEND PROPERTY VKPHONG_LEFT_OUT_TESTS ${ARGN})
+endfunction()
 
 # LeakSanitizer in a process that loads a Vulkan driver (sanitizer builds): lavapipe and the
 # validation layer are preloaded, so that the loader's dlclose at vkDestroyInstance does not turn
@@ -14,14 +40,26 @@ set(VKPHONG_LSAN_VULKAN_ENVIRONMENT
 # test. Layers link only what they test, so scene tests need no Vulkan.
 function(vkphong_unit_tests layer)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${layer}/*.cpp)
+  # test_corpus*.cpp files test the corpus and nothing else; single tests elsewhere that need it
+  # are compiled only where VKPHONG_CORPUS_DIR is defined.
+  if(NOT VKPHONG_CORPUS_DIR)
+    foreach(source ${sources})
+      if(source MATCHES "/test_corpus[^/]*\\.cpp$")
+        list(REMOVE_ITEM sources ${source})
+        file(RELATIVE_PATH file ${CMAKE_SOURCE_DIR} ${source})
+        vkphong_left_out(${file})
+      endif()
+    endforeach()
+  endif()
   if(NOT sources)
     return()
   endif()
   add_executable(${layer}_tests ${sources})
   target_link_libraries(${layer}_tests PRIVATE ${ARGN} GTest::gtest_main)
-  target_compile_definitions(${layer}_tests PRIVATE
-    VKPHONG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-    VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(${layer}_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(VKPHONG_CORPUS_DIR)
+    target_compile_definitions(${layer}_tests PRIVATE VKPHONG_CORPUS_DIR="${VKPHONG_CORPUS_DIR}")
+  endif()
   set(environment VKPHONG_VALIDATION=1)
   # In sanitizer builds every layer's tests check for leaks; those that load a Vulkan driver
   # with the driver preloaded (above).
@@ -30,14 +68,19 @@ function(vkphong_unit_tests layer)
   elseif(VKPHONG_SANITIZE AND layer MATCHES "^(vk|render)$")
     list(APPEND environment ${VKPHONG_LSAN_VULKAN_ENVIRONMENT})
   endif()
+  # The tests count validation messages in-process and expect none; a message line in the output
+  # fails the test as well, which also catches the kinds the counter leaves out.
   gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "${layer}."
-    PROPERTIES ENVIRONMENT "${environment}")
+    PROPERTIES ENVIRONMENT "${environment}" FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
 endfunction()
 vkphong_unit_tests(interface vkphong_scene)
 if(TARGET interface_tests)
   target_compile_definitions(interface_tests PRIVATE VKPHONG_GLSLANG="${GLSLANG_VALIDATOR}")
 endif()
 vkphong_unit_tests(scene vkphong_scene)
+if(NOT VKPHONG_CORPUS_DIR)
+  vkphong_left_out(scene.Tangents.AgreeWithSuppliedOnCorpusModels) # under #ifdef VKPHONG_CORPUS_DIR
+endif()
 vkphong_unit_tests(image vkphong_image)
 vkphong_unit_tests(vk vkphong_vk)
 vkphong_unit_tests(render vkphong_render)
@@ -45,10 +88,23 @@ vkphong_unit_tests(app vkphong_app)
 
 # Command-line and end-to-end tests: each feature keeps its own tests/cmake/*.cmake.
 set(VKPHONG_EXE $<TARGET_FILE:vkphong>)
-set(VKPHONG_SHARED ${CMAKE_SOURCE_DIR}/../shared)
-# Runs a command and checks its exit code and stderr; usage in the script's header.
-set(VKPHONG_EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_failure.cmake)
+# Runs a command and checks its exit code, its stdout and stderr, and the files it writes; usage in
+# the script's header. Every command-line test that looks at output goes through it.
+set(VKPHONG_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/tools/expect_run.cmake)
 file(GLOB FEATURE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
 foreach(f ${FEATURE_TESTS})
   include(${f})
 endforeach()
+
+# Whatever a test runs, a validation message in its output fails it (the scripts under tools/
+# check the output of the runs they make themselves, which CTest does not see).
+get_property(command_line_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${command_line_tests} PROPERTIES FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
+
+get_property(left_out GLOBAL PROPERTY VKPHONG_LEFT_OUT_TESTS)
+if(left_out)
+  list(LENGTH left_out count)
+  string(JOIN ", " left_out ${left_out})
+  message(STATUS "No test corpus (VKPHONG_CORPUS_DIR is empty; it defaults to ../shared/corpus where that "
+                 "exists), so these ${count} that read its third-party models are left out: ${left_out}")
+endif()

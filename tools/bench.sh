@@ -9,6 +9,8 @@
 # a shared machine hits both alike; each figure is the median over the runs.
 # BENCH_RUNS (default 3) runs per case and build, BENCH_FRAMES (default 100) frames per run
 # (BENCH_STRESS_FRAMES, default 5, for the stress scene, whose frames take most of a second).
+# DamagedHelmet comes from the test corpus (VKPHONG_CORPUS_DIR, default ../shared/corpus); without
+# it the helmet rows are left out with a note on stderr.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 builds=("${1:-$root/build}")
@@ -23,8 +25,13 @@ fi
 
 stress="${builds[0]}/stress"
 [[ -f "$stress/stress.gltf" ]] || python3 "$root/tools/make_stress_scene.py" "$stress" >&2
-helmet="$root/../shared/corpus/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf"
+helmet="${VKPHONG_CORPUS_DIR-$root/../shared/corpus}/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf"
 declare -A scenes=([default]="" [helmet]="$helmet" [stress]="--scene $stress/stress.json")
+scene_names=(default helmet stress)
+if [[ ! -f $helmet ]]; then
+  echo "note: $helmet not found (no test corpus), so the helmet rows are left out" >&2
+  scene_names=(default stress)
+fi
 display=()
 [[ -n "${DISPLAY:-}" ]] || display=(xvfb-run -a)
 
@@ -35,7 +42,7 @@ field() { python3 -c "import json,sys; d=json.load(sys.stdin); print(round($1, 2
 
 echo "| scene | size | mode | build | triangles | frame median ms | frame p95 ms | GPU median ms | first frame ms | load ms | upload ms | peak RSS MiB |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
-for scene in default helmet stress; do
+for scene in "${scene_names[@]}"; do
   for size in 1280x720 1920x1080; do
     for mode in headless window; do
       declare -A results=()

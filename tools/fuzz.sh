@@ -5,8 +5,9 @@
 #   tools/fuzz.sh minimize TARGET CRASH_FILE           minimise a crasher into tests/fuzz-regressions/
 #   tools/fuzz.sh build                                only build
 #
-# TARGET is one of gltf_glb, gltf_json, scene_file, png. Seeds are read where they live (the
-# shared corpus, the project's test data and assets); inputs that add coverage accumulate in
+# TARGET is one of gltf_glb, gltf_json, scene_file, png. Seeds are read where they live (the test
+# corpus when there is one: VKPHONG_CORPUS_DIR, default ../shared/corpus; the project's test data and
+# assets); inputs that add coverage accumulate in
 # build-fuzz/corpus/TARGET and crashers land in build-fuzz/artifacts/TARGET/. Extra arguments go
 # to libFuzzer, e.g. -jobs=2 -workers=2 or -max_len=100000. VKPHONG_FUZZ_BUILD picks another
 # build folder; VKPHONG_FUZZ_NO_BUILD=1 runs what is there without building; VKPHONG_WERROR=ON
@@ -15,7 +16,7 @@ set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${VKPHONG_FUZZ_BUILD:-$root/build-fuzz}
-shared=$root/../shared
+corpus=${VKPHONG_CORPUS_DIR-$root/../shared/corpus}
 
 usage() {
     sed -n '4,7p' "$0" >&2
@@ -36,11 +37,19 @@ build_fuzzers() {
     cmake --build "$build" --target fuzz_gltf_glb fuzz_gltf_json fuzz_scene_file fuzz_png
 }
 
-# The seed files of a target, one per line.
+# The corpus files named like $1, none when there is no corpus.
+corpus_files() {
+    if [[ -n $corpus && -d $corpus ]]; then
+        find "$corpus" -name "$1"
+    fi
+}
+
+# The seed files of a target, one per line. Without a corpus the .glb target starts from the
+# project's own .glb regressions.
 seeds() {
     case $1 in
-    gltf_glb) find "$shared/corpus" -name '*.glb' ;;
-    gltf_json) find "$shared/corpus" "$root/assets/default_scene" -name '*.gltf' ;;
+    gltf_glb) corpus_files '*.glb' | grep . || find "$root/tests/fuzz-regressions/gltf_glb" -name '*.glb' ;;
+    gltf_json) corpus_files '*.gltf' && find "$root/assets/default_scene" -name '*.gltf' ;;
     scene_file) ls "$root"/tests/data/scenes_bad/*.json "$root/assets/default_scene/default_scene.json" ;;
     png) ls "$root"/tests/data/diff/*.png "$root"/assets/default_scene/*.png ;;
     *) echo "unknown target '$1' (gltf_glb, gltf_json, scene_file, png)" >&2 && exit 2 ;;

@@ -1,4 +1,4 @@
-# The command-line contract of shared/DESIGN.md: headless render output, exit codes and messages.
+# The command-line contract of docs/command-line.md: headless render output, exit codes and messages.
 set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${CLI_OUT})
 
@@ -6,11 +6,12 @@ add_test(NAME cli.render_deterministic
   COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${CLI_OUT}/default -DWIDTH=320 -DHEIGHT=200
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_twice.cmake)
 
-# vkphong_cli_failure(NAME CODE STDERR_TEXT ARGS...): the command must exit CODE and print the text.
+# vkphong_cli_failure(NAME CODE STDERR_TEXT ARGS...): the command must exit CODE, print the text on
+# stderr and write no PNG.
 function(vkphong_cli_failure name code text)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=${code} "-DEXPECT_STDERR_TEXT=${text}"
-            -DEXPECT_NO_FILE=${CLI_OUT}/${name}.png -P ${VKPHONG_EXPECT_FAILURE} -- ${ARGN})
+            -DEXPECT_NO_FILE=${CLI_OUT}/${name}.png -P ${VKPHONG_EXPECT} -- ${ARGN})
 endfunction()
 
 vkphong_cli_failure(no_device 4 "apt-get install mesa-vulkan-drivers"
@@ -19,9 +20,13 @@ vkphong_cli_failure(no_such_device 4 "--device no-such-gpu: no usable device mat
   ${VKPHONG_EXE} render --device no-such-gpu -o ${CLI_OUT}/no_such_device.png)
 # Out of device memory (an artificial budget far below the helmet's textures) is a Vulkan failure:
 # exit 4 with a message, nothing written, and no object leaked (validation is on).
-vkphong_cli_failure(out_of_device_memory 4 "out of device memory"
-  ${VKPHONG_EXE} render --validation --memory-budget 32
-  ${VKPHONG_SHARED}/corpus/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf -o ${CLI_OUT}/out_of_device_memory.png)
+if(VKPHONG_CORPUS_DIR)
+  vkphong_cli_failure(out_of_device_memory 4 "out of device memory"
+    ${VKPHONG_EXE} render --validation --memory-budget 32
+    ${VKPHONG_CORPUS_DIR}/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf -o ${CLI_OUT}/out_of_device_memory.png)
+else()
+  vkphong_left_out(cli.out_of_device_memory)
+endif()
 vkphong_cli_failure(unknown_option 2 "error: The following argument was not expected: --bogus"
   ${VKPHONG_EXE} render --bogus -o ${CLI_OUT}/unknown_option.png)
 vkphong_cli_failure(no_subcommand 2 "error: A subcommand is required" ${VKPHONG_EXE})
@@ -39,15 +44,19 @@ vkphong_cli_failure(frames_without_pattern 2 "error: --output: with --frames 3 t
 vkphong_cli_failure(missing_model 2 "missing.gltf"
   ${VKPHONG_EXE} render ${CLI_OUT}/missing.gltf -o ${CLI_OUT}/missing_model.png)
 
-add_test(NAME cli.version COMMAND ${VKPHONG_EXE} --version)
-set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^vkphong [0-9]+\\.[0-9]+\\.[0-9]+")
-add_test(NAME cli.help COMMAND ${VKPHONG_EXE} render --help)
-set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "--recompute-tangents")
+add_test(NAME cli.version
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+\n$"
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} --version)
+add_test(NAME cli.help
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 -DEXPECT_STDOUT_TEXT=--recompute-tangents
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --help)
 
-# A sequence: --frames N writes N numbered files.
+# A sequence: --frames N writes N numbered files and names the last one.
 add_test(NAME cli.frame_sequence
-  COMMAND ${VKPHONG_EXE} render --validation --size 64x36 --frames 3 --fps 10 -o ${CLI_OUT}/seq_%02d.png)
-set_tests_properties(cli.frame_sequence PROPERTIES PASS_REGULAR_EXPRESSION "seq_02.png")
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 -DEXPECT_STDOUT_TEXT=seq_02.png
+          "-DEXPECT_FILES=${CLI_OUT}/seq_00.png;${CLI_OUT}/seq_01.png;${CLI_OUT}/seq_02.png"
+          -DEXPECT_NO_FILE=${CLI_OUT}/seq_03.png -P ${VKPHONG_EXPECT}
+          -- ${VKPHONG_EXE} render --validation --size 64x36 --frames 3 --fps 10 -o ${CLI_OUT}/seq_%02d.png)
 
 # The installed executable finds the default scene from any working directory.
 add_test(NAME cli.install

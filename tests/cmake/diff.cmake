@@ -5,21 +5,17 @@ set(DIFF_OUT ${CMAKE_CURRENT_BINARY_DIR}/diff)
 file(MAKE_DIRECTORY ${DIFF_OUT})
 
 
-# diff.NAME checks the exit code, and for exit 2 that stderr matches `regex`. expect_failure.cmake
-# does not look at stdout, so for exit 0 and 1 a second run, diff.NAME.output, matches `regex`
-# against what diff prints there.
+# diff.NAME checks the exit code and that `regex` matches what diff prints where the contract puts
+# it: the report on stdout (exit 0 and 1), the one error line on stderr (exit 2).
 function(vkphong_diff_test name expected_code regex)
-  set(stderr_check)
   if(expected_code EQUAL 2)
-    set(stderr_check "-DEXPECT_STDERR=${regex}")
+    set(output_check "-DEXPECT_STDERR=${regex}")
+  else()
+    set(output_check "-DEXPECT_STDOUT=${regex}")
   endif()
   add_test(NAME diff.${name}
-           COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=${expected_code} ${stderr_check} -P ${VKPHONG_EXPECT_FAILURE}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=${expected_code} ${output_check} -P ${VKPHONG_EXPECT}
                    -- ${VKPHONG_EXE} diff ${ARGN})
-  if(NOT expected_code EQUAL 2)
-    add_test(NAME diff.${name}.output COMMAND ${VKPHONG_EXE} diff ${ARGN})
-    set_tests_properties(diff.${name}.output PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
-  endif()
 endfunction()
 
 vkphong_diff_test(identical_pixels_pass 0 "SSIM: 1\nPASS\n"
@@ -48,12 +44,10 @@ vkphong_diff_test(truncated_png 2 "error: [^\n]*truncated.png: corrupt PNG \\("
 vkphong_diff_test(missing_file 2 "error: [^\n]*missing.png: cannot read file\n"
   ${DIFF_DATA}/reference.png ${DIFF_DATA}/missing.png)
 
-# The heatmap is written even though the images differ, then compared with the expected one
-# (diff.heatmap_written.output rewrites the same bytes; write_png's rename keeps readers safe).
+# The heatmap is written even though the images differ, then compared with the expected one.
 vkphong_diff_test(heatmap_written 1 "FAIL: max-channel: 10 > 0\n"
   ${DIFF_DATA}/reference.png ${DIFF_DATA}/off_by_ten.png --heatmap ${DIFF_OUT}/heatmap.png)
 vkphong_diff_test(heatmap_matches_expected 0 "\nPASS\n"
   ${DIFF_OUT}/heatmap.png ${DIFF_DATA}/heatmap_off_by_ten.png)
 set_tests_properties(diff.heatmap_written PROPERTIES FIXTURES_SETUP diff_heatmap)
-set_tests_properties(diff.heatmap_matches_expected diff.heatmap_matches_expected.output
-                     PROPERTIES FIXTURES_REQUIRED diff_heatmap)
+set_tests_properties(diff.heatmap_matches_expected PROPERTIES FIXTURES_REQUIRED diff_heatmap)

@@ -9,11 +9,13 @@ foreach(target ${VKPHONG_FUZZ_TARGETS})
     COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions/${target})
   set_tests_properties(fuzz.replay.${target} PROPERTIES TIMEOUT 120)
   if(VKPHONG_FUZZ)
-    # tools/fuzz.sh knows each target's seeds; it runs the fuzzer already built in this tree.
+    # tools/fuzz.sh knows each target's seeds (the glTF targets' come from the corpus when this
+    # build has one); it runs the fuzzer already built in this tree.
     # A fixed -seed makes the CI run explore the same inputs each time: a landing fails on a real
     # regression, not on the luck of the draw (longer runs outside CI use random seeds).
     add_test(NAME fuzz.run.${target}
       COMMAND ${CMAKE_COMMAND} -E env VKPHONG_FUZZ_BUILD=${CMAKE_BINARY_DIR} VKPHONG_FUZZ_NO_BUILD=1
+              VKPHONG_CORPUS_DIR=${VKPHONG_CORPUS_DIR}
               ${CMAKE_SOURCE_DIR}/tools/fuzz.sh ${target} 20 -max_len=65536 -timeout=10 -seed=1)
     set_tests_properties(fuzz.run.${target} PROPERTIES TIMEOUT 120)
   endif()

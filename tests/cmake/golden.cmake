@@ -6,12 +6,19 @@ set(GOLDEN_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/tools/golden_check.cmake)
 set(GOLDEN_WORK ${CMAKE_CURRENT_BINARY_DIR}/golden)
 file(GLOB GOLDEN_DESCRIPTORS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.json)
 
-# golden_test(TEST_NAME DESCRIPTOR MODE)
+# golden_test(TEST_NAME DESCRIPTOR MODE): a descriptor whose model is a corpus model
+# ("../shared/corpus/...") is left out when there is no corpus.
 function(golden_test test_name descriptor mode)
+  file(READ ${descriptor} json)
+  string(JSON model ERROR_VARIABLE no_model GET "${json}" model)
+  if(NOT no_model AND model MATCHES "^\\.\\./shared/corpus/" AND NOT VKPHONG_CORPUS_DIR)
+    vkphong_left_out(${test_name})
+    return()
+  endif()
   add_test(NAME ${test_name}
            COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                   -DDESCRIPTOR=${descriptor} -DWORK_DIR=${GOLDEN_WORK}/${mode} -DMODE=${mode}
-                   -P ${GOLDEN_CHECK})
+                   -DCORPUS_DIR=${VKPHONG_CORPUS_DIR} -DDESCRIPTOR=${descriptor}
+                   -DWORK_DIR=${GOLDEN_WORK}/${mode} -DMODE=${mode} -P ${GOLDEN_CHECK})
   # Each case is under a second on lavapipe; the margin is for loaded CI machines.
   set_tests_properties(${test_name} PROPERTIES TIMEOUT 120 LABELS golden)
 endfunction()

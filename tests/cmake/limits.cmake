@@ -11,7 +11,7 @@ file(MAKE_DIRECTORY ${LIMITS_OUT})
 function(vkphong_limit_test name message)
   add_test(NAME limits.${name}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_TEXT=${message}"
-            -DEXPECT_NO_FILE=${LIMITS_OUT}/${name}.png -P ${VKPHONG_EXPECT_FAILURE} -- ${VKPHONG_EXE} ${ARGN})
+            -DEXPECT_NO_FILE=${LIMITS_OUT}/${name}.png -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} ${ARGN})
   set_tests_properties(limits.${name} PROPERTIES TIMEOUT 30)
 endfunction()
 
@@ -47,9 +47,11 @@ vkphong_limit_test(png_header.diff "error: ${LIMITS_DATA}/huge_image.png: image 
 # The same PNG as a model's texture: stb_image already refuses the header (over 2^30 bytes), so
 # the loader treats it as an undecodable image, the contract's load-warn (neutral fallback,
 # exit 0), rather than as a limit; what matters here is that it is quick and names the image.
-add_test(NAME limits.png_header.model COMMAND ${VKPHONG_EXE} info ${LIMITS_DATA}/huge_image.gltf)
-set_tests_properties(limits.png_header.model PROPERTIES TIMEOUT 30
-  PASS_REGULAR_EXPRESSION "warning: huge_image.gltf: images\\[0\\]: 'huge_image.png' is not an image")
+add_test(NAME limits.png_header.model
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDERR_TEXT=warning: huge_image.gltf: images[0]: 'huge_image.png' is not an image"
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} info ${LIMITS_DATA}/huge_image.gltf)
+set_tests_properties(limits.png_header.model PROPERTIES TIMEOUT 30)
 
 # Hostile arguments: each is refused by the command line, before a model or a device is touched.
 vkphong_limit_test(args.size_zero "error: --size: 0x0 is out of range" render --size 0x0

@@ -1,4 +1,4 @@
-# End-to-end checks of the scene file contract (shared/DESIGN.md): a bad scene makes
+# End-to-end checks of the scene file contract (docs/scene-file.md): a bad scene makes
 # `vkphong render` exit 2 with one line naming the file and the key, and write no PNG. The scene
 # file is parsed before the model is loaded or a device is opened, so these need no GPU.
 set(VKPHONG_BAD_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes_bad)
@@ -10,7 +10,7 @@ function(vkphong_bad_scene_test name message)
   set(output ${CMAKE_CURRENT_BINARY_DIR}/scene_file_${name}.png)
   add_test(NAME scene_file.${name}
     COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_TEXT=error: ${scene}: ${message}"
-            -DEXPECT_NO_FILE=${output} -P ${VKPHONG_EXPECT_FAILURE}
+            -DEXPECT_NO_FILE=${output} -P ${VKPHONG_EXPECT}
             -- ${VKPHONG_EXE} render --scene ${scene} -o ${output})
   set_tests_properties(scene_file.${name} PROPERTIES TIMEOUT 60)
 endfunction()

@@ -19,7 +19,7 @@ add_test(NAME view.shader_reload
           -DEXPECT_STDERR=shaders\ reloaded -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
 add_test(NAME view.no_display
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=4 "-DEXPECT_STDERR_TEXT=vkphong view needs a display"
-          -P ${VKPHONG_EXPECT_FAILURE}
+          -P ${VKPHONG_EXPECT}
           -- ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VKPHONG_EXE} view --frames 1)
 # xvfb-run -a picks a free display number by probing, which races when two start at once.
 set_tests_properties(view.screenshot_matches_render view.resize_and_minimise view.shader_reload PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)

@@ -4,6 +4,7 @@
 #
 #   cmake -DVKPHONG=<exe> -DMODE=headless|window -P bench_check.cmake
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
 
 set(args bench --validation --size 96x64 --bench-frames 4 --warmup 2)
 if(MODE STREQUAL "window")
@@ -15,6 +16,7 @@ execute_process(COMMAND ${command} RESULT_VARIABLE code OUTPUT_VARIABLE report E
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "bench exited ${code}:\n${err}")
 endif()
+fail_on_validation_messages("${report}${err}" "bench")
 
 # expect_number(VALUE_NAME MIN JSON_PATH...): the field exists, is a number and is >= MIN.
 function(expect_number min)

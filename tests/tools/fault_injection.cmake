@@ -7,6 +7,7 @@
 #
 #   cmake -DOUTPUT=<file the command writes> [-DMAX_CALLS=2000] -P fault_injection.cmake -- <command...>
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
 
 if(NOT DEFINED OUTPUT)
   message(FATAL_ERROR "fault_injection.cmake: -DOUTPUT=<file> is required")
@@ -37,6 +38,7 @@ foreach(n RANGE 1 ${MAX_CALLS})
   execute_process(COMMAND ${CMAKE_COMMAND} -E env VKPHONG_FAIL_VK_CALL=${n} ${command}
                   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
   set(report "VKPHONG_FAIL_VK_CALL=${n} ${shown}\nexit code: ${code}\nstdout:\n${out}\nstderr:\n${err}")
+  fail_on_validation_messages("${out}${err}" "VKPHONG_FAIL_VK_CALL=${n} ${shown}")
   if(NOT err MATCHES "fault injection: failing Vulkan call ${n}\n")
     # The command makes fewer than n calls: this run is the plain one, and it must succeed.
     if(NOT code EQUAL 0 OR NOT EXISTS "${OUTPUT}")
@@ -44,9 +46,6 @@ foreach(n RANGE 1 ${MAX_CALLS})
     endif()
     message(STATUS "${n} Vulkan calls: ${failed_runs} runs failed cleanly, ${recovered_runs} recovered")
     return()
-  endif()
-  if(err MATCHES "validation (error|warning)")
-    message(FATAL_ERROR "the validation layer reported a message\n${report}")
   endif()
   if(code EQUAL 0)
     math(EXPR recovered_runs "${recovered_runs} + 1")

@@ -4,7 +4,7 @@
 #
 #   cmake -DVKPHONG_EXE=<vkphong> -DSOURCE_DIR=<repo root> -DDESCRIPTOR=<tests/scenes/NAME.json>
 #         -DWORK_DIR=<dir> [-DMODE=check|render|compare|repeat] [-DACTUAL=<png>]
-#         -P tests/tools/golden_check.cmake
+#         [-DCORPUS_DIR=<corpus folder>] -P tests/tools/golden_check.cmake
 #
 # MODE check (default): render into WORK_DIR/NAME.png, compare with the golden; on success both
 #   it and the heatmap are deleted, on failure they stay and their paths are printed.
@@ -14,12 +14,14 @@
 # MODE repeat: render twice and require identical bytes (rendering is deterministic on one
 #   Mesa build; the thresholds below exist for other builds, not for noise within one).
 #
-# Descriptor keys (all optional but size): model (relative to the repo root; none: the built-in
-# scene), size "WxH", time, scene (scene file, relative to the repo root), lights, shading,
+# Descriptor keys (all optional but size): model (relative to the repo root, where a corpus model
+# is "../shared/corpus/..." and stands for CORPUS_DIR/... when CORPUS_DIR is given; none: the
+# built-in scene), size "WxH", time, scene (scene file, relative to the repo root), lights, shading,
 # debug, recompute_tangents (bool); and for cross-checks compare_with (the golden of another
 # case, instead of NAME's own) and expect ("match", the default, or "differ": the diff must
 # exit 1, so a change the thresholds must catch is proven caught).
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
 
 # Measured on lavapipe (README, golden images): moving --time by 1e-5 s, the size of the float
 # noise another Mesa/LLVM could add, leaves at most 1 pixel in 50000 over 8 levels and PSNR
@@ -91,7 +93,9 @@ endif()
 set(golden "${SOURCE_DIR}/tests/golden/${compare_with}.png")
 
 set(render_args render)
-if(model)
+if(model MATCHES "^\\.\\./shared/corpus/(.*)" AND CORPUS_DIR)
+  list(APPEND render_args "${CORPUS_DIR}/${CMAKE_MATCH_1}")
+elseif(model)
   list(APPEND render_args "${SOURCE_DIR}/${model}")
 endif()
 list(APPEND render_args --size ${size})
@@ -109,7 +113,8 @@ endforeach()
 if(recompute)
   list(APPEND render_args --recompute-tangents)
 endif()
-# Goldens are only worth having from a clean run: exit 3 on any validation message.
+# Goldens are only worth having from a clean run: exit 3 on a validation message the layer counts,
+# and any message line in the output fails the render too.
 list(APPEND render_args --validation)
 
 if(NOT DEFINED ACTUAL)
@@ -122,10 +127,11 @@ function(render output)
   file(REMOVE "${output}")
   execute_process(COMMAND "${VKPHONG_EXE}" ${render_args} -o "${output}"
                   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(JOIN " " shown "${VKPHONG_EXE}" ${render_args} -o "${output}")
   if(NOT code STREQUAL "0")
-    string(JOIN " " shown "${VKPHONG_EXE}" ${render_args} -o "${output}")
     message(FATAL_ERROR "${name}: render failed (exit ${code})\ncommand: ${shown}\n${out}${err}")
   endif()
+  fail_on_validation_messages("${out}${err}" "${name}: ${shown}")
 endfunction()
 
 # compare(CODE_VAR OUTPUT_VAR): vkphong diff of ACTUAL against the golden, with the heatmap.

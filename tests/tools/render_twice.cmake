@@ -1,21 +1,20 @@
 # Renders the same frame twice with validation on and checks the contract of a headless render:
-# exit 0 (so the validation layer reported nothing), a PNG of the requested size, and the same
-# bytes both times (headless output is deterministic).
+# exit 0 and no validation message in the output, a PNG of the requested size, and the same bytes
+# both times (headless output is deterministic).
 #
 #   cmake -DVKPHONG=<exe> -DOUT=<prefix> -DWIDTH=W -DHEIGHT=H -P render_twice.cmake
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
 
 foreach(run a b)
   set(png "${OUT}_${run}.png")
   file(REMOVE "${png}")
   execute_process(COMMAND "${VKPHONG}" render --validation --size ${WIDTH}x${HEIGHT} --time 1.5 -o "${png}"
-                  RESULT_VARIABLE code ERROR_VARIABLE err)
+                  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
-    message(FATAL_ERROR "render exited ${code}:\n${err}")
+    message(FATAL_ERROR "render exited ${code}:\n${out}${err}")
   endif()
-  if(err MATCHES "validation")
-    message(FATAL_ERROR "validation messages:\n${err}")
-  endif()
+  fail_on_validation_messages("${out}${err}" "render ${run}")
   # IHDR: width and height are the big-endian words at byte 16 and 20.
   file(READ "${png}" header LIMIT 24 HEX)
   string(SUBSTRING "${header}" 32 8 width_hex)

@@ -1,5 +1,5 @@
-// Every case of shared/corpus/MANIFEST.tsv behaves as its `expect` column says; new rows are
-// picked up with no code change.
+// Every case of the corpus's MANIFEST.tsv (VKPHONG_CORPUS_DIR) behaves as its `expect` column
+// says; new rows are picked up with no code change. Built only when there is a corpus.
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -17,7 +17,7 @@ struct CorpusCase {
     std::string intent;
 };
 
-const std::string CORPUS_DIR = VKPHONG_SHARED_DIR "/corpus";
+const std::string CORPUS_DIR = VKPHONG_CORPUS_DIR;
 
 std::vector<CorpusCase> read_manifest() {
     std::vector<CorpusCase> cases;

@@ -72,6 +72,54 @@ TEST(Tangents, MirroredPlaneIsLeftHanded) {
     }
 }
 
+// The handedness worked out by hand for each way a square's UVs can sit on it, facing +Z and
+// facing -Z. B = cross(N, T) * w must point toward image-up (decreasing v), so w is +1 where
+// cross(N, T) already points that way and -1 where it points the other way:
+//
+//   N    u grows along  v grows along  T    cross(N, T)  image-up  w
+//   +Z   +X             -Y             +X   +Y           +Y        +1  (glTF's usual layout)
+//   +Z   -X             -Y             -X   -Y           +Y        -1  (u mirrored)
+//   +Z   +X             +Y             +X   +Y           -Y        -1  (v mirrored)
+//   +Z   -X             +Y             -X   -Y           -Y        +1  (turned by 180 degrees)
+//   -Z   each of the above: cross(N, T) turns round, so w is the opposite of the +Z row
+//
+// A generator whose every w is negated fails every row; one that reads w from the UV layout alone
+// (ignoring N) fails the -Z rows.
+TEST(Tangents, HandednessOfEachUvLayoutByHand) {
+    struct Layout {
+        float u_along_x; // +1: u grows toward +X, -1: toward -X
+        float v_along_y; // -1: v grows toward -Y (image-up is +Y), +1: toward +Y
+        float normal_z;
+        float w;
+    };
+    const Layout layouts[] = {{+1, -1, +1, +1}, {-1, -1, +1, -1}, {+1, +1, +1, -1}, {-1, +1, +1, +1},
+                              {+1, -1, -1, -1}, {-1, -1, -1, +1}, {+1, +1, -1, +1}, {-1, +1, -1, -1}};
+    for (const Layout& layout : layouts) {
+        const glm::vec3 n(0, 0, layout.normal_z);
+        // The unit square's corners; (u, v) in [0, 1]^2 laid out as the row says.
+        std::vector<Vertex> v;
+        for (glm::vec2 corner : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)}) {
+            const float u = layout.u_along_x > 0 ? corner.x : 1.0f - corner.x;
+            const float vv = layout.v_along_y > 0 ? corner.y : 1.0f - corner.y;
+            v.push_back(vertex({corner.x, corner.y, 0}, n, {u, vv}));
+        }
+        // Counter-clockwise seen from the side N points to.
+        std::vector<uint32_t> idx = layout.normal_z > 0 ? std::vector<uint32_t>{0, 1, 2, 0, 2, 3}
+                                                        : std::vector<uint32_t>{0, 2, 1, 0, 3, 2};
+        scene::generate_tangents(v, idx, 0);
+        ASSERT_EQ(v.size(), 4u);
+        expect_orthonormal(v);
+        const glm::vec3 image_up(0, -layout.v_along_y, 0);
+        for (const Vertex& x : v) {
+            SCOPED_TRACE(testing::Message() << "u along " << layout.u_along_x << "X, v along " << layout.v_along_y
+                                            << "Y, N = " << layout.normal_z << "Z");
+            EXPECT_EQ(x.tangent.w, layout.w);
+            EXPECT_NEAR(x.tangent.x, layout.u_along_x, 1e-6f);
+            EXPECT_LT(angle_deg(bitangent(x), image_up), 1e-3f);
+        }
+    }
+}
+
 TEST(Tangents, SharedEdgeWithMirroredUvsIsSplit) {
     // Two quads sharing the edge x = 1; the right one mirrors U (as in the corpus case).
     glm::vec3 n(0, 0, 1);
@@ -164,6 +212,7 @@ TEST(Tangents, DegenerateUvsGivePerpendicularUnitVectors) {
     expect_orthonormal(v);
 }
 
+#ifdef VKPHONG_CORPUS_DIR
 // Generated vs supplied tangents on the corpus models that ship TANGENT. AnimatedMorphCube's
 // UVs are all zero (no UV gradient), so only primitives with a UV extent take part.
 TEST(Tangents, AgreeWithSuppliedOnCorpusModels) {
@@ -172,7 +221,7 @@ TEST(Tangents, AgreeWithSuppliedOnCorpusModels) {
     for (const char* path :
          {"valid/tinygltf_Cube/Cube.gltf", "valid/assimp_AnimatedMorphCube/AnimatedMorphCube.gltf"}) {
         scene::Model m =
-            scene::load_gltf(std::string(VKPHONG_SHARED_DIR "/corpus/") + path, scene::LoadOptions{});
+            scene::load_gltf(std::string(VKPHONG_CORPUS_DIR "/") + path, scene::LoadOptions{});
         for (const scene::Primitive& prim : m.primitives) {
             ASSERT_TRUE(prim.tangents_from_file) << path;
             auto first = m.vertices.begin() + prim.vertex_offset;
@@ -205,10 +254,15 @@ TEST(Tangents, AgreeWithSuppliedOnCorpusModels) {
               << ", p95 " << p95 << ", max " << max << "; same w: " << same_w << "\n";
     EXPECT_LT(median, 1.0f);
     EXPECT_LT(p95, 5.0f);
-    // Cube.gltf's w follows bitangent = +dP/dv, the opposite of glTF's image-up convention that
-    // the plane tests pin down; the flip is uniform, so the file is self-consistent.
-    EXPECT_TRUE(same_w == 0 || same_w == errors.size()) << same_w;
+    // Cube.gltf's w follows bitangent = +dP/dv, the opposite of glTF's image-up convention, on
+    // every face. By hand for its +Y face (vertices 3, 4, 5): N = +Y; from (-1,1,-1) at uv (0,0) to
+    // (1,1,-1) at uv (1,0) u grows along +X, so T = +X; from there to (1,1,1) at uv (1,-1) v falls
+    // along +Z, so image-up is +Z. cross(N, T) = -Z, hence w = -1 by the glTF rule, and the file
+    // says +1. So no generated w may equal the file's: a generator that negated every w would
+    // agree with all of them.
+    EXPECT_EQ(same_w, 0u);
 }
+#endif
 
 } // namespace
 

@@ -1,5 +1,6 @@
 // The Vulkan device layer on the machine's driver (lavapipe in CI).
 #include <atomic>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -32,9 +33,11 @@ TEST(Context, CleanUseReportsNoValidationMessages) {
 }
 
 // The counter behind exit code 3 must see real validation errors: a zero-sized buffer breaks
-// VUID-VkBufferCreateInfo-size-00912.
+// VUID-VkBufferCreateInfo-size-00912. The message must also be printed as one; it is captured
+// here, because a validation line in a test's output fails the test (tests/CMakeLists.txt).
 TEST(Context, ValidationErrorsAreCounted) {
     std::atomic<uint32_t> messages{0};
+    testing::internal::CaptureStderr();
     {
         vk::Context context(validated(messages));
         VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -44,7 +47,10 @@ TEST(Context, ValidationErrorsAreCounted) {
         if (vkCreateBuffer(context.device(), &info, nullptr, &buffer) == VK_SUCCESS)
             vkDestroyBuffer(context.device(), buffer, nullptr);
     }
+    const std::string printed = testing::internal::GetCapturedStderr();
     EXPECT_GE(messages.load(), 1u);
+    EXPECT_NE(printed.find("validation error: "), std::string::npos) << printed;
+    EXPECT_NE(printed.find("VUID-VkBufferCreateInfo-size-00912"), std::string::npos) << printed;
 }
 
 TEST(Context, FullMipChainReachesOnePixel) {
