@@ -60,18 +60,22 @@ function(vkphong_unit_tests layer)
   if(VKPHONG_CORPUS_DIR)
     target_compile_definitions(${layer}_tests PRIVATE VKPHONG_CORPUS_DIR="${VKPHONG_CORPUS_DIR}")
   endif()
-  set(environment VKPHONG_VALIDATION=1)
-  # In sanitizer builds every layer's tests check for leaks; those that load a Vulkan driver
-  # with the driver preloaded (above).
+  # In sanitizer builds every layer's tests but app's check for leaks; those that load a Vulkan
+  # driver with the driver preloaded (above). gtest_discover_tests hands its PROPERTIES on as one
+  # flat list, so an ENVIRONMENT of more than one variable loses all but the first (which kept
+  # leak checking off here until issue 12): the variables are set by running each test through
+  # `cmake -E env` instead.
   if(VKPHONG_SANITIZE AND layer MATCHES "^(scene|image|interface)$")
-    list(APPEND environment ASAN_OPTIONS=detect_leaks=1)
+    set_target_properties(${layer}_tests PROPERTIES
+      CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;ASAN_OPTIONS=detect_leaks=1")
   elseif(VKPHONG_SANITIZE AND layer MATCHES "^(vk|render)$")
-    list(APPEND environment ${VKPHONG_LSAN_VULKAN_ENVIRONMENT})
+    set_target_properties(${layer}_tests PROPERTIES
+      CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;${VKPHONG_LSAN_VULKAN_ENVIRONMENT}")
   endif()
   # The tests count validation messages in-process and expect none; a message line in the output
   # fails the test as well, which also catches the kinds the counter leaves out.
   gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "${layer}."
-    PROPERTIES ENVIRONMENT "${environment}" FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
+    PROPERTIES ENVIRONMENT VKPHONG_VALIDATION=1 FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
 endfunction()
 vkphong_unit_tests(interface vkphong_scene)
 if(TARGET interface_tests)
