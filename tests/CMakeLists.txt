@@ -30,9 +30,11 @@ endfunction()
 # LeakSanitizer in a process that loads a Vulkan driver (sanitizer builds): lavapipe and the
 # validation layer are preloaded, so that the loader's dlclose at vkDestroyInstance does not turn
 # their one-time allocations into "<unknown module>" leaks; tests/sanitizers/lsan.supp says why
-# each remaining suppression is the driver's, not ours.
+# each remaining suppression is the driver's, not ours. The loader comes first: with the layer
+# (which exports vkGetInstanceProcAddr too) preloaded before it, GLFW takes the layer for the loader
+# and finds no Vulkan.
 set(VKPHONG_LSAN_VULKAN_ENVIRONMENT
-  "LD_PRELOAD=/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so /usr/lib/x86_64-linux-gnu/libVkLayer_khronos_validation.so"
+  "LD_PRELOAD=/usr/lib/x86_64-linux-gnu/libvulkan.so.1 /usr/lib/x86_64-linux-gnu/libvulkan_lvp.so /usr/lib/x86_64-linux-gnu/libVkLayer_khronos_validation.so"
   "ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0"
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp")
 
