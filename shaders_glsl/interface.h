@@ -10,7 +10,6 @@
 #include <glm/glm.hpp>
 namespace gpu {
 using vec4 = glm::vec4;
-using uvec4 = glm::uvec4;
 using mat4 = glm::mat4;
 #define VKPHONG_CONST constexpr uint32_t
 #else

@@ -47,8 +47,7 @@ int run(int argc, const char* const* argv) {
     } catch (const vk::VulkanError& e) {
         std::cerr << "error: " << e.what() << "\n";
         // The validation layer's messages often explain the failure: still say there were some.
-        if (uint32_t messages = validation_message_count())
-            std::cerr << "error: the validation layer reported " << messages << " message(s)\n";
+        report_validation_messages();
         return EXIT_VULKAN;
     } catch (const std::bad_alloc&) {
         std::cerr << "error: out of memory\n";

@@ -148,12 +148,16 @@ vk::ContextOptions context_options(const SceneOptions& options) {
     return context;
 }
 
-int exit_code_after_validation() {
+bool report_validation_messages() {
     uint32_t messages = validation_message_count();
     if (messages == 0)
-        return EXIT_OK;
+        return false;
     std::cerr << "error: the validation layer reported " << messages << " message(s)\n";
-    return EXIT_VALIDATION;
+    return true;
+}
+
+int exit_code_after_validation() {
+    return report_validation_messages() ? EXIT_VALIDATION : EXIT_OK;
 }
 
 } // namespace app

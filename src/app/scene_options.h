@@ -69,7 +69,11 @@ vk::ContextOptions context_options(const SceneOptions& options);
 // command that fails with a Vulkan error still reports them.
 std::atomic<uint32_t>& validation_message_count();
 
-// What a command that finished its work returns: EXIT_VALIDATION (with a message) when the
+// Prints "error: the validation layer reported N message(s)" when it reported any; returns
+// whether it did.
+bool report_validation_messages();
+
+// What a command that finished its work returns: EXIT_VALIDATION (with that line) when the
 // validation layer reported anything, else EXIT_OK.
 int exit_code_after_validation();
 

@@ -17,7 +17,6 @@ struct FrameFeatures {
     bool spot = false;
     Shading shading = Shading::Phong;
     DebugView debug = DebugView::None;
-    auto operator<=>(const FrameFeatures&) const = default;
 };
 
 // Everything one frame needs: the uniform blocks of interface.h, what is lit, the clear colour.

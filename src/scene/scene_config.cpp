@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "base/input_error.h"
+#include "interface.h"
 #include "scene/scene_config.h"
 
 namespace scene {

@@ -8,7 +8,6 @@
 
 #include <glm/glm.hpp>
 
-#include "interface.h"
 #include "scene/model.h"
 
 namespace scene {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "interface.h"
 #include "scene/json_nesting.h"
 #include "scene/scene_config.h"
 
