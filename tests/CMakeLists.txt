@@ -111,6 +111,7 @@ get_property(left_out GLOBAL PROPERTY VKPHONG_LEFT_OUT_TESTS)
 if(left_out)
   list(LENGTH left_out count)
   string(JOIN ", " left_out ${left_out})
-  message(STATUS "No test corpus (VKPHONG_CORPUS_DIR is empty; it defaults to ../shared/corpus where that "
+  # NOTICE (stderr), not STATUS: tools/setup.sh and tools/test.sh keep configure's stdout quiet.
+  message(NOTICE "No test corpus (VKPHONG_CORPUS_DIR is empty; it defaults to ../shared/corpus where that "
                  "exists), so these ${count} that read its third-party models are left out: ${left_out}")
 endif()
