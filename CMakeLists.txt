@@ -43,6 +43,12 @@ if(VKPHONG_SHADER_RELOAD)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Compressed glTF (KHR_draco_mesh_compression, EXT_meshopt_compression, EXT_texture_webp) and
+# the original program's OBJ models.
+find_package(draco REQUIRED)
+find_package(meshoptimizer REQUIRED)
+find_package(tinyobjloader REQUIRED)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # --- Shaders: GLSL -> SPIR-V as C arrays in the build tree, embedded in the executable. ---
@@ -103,12 +109,13 @@ target_include_directories(vkphong_interface INTERFACE shaders_glsl)
 vkphong_layer(base)
 
 vkphong_layer(image)
-target_link_libraries(vkphong_image PUBLIC vkphong_base PRIVATE PkgConfig::STB ZLIB::ZLIB)
+target_link_libraries(vkphong_image PUBLIC vkphong_base PRIVATE PkgConfig::STB PkgConfig::WEBP ZLIB::ZLIB)
 
 # Uses image only inside (the PNG chunk check before stb_image), so its users do not see image.
 vkphong_layer(scene)
 target_link_libraries(vkphong_scene PUBLIC vkphong_base vkphong_interface glm::glm
-                      PRIVATE vkphong_image tinygltf nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+                      PRIVATE vkphong_image tinygltf nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads
+                              draco::draco meshoptimizer::meshoptimizer tinyobjloader::tinyobjloader)
 target_compile_definitions(vkphong_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
 vkphong_layer(vk)
