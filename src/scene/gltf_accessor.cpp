@@ -4,40 +4,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 namespace scene::gltf {
 
 namespace {
-
-uint64_t component_size(int component_type) {
-    switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        return 2;
-    default: // UNSIGNED_INT and FLOAT; the JSON pre-pass admitted no other value
-        return 4;
-    }
-}
-
-const char* component_name(int component_type) {
-    switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-        return "BYTE";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return "UNSIGNED_BYTE";
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-        return "SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        return "UNSIGNED_SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        return "UNSIGNED_INT";
-    default:
-        return "FLOAT";
-    }
-}
 
 // a * b + c, or max() when the exact value does not fit 64 bits (then it fails every range check).
 uint64_t mul_add(uint64_t a, uint64_t b, uint64_t c) {
@@ -84,6 +55,25 @@ uint32_t decode_uint(const uint8_t* p, int component_type) {
     }
 }
 
+// Calls store(element_index, element_bytes) for each sparse substitution, in file order.
+template <class Store> void visit_sparse(const tinygltf::Model& model, const tinygltf::Accessor& acc, Store store) {
+    if (!acc.sparse.isSparse) {
+        return;
+    }
+    uint64_t element = component_size(acc.componentType) * uint64_t(component_count(acc.type));
+    const auto& sparse = acc.sparse;
+    const tinygltf::BufferView& index_view = model.bufferViews[size_t(sparse.indices.bufferView)];
+    const tinygltf::BufferView& value_view = model.bufferViews[size_t(sparse.values.bufferView)];
+    const uint8_t* indices = model.buffers[size_t(index_view.buffer)].data.data() + index_view.byteOffset +
+                             size_t(sparse.indices.byteOffset);
+    const uint8_t* values = model.buffers[size_t(value_view.buffer)].data.data() + value_view.byteOffset +
+                            size_t(sparse.values.byteOffset);
+    uint64_t index_size = component_size(sparse.indices.componentType);
+    for (size_t k = 0; k < size_t(sparse.count); ++k) {
+        store(decode_uint(indices + k * index_size, sparse.indices.componentType), values + k * element);
+    }
+}
+
 // Calls store(element_index, element_bytes) for the dense data, then for each sparse value.
 // Only after validate_accessors: every pointer formed here is inside its buffer.
 template <class Store>
@@ -98,19 +88,17 @@ void visit_elements(const tinygltf::Model& model, const tinygltf::Accessor& acc,
             store(i, base + i * stride);
         }
     }
-    if (!acc.sparse.isSparse) {
-        return;
-    }
-    const auto& sparse = acc.sparse;
-    const tinygltf::BufferView& index_view = model.bufferViews[size_t(sparse.indices.bufferView)];
-    const tinygltf::BufferView& value_view = model.bufferViews[size_t(sparse.values.bufferView)];
-    const uint8_t* indices = model.buffers[size_t(index_view.buffer)].data.data() + index_view.byteOffset +
-                             size_t(sparse.indices.byteOffset);
-    const uint8_t* values = model.buffers[size_t(value_view.buffer)].data.data() + value_view.byteOffset +
-                            size_t(sparse.values.byteOffset);
-    uint64_t index_size = component_size(sparse.indices.componentType);
-    for (size_t k = 0; k < size_t(sparse.count); ++k) {
-        store(decode_uint(indices + k * index_size, sparse.indices.componentType), values + k * element);
+    visit_sparse(model, acc, store);
+}
+
+// glTF: data of every accessor starts at a multiple of its component size, counted from the
+// start of the buffer (bufferView.byteOffset + accessor.byteOffset).
+void check_alignment(const Context& ctx, const tinygltf::Model& model, int view_index, uint64_t offset,
+                     uint64_t size, const std::string& path) {
+    uint64_t total = model.bufferViews[size_t(view_index)].byteOffset + offset;
+    if (offset % size != 0 || total % size != 0) {
+        ctx.fail(path, "byteOffset " + std::to_string(offset) + " (" + std::to_string(total) +
+                           " in the buffer) is not a multiple of the component size " + std::to_string(size));
     }
 }
 
@@ -144,18 +132,64 @@ void validate_sparse(const Context& ctx, const tinygltf::Model& model, const tin
                         mul_add(uint64_t(sparse.count), index_size, 0), path + ".sparse.indices");
     validate_view_range(ctx, model, sparse.values.bufferView, uint64_t(sparse.values.byteOffset),
                         mul_add(uint64_t(sparse.count), element, 0), path + ".sparse.values");
-    std::string bad;
-    visit_elements(model, acc, [&](size_t index, const uint8_t*) {
-        if (index >= acc.count && bad.empty()) {
-            bad = "index " + std::to_string(index) + " >= accessor count " + std::to_string(acc.count);
+    // The spec: the sparse parts' bufferViews are plain arrays (no byteStride, no target).
+    for (auto [view, part] : {std::pair{sparse.indices.bufferView, ".sparse.indices"},
+                              std::pair{sparse.values.bufferView, ".sparse.values"}}) {
+        const tinygltf::BufferView& v = model.bufferViews[size_t(view)];
+        if (v.byteStride != 0 || v.target != 0) {
+            ctx.fail(path + part + ".bufferView", "bufferView " + std::to_string(view) +
+                                                      " has a byteStride or target, which sparse data must not have");
         }
-    });
-    if (!bad.empty()) {
-        ctx.fail(path + ".sparse.indices", bad);
     }
+    check_alignment(ctx, model, sparse.indices.bufferView, uint64_t(sparse.indices.byteOffset), index_size,
+                    path + ".sparse.indices");
+    check_alignment(ctx, model, sparse.values.bufferView, uint64_t(sparse.values.byteOffset),
+                    component_size(acc.componentType), path + ".sparse.values");
+    std::optional<size_t> previous;
+    visit_sparse(model, acc, [&](size_t index, const uint8_t*) {
+        if (index >= acc.count) {
+            ctx.fail(path + ".sparse.indices",
+                     "index " + std::to_string(index) + " >= accessor count " + std::to_string(acc.count));
+        }
+        if (previous && index <= *previous) {
+            ctx.fail(path + ".sparse.indices", "index " + std::to_string(index) + " follows " +
+                                                   std::to_string(*previous) + " (they must strictly increase)");
+        }
+        previous = index;
+    });
 }
 
 } // namespace
+
+uint64_t component_size(int component_type) {
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 2;
+    default: // UNSIGNED_INT and FLOAT; the JSON pre-pass admitted no other value
+        return 4;
+    }
+}
+
+const char* component_name(int component_type) {
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return "UNSIGNED_INT";
+    default:
+        return "FLOAT";
+    }
+}
 
 int component_count(int type) {
     switch (type) {
@@ -180,6 +214,16 @@ void validate_accessors(const Context& ctx, const tinygltf::Model& model, uint64
         const tinygltf::Accessor& acc = model.accessors[i];
         std::string path = item("accessors", i);
         uint64_t element = component_size(acc.componentType) * uint64_t(component_count(acc.type));
+        if (acc.normalized && component_size(acc.componentType) == 4) {
+            ctx.fail(path + ".normalized", std::string(component_name(acc.componentType)) +
+                                               " accessors cannot be normalized (only 8- and 16-bit integers)");
+        }
+        for (auto [bound, key] : {std::pair{&acc.minValues, ".min"}, std::pair{&acc.maxValues, ".max"}}) {
+            if (!bound->empty() && bound->size() != size_t(component_count(acc.type))) {
+                ctx.fail(path + key, std::to_string(bound->size()) + " values for " +
+                                         std::to_string(component_count(acc.type)) + " components");
+            }
+        }
         if (acc.bufferView < 0) {
             // No bufferView means all zeros: the loader would allocate count * element bytes.
             if (mul_add(acc.count, element, 0) > max_bytes) {
@@ -192,6 +236,8 @@ void validate_accessors(const Context& ctx, const tinygltf::Model& model, uint64
                                    std::to_string(acc.bufferView) + "'s byteStride " +
                                    std::to_string(view.byteStride));
             }
+            check_alignment(ctx, model, acc.bufferView, acc.byteOffset, component_size(acc.componentType),
+                            path + ".byteOffset");
             uint64_t stride = view.byteStride != 0 ? view.byteStride : element;
             validate_view_range(ctx, model, acc.bufferView, acc.byteOffset,
                                 mul_add(acc.count - 1, stride, element), path);

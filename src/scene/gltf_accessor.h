@@ -11,8 +11,9 @@
 
 namespace scene::gltf {
 
-// Checks every accessor (and its sparse parts) lies inside its bufferView and buffer, that
-// element size fits byteStride, and that sparse indices are below count. Throws InputError.
+// Checks every accessor (and its sparse parts) lies inside its bufferView and buffer, starts at a
+// multiple of its component size, that element size fits byteStride, that normalized and min/max
+// fit the type, and that sparse indices strictly increase below count. Throws InputError.
 void validate_accessors(const Context& ctx, const tinygltf::Model& model, uint64_t max_bytes);
 
 // One allowed storage for a use: componentType and whether it must be normalized.
@@ -35,5 +36,9 @@ std::vector<uint32_t> read_uints(const tinygltf::Model& model, int accessor);
 
 // Number of components of a tinygltf TINYGLTF_TYPE_* value.
 int component_count(int type);
+
+// Bytes per component of a TINYGLTF_COMPONENT_TYPE_* value, and its glTF name ("UNSIGNED_SHORT").
+uint64_t component_size(int component_type);
+const char* component_name(int component_type);
 
 } // namespace scene::gltf

@@ -15,6 +15,7 @@
 #include "scene/gltf_material.h"
 #include "scene/gltf_mesh.h"
 #include "scene/gltf_nodes.h"
+#include "scene/gltf_rules.h"
 #include "scene/gltf_schema.h"
 #include "scene/json_nesting.h"
 
@@ -123,6 +124,7 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     Model out;
     out.path = file.string();
     gltf::validate_accessors(ctx, model, options.limits.max_total_bytes);
+    gltf::check_spec_rules(ctx, model);
     gltf::build_materials(ctx, model, out);
     std::vector<std::vector<uint32_t>> meshes = gltf::build_meshes(ctx, model, options, out, t.tangents_ms);
     gltf::build_scene(ctx, model, meshes, out);

@@ -200,10 +200,17 @@ private:
         expect_format(ctx_, model_, prim.indices, index_path, {TINYGLTF_TYPE_SCALAR},
                       {{UBYTE, false}, {USHORT, false}, {UINT, false}});
         seq = read_uints(model_, prim.indices);
+        // The largest value of the index type is the primitive restart value, which glTF forbids.
+        int component_type = model_.accessors[size_t(prim.indices)].componentType;
+        uint32_t restart = uint32_t((uint64_t(1) << (8 * component_size(component_type))) - 1);
         for (uint32_t index : seq) {
             if (index >= vertex_count) {
                 ctx_.fail(index_path, "index " + std::to_string(index) + " >= vertex count " +
                                           std::to_string(vertex_count));
+            }
+            if (index == restart) {
+                ctx_.fail(index_path, "index " + std::to_string(index) + " is the primitive restart value of " +
+                                          component_name(component_type));
             }
         }
         return seq;

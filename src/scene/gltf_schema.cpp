@@ -214,6 +214,13 @@ void check_asset_and_extensions(const Checker& c, const json& doc) {
     if (v.substr(0, dot) != "2") {
         c.fail("asset.version", "glTF " + v + " is not supported (only 2.x)");
     }
+    // minVersion is the oldest glTF the file needs: this loader implements 2.0.
+    if (const json* min_version = c.string(*asset, "minVersion", "asset")) {
+        const std::string& m = min_version->get_ref<const std::string&>();
+        if (m != "2.0") {
+            c.fail("asset.minVersion", "'" + m + "' is not 2.0 (this loader implements glTF 2.0)");
+        }
+    }
 }
 
 void check_scenes_and_nodes(const Checker& c, const json& doc, const DocumentSource& source) {
@@ -311,7 +318,9 @@ void check_accessors(const Checker& c) {
                                                            "MAT2",   "MAT3", "MAT4"};
     c.each("accessors", [&](const json& acc, const std::string& path) {
         c.index(acc, "bufferView", path, c.count("bufferViews"), "bufferViews");
-        c.uint(acc, "byteOffset", path);
+        if (c.uint(acc, "byteOffset", path) && !acc.contains("bufferView")) {
+            c.fail(path + ".byteOffset", "is set but bufferView is not");
+        }
         uint64_t component = *c.uint(acc, "componentType", path, true);
         if (std::find(component_types.begin(), component_types.end(), component) == component_types.end()) {
             c.fail(path + ".componentType", std::to_string(component) + " is not a glTF component type");
@@ -342,6 +351,51 @@ void check_accessors(const Checker& c) {
             const json* values = c.object(*sparse, "values", sp, true);
             c.index(*values, "bufferView", sp + ".values", c.count("bufferViews"), "bufferViews", true);
             c.uint(*values, "byteOffset", sp + ".values");
+        }
+    });
+}
+
+// Types, indices and enums of animations; what the samplers' data must be is gltf_rules' part.
+void check_animations(const Checker& c) {
+    c.each("animations", [&](const json& anim, const std::string& path) {
+        c.string(anim, "name", path);
+        const json* samplers = c.array(anim, "samplers", path, true);
+        if (samplers->empty()) {
+            c.fail(path + ".samplers", "must not be empty");
+        }
+        for (size_t s = 0; s < samplers->size(); ++s) {
+            const json& sampler = (*samplers)[s];
+            std::string sp = path + "." + item("samplers", s);
+            if (!sampler.is_object()) {
+                c.fail(sp, "expected an object");
+            }
+            c.index(sampler, "input", sp, c.count("accessors"), "accessors", true);
+            c.index(sampler, "output", sp, c.count("accessors"), "accessors", true);
+            if (const json* interpolation = c.string(sampler, "interpolation", sp)) {
+                const std::string& i = interpolation->get_ref<const std::string&>();
+                if (i != "LINEAR" && i != "STEP" && i != "CUBICSPLINE") {
+                    c.fail(sp + ".interpolation", "'" + i + "' is not LINEAR, STEP or CUBICSPLINE");
+                }
+            }
+        }
+        const json* channels = c.array(anim, "channels", path, true);
+        if (channels->empty()) {
+            c.fail(path + ".channels", "must not be empty");
+        }
+        for (size_t i = 0; i < channels->size(); ++i) {
+            const json& channel = (*channels)[i];
+            std::string cp = path + "." + item("channels", i);
+            if (!channel.is_object()) {
+                c.fail(cp, "expected an object");
+            }
+            c.index(channel, "sampler", cp, samplers->size(), "samplers", true);
+            const json* target = c.object(channel, "target", cp, true);
+            std::string tp = cp + ".target";
+            c.index(*target, "node", tp, c.count("nodes"), "nodes");
+            const std::string& p = c.string(*target, "path", tp, true)->get_ref<const std::string&>();
+            if (p != "translation" && p != "rotation" && p != "scale" && p != "weights") {
+                c.fail(tp + ".path", "'" + p + "' is not translation, rotation, scale or weights");
+            }
         }
     });
 }
@@ -406,7 +460,11 @@ void check_materials(const Checker& c) {
 
 void check_cameras_and_lights(const Checker& c, const json& doc) {
     c.each("cameras", [&](const json& camera, const std::string& path) {
-        c.string(camera, "type", path, true);
+        const std::string& type = c.string(camera, "type", path, true)->get_ref<const std::string&>();
+        if (type != "perspective" && type != "orthographic") {
+            c.fail(path + ".type", "'" + type + "' is not perspective or orthographic");
+        }
+        c.require(camera, type.c_str(), path);
         if (const json* persp = c.object(camera, "perspective", path)) {
             std::string pp = path + ".perspective";
             c.number(*persp, "yfov", pp, true);
@@ -414,7 +472,11 @@ void check_cameras_and_lights(const Checker& c, const json& doc) {
             c.number(*persp, "zfar", pp);
             c.number(*persp, "aspectRatio", pp);
         }
-        c.object(camera, "orthographic", path);
+        if (const json* ortho = c.object(camera, "orthographic", path)) {
+            for (const char* key : {"xmag", "ymag", "zfar", "znear"}) {
+                c.number(*ortho, key, path + ".orthographic", true);
+            }
+        }
     });
     const json* ext = c.object(doc, "extensions", "");
     const json* punctual = ext != nullptr ? c.object(*ext, "KHR_lights_punctual", "extensions") : nullptr;
@@ -515,7 +577,11 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
                 c.fail(path + ".byteStride", std::to_string(*stride) + " is not a multiple of 4 in 4..252");
             }
         }
-        c.uint(view, "target", path);
+        if (std::optional<uint64_t> target = c.uint(view, "target", path);
+            target && *target != 34962 && *target != 34963) {
+            c.fail(path + ".target",
+                   std::to_string(*target) + " is not ARRAY_BUFFER (34962) or ELEMENT_ARRAY_BUFFER (34963)");
+        }
     });
     c.each("images", [&](const json& image, const std::string& path) {
         c.string(image, "name", path);
@@ -566,6 +632,7 @@ std::vector<std::string> check_document(const Context& ctx, const json& doc, con
     check_materials(c);
     check_scenes_and_nodes(c, doc, source);
     check_cameras_and_lights(c, doc);
+    check_animations(c);
     std::vector<std::string> image_uris;
     c.each("images", [&](const json& image, const std::string&) {
         image_uris.push_back(image.value("uri", std::string()));
