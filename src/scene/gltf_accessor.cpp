@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <sstream>
 
 namespace scene::gltf {
 
@@ -283,6 +284,44 @@ std::vector<float> read_floats(const Context& ctx, const tinygltf::Model& model,
         }
     }
     return out;
+}
+
+void check_bounds(Context& ctx, const tinygltf::Model& model, int accessor, const std::string& path) {
+    const tinygltf::Accessor& acc = model.accessors[size_t(accessor)];
+    size_t n = size_t(component_count(acc.type));
+    if (acc.minValues.empty() || acc.maxValues.empty()) {
+        ctx.warn(path, "accessor " + std::to_string(accessor) + " has no min and max, which the spec requires " +
+                           "here; bounds come from the data");
+        return;
+    }
+    if (acc.bufferView < 0) {
+        return; // the data is not in the accessor (KHR_draco_mesh_compression) or all zeros
+    }
+    uint64_t size = component_size(acc.componentType);
+    // min and max hold the stored values, before normalization (glTF 2.0, accessor.min).
+    std::vector<double> lo(n, std::numeric_limits<double>::infinity());
+    std::vector<double> hi(n, -std::numeric_limits<double>::infinity());
+    visit_elements(model, acc, [&](size_t, const uint8_t* src) {
+        for (size_t c = 0; c < n; ++c) {
+            double v = decode_component(src + c * size, acc.componentType, false);
+            lo[c] = std::min(lo[c], v);
+            hi[c] = std::max(hi[c], v);
+        }
+    });
+    for (size_t c = 0; c < n; ++c) {
+        // Compared as float32, the precision of the data, with room for a rounded last digit.
+        auto differs = [](double declared, double actual) {
+            return std::abs(float(declared) - float(actual)) > 1e-6 * std::max(1.0, std::abs(actual));
+        };
+        if (differs(acc.minValues[c], lo[c]) || differs(acc.maxValues[c], hi[c])) {
+            std::ostringstream msg;
+            msg << "accessor " << accessor << "'s min/max " << acc.minValues[c] << ".." << acc.maxValues[c]
+                << " of component " << c << " differ from the data's " << lo[c] << ".." << hi[c]
+                << "; bounds come from the data";
+            ctx.warn(path, msg.str());
+            return;
+        }
+    }
 }
 
 std::vector<uint32_t> read_uints(const tinygltf::Model& model, int accessor) {

@@ -31,6 +31,10 @@ void expect_format(const Context& ctx, const tinygltf::Model& model, int accesso
 std::vector<float> read_floats(const Context& ctx, const tinygltf::Model& model, int accessor,
                                const std::string& path);
 
+// glTF requires min and max on some accessors (POSITION) and that they be the data's bounds.
+// The loader computes bounds itself, so a missing or wrong one is only a warning.
+void check_bounds(Context& ctx, const tinygltf::Model& model, int accessor, const std::string& path);
+
 // A SCALAR unsigned-integer accessor (indices).
 std::vector<uint32_t> read_uints(const tinygltf::Model& model, int accessor);
 

@@ -142,6 +142,17 @@ GlbChunks split_glb(const Context& ctx, std::span<const uint8_t> bytes) {
         if (index == 0 && chunk_type != GLB_CHUNK_JSON) {
             ctx.fail(path, "the first chunk is not JSON");
         }
+        // The spec: chunks are padded to 4 bytes, one JSON chunk first, at most one BIN chunk
+        // second; other chunk types are skipped.
+        if (chunk_length % 4 != 0) {
+            ctx.fail(path, "chunk length " + std::to_string(chunk_length) + " is not a multiple of 4");
+        }
+        if (index > 0 && chunk_type == GLB_CHUNK_JSON) {
+            ctx.fail(path, "a second JSON chunk");
+        }
+        if (index > 1 && chunk_type == GLB_CHUNK_BIN) {
+            ctx.fail(path, "a BIN chunk must be the second chunk");
+        }
         if (index == 0) {
             out.json = std::string_view(reinterpret_cast<const char*>(bytes.data() + offset), chunk_length);
         } else if (index == 1 && chunk_type == GLB_CHUNK_BIN) {

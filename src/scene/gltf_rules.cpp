@@ -73,7 +73,7 @@ void check_vertex_packing(Context& ctx, const tinygltf::Model& model, const tiny
         const tinygltf::BufferView& view = model.bufferViews[size_t(acc.bufferView)];
         uint64_t element = component_size(acc.componentType) * uint64_t(component_count(acc.type));
         if ((view.byteOffset + acc.byteOffset) % 4 != 0 || (view.byteStride == 0 && element % 4 != 0)) {
-            ctx.warn(path + "." + name, "accessor " + std::to_string(accessor) +
+            ctx.warn(path + ".attributes." + name, "accessor " + std::to_string(accessor) +
                                             " is not aligned to 4 bytes as vertex data must be; read anyway");
         }
         if (view.byteStride == 0 && !unstrided_views.insert(acc.bufferView).second) {
@@ -103,6 +103,7 @@ void check_targets(const Context& ctx, const tinygltf::Model& model, const tinyg
 }
 
 void check_meshes(Context& ctx, const tinygltf::Model& model) {
+    std::set<int> bounded; // POSITION accessors whose min/max were checked
     for (size_t m = 0; m < model.meshes.size(); ++m) {
         const tinygltf::Mesh& mesh = model.meshes[m];
         std::optional<size_t> targets;
@@ -113,6 +114,9 @@ void check_meshes(Context& ctx, const tinygltf::Model& model) {
             size_t weights = 0;
             for (const auto& [name, accessor] : prim.attributes) {
                 std::string attr_path = path + ".attributes." + name;
+                if (name == "POSITION" && bounded.insert(accessor).second) {
+                    check_bounds(ctx, model, accessor, attr_path);
+                }
                 if (!is_semantic(name)) {
                     ctx.warn(attr_path, "is not a glTF attribute semantic (application-specific ones start "
                                         "with '_'); ignored");
@@ -160,9 +164,6 @@ void expect_unique(const Context& ctx, const std::vector<int>& indices, const st
 }
 
 void check_node(Context& ctx, const tinygltf::Model& model, const tinygltf::Node& node, const std::string& path) {
-    if (!node.matrix.empty() && (!node.translation.empty() || !node.rotation.empty() || !node.scale.empty())) {
-        ctx.fail(path, "has both a matrix and translation/rotation/scale (only one or the other)");
-    }
     if (node.rotation.size() == 4) {
         double length = std::sqrt(node.rotation[0] * node.rotation[0] + node.rotation[1] * node.rotation[1] +
                                   node.rotation[2] * node.rotation[2] + node.rotation[3] * node.rotation[3]);

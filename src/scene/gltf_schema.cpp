@@ -254,6 +254,11 @@ void check_scenes_and_nodes(const Checker& c, const json& doc, const DocumentSou
         c.numbers(node, "rotation", path, 4);
         c.numbers(node, "scale", path, 3);
         c.numbers(node, "weights", path, 0);
+        // tinygltf keeps only the matrix of a node that has both, so this is checked here.
+        if (node.contains("matrix") &&
+            (node.contains("translation") || node.contains("rotation") || node.contains("scale"))) {
+            c.fail(path, "has both a matrix and translation/rotation/scale (only one or the other)");
+        }
         if (const json* ext = c.object(node, "extensions", path)) {
             if (const json* light = c.object(*ext, "KHR_lights_punctual", path + ".extensions")) {
                 c.index(*light, "light", path + ".extensions.KHR_lights_punctual", c.light_count(), "lights",
@@ -577,6 +582,7 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
                 c.fail(path + ".byteStride", std::to_string(*stride) + " is not a multiple of 4 in 4..252");
             }
         }
+        // tinygltf drops a target it does not know, so this is checked here.
         if (std::optional<uint64_t> target = c.uint(view, "target", path);
             target && *target != 34962 && *target != 34963) {
             c.fail(path + ".target",

@@ -9,6 +9,7 @@
 #         [-DEXPECT_STDOUT_TEXT=<text>]      stdout must contain this text exactly (no regex escaping)
 #         [-DEXPECT_STDERR=<regex>]          the same for stderr
 #         [-DEXPECT_STDERR_TEXT=<text>]
+#         [-DEXPECT_STDERR_LINE=<text>]      stderr must be exactly this one line (empty: nothing)
 #         [-DEXPECT_NO_FILE=<path>]          deleted first; the command must not create it
 #         [-DEXPECT_FILES=<path>[;<path>]]   deleted first; the command must create each of them
 #         -P tests/tools/expect_run.cmake -- <command> [args...]
@@ -64,6 +65,15 @@ function(expect_output stream text)
 endfunction()
 expect_output(STDOUT "${out}")
 expect_output(STDERR "${err}")
+if(DEFINED EXPECT_STDERR_LINE)
+  set(line "${EXPECT_STDERR_LINE}\n")
+  if(EXPECT_STDERR_LINE STREQUAL "")
+    set(line "")
+  endif()
+  if(NOT err STREQUAL line)
+    message(FATAL_ERROR "stderr is not exactly the line '${EXPECT_STDERR_LINE}'\n${report}")
+  endif()
+endif()
 
 if(DEFINED EXPECT_NO_FILE AND EXISTS "${EXPECT_NO_FILE}")
   message(FATAL_ERROR "the command left ${EXPECT_NO_FILE} behind\n${report}")
