@@ -51,6 +51,9 @@ nlohmann::json describe(const scene::Model& m) {
     using nlohmann::json;
     json out;
     out["model"] = m.path;
+    out["format"] = m.source.format;
+    out["extensions"] = {{"used", m.source.extensions_used}, {"required", m.source.extensions_required}};
+    out["compression"] = m.source.compression;
     size_t triangles = 0;
     json primitives = json::array();
     for (const scene::Primitive& p : m.primitives) {
@@ -123,6 +126,10 @@ std::string join(const nlohmann::json& names) {
 void print_text(const nlohmann::json& d) {
     const auto& c = d["counts"];
     std::cout << "model: " << d["model"].get<std::string>() << "\n"
+              << "format: " << d["format"].get<std::string>() << "\n"
+              << "extensions used: " << join(d["extensions"]["used"]) << "\n"
+              << "extensions required: " << join(d["extensions"]["required"]) << "\n"
+              << "compression: " << join(d["compression"]) << "\n"
               << "nodes: " << c["nodes"] << ", meshes: " << c["meshes"] << ", primitives: " << c["primitives"]
               << ", draws: " << c["draws"] << ", vertices: " << c["vertices"]
               << ", triangles: " << c["triangles"] << "\n";
@@ -184,7 +191,8 @@ int run_info(const InfoOptions& opts) {
 void register_info_command(CLI::App& root, CommandAction& selected) {
     auto opts = std::make_shared<InfoOptions>();
     CLI::App* command = root.add_subcommand(
-        "info", "what was loaded: nodes, meshes, primitives, triangles, materials, textures, tangents");
+        "info", "what was loaded: format, extensions, compression, nodes, meshes, primitives, triangles, "
+                "materials, textures, tangents");
     command->add_option("MODEL", opts->model, "glTF 2.0 file (.gltf or .glb); default: the built-in scene");
     command->add_flag("--json", opts->json, "print one JSON object instead of text");
     command->add_flag("--recompute-tangents", opts->recompute_tangents,

@@ -17,6 +17,7 @@
 #include "scene/gltf_nodes.h"
 #include "scene/gltf_rules.h"
 #include "scene/gltf_schema.h"
+#include "scene/gltf_source.h"
 #include "scene/json_nesting.h"
 
 namespace scene {
@@ -45,7 +46,7 @@ std::string first_line(const std::string& text) {
 
 // The parsed document, with whatever byte ranges tinygltf was given.
 tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
-                      const std::filesystem::path& file, const LoadOptions& options) {
+                      const std::filesystem::path& file, const LoadOptions& options, SourceInfo& info) {
     bool glb = gltf::is_glb(bytes) || file.extension() == ".glb";
     gltf::GlbChunks chunks;
     std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
@@ -77,6 +78,7 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     source.max_nodes = options.limits.max_nodes;
     gltf::VettedFiles files;
     std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
+    info = gltf::describe_source(doc, glb);
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&skip_image_decode, nullptr);
@@ -116,13 +118,15 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     if (bytes->empty()) {
         throw base::InputError(ctx.file_name + ": the file is empty");
     }
-    tinygltf::Model model = parse(ctx, *bytes, file, options);
+    SourceInfo source_info;
+    tinygltf::Model model = parse(ctx, *bytes, file, options, source_info);
     bytes.reset();
     t.parse_ms = ms_since(start);
 
     start = Clock::now();
     Model out;
     out.path = file.string();
+    out.source = std::move(source_info);
     gltf::validate_accessors(ctx, model, options.limits.max_total_bytes);
     gltf::check_spec_rules(ctx, model);
     gltf::build_materials(ctx, model, out);

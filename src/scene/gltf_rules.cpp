@@ -1,6 +1,7 @@
 #include "scene/gltf_rules.h"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -259,6 +260,21 @@ void check_cameras(const Context& ctx, const tinygltf::Model& model) {
     }
 }
 
+// KHR_lights_punctual: 0 <= innerConeAngle < outerConeAngle <= pi/2 (the spot's smooth edge
+// divides by their cosines' difference).
+void check_lights(const Context& ctx, const tinygltf::Model& model) {
+    for (size_t i = 0; i < model.lights.size(); ++i) {
+        const tinygltf::SpotLight& spot = model.lights[i].spot;
+        if (model.lights[i].type == "spot" &&
+            !(spot.innerConeAngle >= 0 && spot.innerConeAngle < spot.outerConeAngle &&
+              spot.outerConeAngle <= std::numbers::pi / 2)) {
+            ctx.fail("extensions.KHR_lights_punctual." + item("lights", i) + ".spot",
+                     "cone angles " + number(spot.innerConeAngle) + " and " + number(spot.outerConeAngle) +
+                         " are not 0 <= innerConeAngle < outerConeAngle <= pi/2");
+        }
+    }
+}
+
 void check_images(const Context& ctx, const tinygltf::Model& model) {
     for (size_t i = 0; i < model.images.size(); ++i) {
         const tinygltf::Image& image = model.images[i];
@@ -344,6 +360,7 @@ void check_spec_rules(Context& ctx, const tinygltf::Model& model) {
     check_meshes(ctx, model);
     check_nodes_and_skins(ctx, model);
     check_cameras(ctx, model);
+    check_lights(ctx, model);
     check_images(ctx, model);
     check_animations(ctx, model);
 }

@@ -141,8 +141,20 @@ struct Camera {
     float zfar = 100.0f; // 0 for glTF's infinite projection; evaluated with a large far
 };
 
+// What the file is and what it declared (`vkphong info`); every loader fills it.
+struct SourceInfo {
+    std::string format; // "glTF" or "GLB" for the glTF loader
+    std::vector<std::string> extensions_used;     // as the file lists them (glTF extensionsUsed)
+    std::vector<std::string> extensions_required; // glTF extensionsRequired
+    // Compressed encodings the file uses, from this list in this order: "draco"
+    // (KHR_draco_mesh_compression), "meshopt" (EXT_/KHR_meshopt_compression), "quantization"
+    // (KHR_mesh_quantization), "webp" (EXT_texture_webp), "basisu" (KHR_texture_basisu).
+    std::vector<std::string> compression;
+};
+
 struct Model {
     std::string path; // as given
+    SourceInfo source;
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;
     std::vector<Primitive> primitives;

@@ -1,7 +1,25 @@
-# `vkphong info`: a corpus model as text and JSON, and the exact one-line error (exit 2) for a
-# rejected one. Every model here is from the corpus.
+# `vkphong info`: the container, extensions and compression lines of generated files, then a
+# corpus model as text and JSON, and the exact one-line error (exit 2) for a rejected one.
+set(INFO_GENERATED ${CMAKE_CURRENT_SOURCE_DIR}/data/spec_rules)
+add_test(NAME info.extensions_text
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDOUT_TEXT=\nformat: glTF\nextensions used: KHR_mesh_quantization KHR_texture_transform\nextensions required: KHR_mesh_quantization\ncompression: quantization\nnodes: "
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} info ${INFO_GENERATED}/quantized_with_extensions.gltf)
+add_test(NAME info.extensions_json
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDOUT_TEXT=\"compression\": [\n    \"quantization\"\n  ],\n  \"counts\": {"
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} info --json ${INFO_GENERATED}/quantized_with_extensions.gltf)
+add_test(NAME info.extensions_json_lists
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDOUT_TEXT=\"extensions\": {\n    \"required\": [\n      \"KHR_mesh_quantization\"\n    ],\n    \"used\": [\n      \"KHR_mesh_quantization\",\n      \"KHR_texture_transform\"\n    ]\n  },\n  \"format\": \"glTF\","
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} info --json ${INFO_GENERATED}/quantized_with_extensions.gltf)
+add_test(NAME info.glb_no_extensions
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDOUT_TEXT=\nformat: GLB\nextensions used: none\nextensions required: none\ncompression: none\n"
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} info ${INFO_GENERATED}/glb.glb)
+
 if(NOT VKPHONG_CORPUS_DIR)
-  vkphong_left_out(info.*)
+  vkphong_left_out(info.box_textured_* info.generated_tangents info.rejects_*)
   return()
 endif()
 set(INFO_CORPUS ${VKPHONG_CORPUS_DIR})

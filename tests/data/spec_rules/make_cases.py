@@ -213,6 +213,15 @@ def _(d):
 
 valid("glb", "glb")(lambda d: glb(d))
 
+
+@valid("quantized_with_extensions")
+def _(d):  # also the `vkphong info` extension and compression lines' case (tests/cmake/info.cmake)
+    d.json.update(extensionsUsed=["KHR_mesh_quantization", "KHR_texture_transform"],
+                  extensionsRequired=["KHR_mesh_quantization"])
+    d.prim["attributes"]["POSITION"] = d.accessor(d.view(struct.pack("<12h", 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0),
+                                                         ARRAY_BUFFER, stride=8), SHORT, "VEC3", 3,
+                                                  min=[0, 0, 0], max=[1, 1, 0])
+
 # --- asset, extensions, scenes -------------------------------------------------------------------
 error("top_level_array", "the top level is array, not an object")(lambda d: "[]\n")
 error("asset_missing", "required property 'asset' is missing")(lambda d: d.json.pop("asset"))
@@ -426,6 +435,11 @@ error("camera_zfar_below_znear", "cameras[0].perspective.zfar: 0.5 is not greate
     lambda d: camera(d, type="perspective", perspective={"yfov": 1, "znear": 1, "zfar": 0.5}))
 error("camera_ortho_zero_mag", "cameras[0].orthographic: xmag and ymag must not be 0")(
     lambda d: camera(d, type="orthographic", orthographic={"xmag": 0, "ymag": 1, "znear": 0, "zfar": 1}))
+
+error("light_spot_cone", "extensions.KHR_lights_punctual.lights[0].spot: cone angles 0.5 and 0.5 are not "
+      "0 <= innerConeAngle < outerConeAngle <= pi/2")(
+    lambda d: d.json.update(extensionsUsed=["KHR_lights_punctual"], extensions={"KHR_lights_punctual": {
+        "lights": [{"type": "spot", "spot": {"innerConeAngle": 0.5, "outerConeAngle": 0.5}}]}}))
 
 # --- images and textures -------------------------------------------------------------------------
 error("image_uri_and_view", "images[0]: needs exactly one of uri and bufferView")(
