@@ -1,9 +1,13 @@
 #include "scene/gltf_images.h"
 #include "image/png_chunks.h"
+#include "image/webp.h"
 #include "scene/mipmaps.h"
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <climits>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <thread>
@@ -63,6 +67,52 @@ std::optional<Encoded> fetch(Context& ctx, const tinygltf::Model& model, size_t 
     return out;
 }
 
+enum class Codec { Stb, Webp };
+
+struct Header {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    Codec codec = Codec::Stb;
+};
+
+// The size from the image's header, read by the library that is to decode it; nullopt when it
+// finds no header it can read.
+std::optional<Header> read_header(std::span<const uint8_t> bytes, const std::string& mime_type) {
+    if (image::is_webp(bytes) || mime_type == "image/webp") {
+        std::optional<image::WebpSize> size = image::webp_size(bytes);
+        return size ? std::optional<Header>(Header{size->width, size->height, Codec::Webp}) : std::nullopt;
+    }
+    int w = 0;
+    int h = 0;
+    int channels = 0;
+    if (bytes.size() > size_t(INT_MAX) || !image::png_chunks_fit(bytes) ||
+        !stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels) || w <= 0 || h <= 0) {
+        return std::nullopt;
+    }
+    return Header{uint32_t(w), uint32_t(h), Codec::Stb};
+}
+
+// KHR_texture_basisu's images are KTX2 files (Basis Universal payload), which no Debian
+// package decodes.
+bool is_ktx2(std::span<const uint8_t> bytes, const std::string& mime_type) {
+    static constexpr std::array<uint8_t, 12> magic{0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, '\r', '\n', 0x1A, '\n'};
+    return mime_type == "image/ktx2" ||
+           (bytes.size() >= magic.size() && std::equal(magic.begin(), magic.end(), bytes.begin()));
+}
+
+const tinygltf::Value* texture_extension(const tinygltf::Texture& texture, const char* name) {
+    auto it = texture.extensions.find(name);
+    return it == texture.extensions.end() ? nullptr : &it->second;
+}
+
+// The extension's `source` image index, or -1 (check_document checked it is one of the images).
+int extension_source(const tinygltf::Value* extension) {
+    if (extension == nullptr || !extension->Has("source") || !extension->Get("source").IsNumber()) {
+        return -1;
+    }
+    return int(extension->Get("source").GetNumberAsInt());
+}
+
 void fill_fallback(Image& image, bool normal_map) {
     image.width = 1;
     image.height = 1;
@@ -72,7 +122,16 @@ void fill_fallback(Image& image, bool normal_map) {
         normal_map ? std::vector<uint8_t>{128, 128, 255, 255} : std::vector<uint8_t>{255, 255, 255, 255};
 }
 
-void decode_one(const Encoded& encoded, Image& image, bool& ok) {
+void decode_one(const Encoded& encoded, Codec codec, Image& image, bool& ok) {
+    if (codec == Codec::Webp) {
+        std::optional<std::vector<uint8_t>> rgba =
+            image::decode_webp(encoded.bytes, image::WebpSize{image.width, image.height});
+        ok = rgba.has_value();
+        if (ok) {
+            image.rgba = std::move(*rgba);
+        }
+        return;
+    }
     int w = 0;
     int h = 0;
     int channels = 0;
@@ -87,6 +146,29 @@ void decode_one(const Encoded& encoded, Image& image, bool& ok) {
 
 } // namespace
 
+uint32_t texture_image(const Context& ctx, const tinygltf::Model& model, size_t texture) {
+    const tinygltf::Texture& src = model.textures[texture];
+    std::string path = item("textures", texture);
+    if (int webp = extension_source(texture_extension(src, "EXT_texture_webp")); webp >= 0) {
+        return uint32_t(webp);
+    }
+    if (src.source >= 0) {
+        return uint32_t(src.source);
+    }
+    const tinygltf::Value* basisu = texture_extension(src, "KHR_texture_basisu");
+    if (basisu != nullptr) {
+        const std::vector<std::string>& required = model.extensionsRequired;
+        if (std::find(required.begin(), required.end(), "KHR_texture_basisu") != required.end()) {
+            ctx.fail(path, "KHR_texture_basisu is required, but its KTX2 images cannot be decoded here "
+                           "and the texture has no fallback source");
+        }
+        if (int ktx2 = extension_source(basisu); ktx2 >= 0) {
+            return uint32_t(ktx2);
+        }
+    }
+    ctx.fail(path, "no source image");
+}
+
 void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesystem::path& model_dir,
                    const LoadOptions& options, uint64_t bytes_used, Model& out) {
     std::vector<bool> normal_map(out.images.size(), false);
@@ -96,38 +178,48 @@ void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesy
         }
     }
     std::vector<std::optional<Encoded>> encoded(out.images.size());
+    std::vector<Codec> codec(out.images.size(), Codec::Stb);
     for (size_t i = 0; i < out.images.size(); ++i) {
         encoded[i] = fetch(ctx, model, i, model_dir, options);
         if (!encoded[i]) {
             continue;
         }
+        bool used = out.images[i].used_as_srgb || out.images[i].used_as_linear;
+        const std::string& mime_type = model.images[i].mimeType;
         // Check the header's claims before any pixel memory is allocated.
-        int w = 0;
-        int h = 0;
-        int channels = 0;
         std::span<const uint8_t> bytes = encoded[i]->bytes;
-        if (bytes.size() > size_t(INT_MAX) || !image::png_chunks_fit(bytes) ||
-            !stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels) || w <= 0 || h <= 0) {
-            ctx.warn(item("images", i), "'" + out.images[i].name +
-                                            "' is not an image stb_image can read; "
-                                            "using a neutral 1x1 image");
+        if (is_ktx2(bytes, mime_type)) {
+            if (used) {
+                ctx.warn(item("images", i), "'" + out.images[i].name +
+                                                "' is a KTX2 image (KHR_texture_basisu), which cannot be "
+                                                "decoded here; using a neutral 1x1 image");
+            }
             encoded[i].reset();
             continue;
         }
-        uint64_t pixels = uint64_t(w) * uint64_t(h);
+        std::optional<Header> header = read_header(bytes, mime_type);
+        if (!header) {
+            bool webp = image::is_webp(bytes) || mime_type == "image/webp";
+            ctx.warn(item("images", i), "'" + out.images[i].name + "' is not an image " +
+                                            (webp ? "libwebp" : "stb_image") +
+                                            " can read; using a neutral 1x1 image");
+            encoded[i].reset();
+            continue;
+        }
+        uint64_t pixels = uint64_t(header->width) * uint64_t(header->height);
         if (pixels > options.limits.max_image_pixels) {
-            ctx.fail(item("images", i), std::to_string(w) + "x" + std::to_string(h) +
+            ctx.fail(item("images", i), std::to_string(header->width) + "x" + std::to_string(header->height) +
                                             " pixels exceed the limit of " +
                                             std::to_string(options.limits.max_image_pixels));
         }
-        bool used = out.images[i].used_as_srgb || out.images[i].used_as_linear;
         bytes_used += used ? pixels * 4 : 0;
         if (bytes_used > options.limits.max_total_bytes) {
             ctx.fail(item("images", i), "decoded images and buffers exceed the limit of " +
                                             std::to_string(options.limits.max_total_bytes) + " bytes");
         }
-        out.images[i].width = uint32_t(w);
-        out.images[i].height = uint32_t(h);
+        out.images[i].width = header->width;
+        out.images[i].height = header->height;
+        codec[i] = header->codec;
     }
 
     std::vector<char> ok(out.images.size(), 0);
@@ -141,7 +233,7 @@ void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesy
             } else if (encoded[i]) {
                 bool success = false;
                 Image& image = out.images[i];
-                decode_one(*encoded[i], image, success);
+                decode_one(*encoded[i], codec[i], image, success);
                 ok[i] = success ? 1 : 0;
                 if (success && image.used_as_srgb)
                     image.srgb_mips = build_mip_chain(image.rgba, image.width, image.height, true);

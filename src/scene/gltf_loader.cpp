@@ -1,6 +1,7 @@
 // load_gltf: the stages in order. Bytes are checked before anything trusts them: the GLB
-// container and the JSON (gltf_schema) before tinygltf parses, accessors before they are read,
-// image headers before pixels are allocated.
+// container and the JSON (gltf_schema, then gltf_meshopt's plan) before tinygltf parses,
+// meshopt-compressed views decoded right after it, accessors before they are read, image
+// headers before pixels are allocated.
 #include "scene/gltf_loader.h"
 
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "scene/gltf_images.h"
 #include "scene/gltf_material.h"
 #include "scene/gltf_mesh.h"
+#include "scene/gltf_meshopt.h"
 #include "scene/gltf_nodes.h"
 #include "scene/gltf_schema.h"
 #include "scene/json_nesting.h"
@@ -76,6 +78,18 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     source.max_nodes = options.limits.max_nodes;
     gltf::VettedFiles files;
     std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
+    gltf::MeshoptPlan meshopt = gltf::plan_meshopt(ctx, doc, options.limits.max_total_bytes);
+    std::span<const uint8_t> glb_bytes(bytes.data(), chunks.total_length);
+    std::string patched_json;
+    std::vector<uint8_t> patched_glb;
+    if (!meshopt.fallback_buffers.empty()) {
+        patched_json = gltf::json_without_fallback_buffers(std::move(doc), meshopt);
+        text = patched_json;
+        if (glb) {
+            patched_glb = gltf::replace_glb_json(ctx, bytes, chunks, patched_json);
+            glb_bytes = patched_glb;
+        }
+    }
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&skip_image_decode, nullptr);
@@ -84,12 +98,13 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     std::string err;
     std::string warn;
     // base_dir "" so tinygltf asks VettedFiles for exactly the URI strings it vetted.
-    bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                                unsigned(chunks.total_length), "")
+    bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, glb_bytes.data(),
+                                                unsigned(glb_bytes.size()), "")
                   : loader.LoadASCIIFromString(&model, &err, &warn, text.data(), unsigned(text.size()), "");
     if (!ok) {
         throw base::InputError(ctx.file_name + ": glTF: " + first_line(err));
     }
+    gltf::decode_meshopt(ctx, meshopt, model);
     // The later stages fetch image bytes themselves, from the URI as written in the file.
     for (size_t i = 0; i < model.images.size() && i < image_uris.size(); ++i) {
         model.images[i].uri = image_uris[i];

@@ -1,4 +1,5 @@
 #include "scene/gltf_material.h"
+#include "scene/gltf_images.h"
 
 #include <cmath>
 
@@ -214,12 +215,8 @@ public:
         }
         for (size_t i = 0; i < model_.textures.size(); ++i) {
             const tinygltf::Texture& src = model_.textures[i];
-            if (src.source < 0) {
-                // Only extensions (e.g. KHR_texture_basisu) name the image otherwise; none is implemented.
-                ctx_.fail(item("textures", i), "no source image");
-            }
             Texture texture;
-            texture.image = uint32_t(src.source);
+            texture.image = texture_image(ctx_, model_, i);
             if (src.sampler >= 0) {
                 texture.sampler = samplers[size_t(src.sampler)];
             }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "scene/gltf_meshopt.h"
+
 namespace scene::gltf {
 
 namespace {
@@ -396,6 +398,13 @@ void check_materials(const Checker& c) {
     c.each("textures", [&](const json& tex, const std::string& path) {
         c.index(tex, "sampler", path, c.count("samplers"), "samplers");
         c.index(tex, "source", path, c.count("images"), "images");
+        if (const json* ext = c.object(tex, "extensions", path)) {
+            for (const char* name : {"EXT_texture_webp", "KHR_texture_basisu"}) {
+                if (const json* image = c.object(*ext, name, path + ".extensions")) {
+                    c.index(*image, "source", path + ".extensions." + name, c.count("images"), "images");
+                }
+            }
+        }
     });
     c.each("samplers", [&](const json& sampler, const std::string& path) {
         for (const char* key : {"magFilter", "minFilter", "wrapS", "wrapT"}) {
@@ -446,10 +455,23 @@ void check_cameras_and_lights(const Checker& c, const json& doc) {
 // Byte sources: buffers (with their files), bufferView ranges, image sources.
 void check_buffers_and_images(const Checker& c, const DocumentSource& source, VettedFiles& files) {
     std::vector<uint64_t> buffer_lengths;
+    std::vector<bool> fallback; // meshopt placeholders: never read, so no file and no bytes
     uint64_t total = 0;
     c.each("buffers", [&](const json& buffer, const std::string& path) {
         uint64_t length = *c.uint(buffer, "byteLength", path, true);
         buffer_lengths.push_back(length);
+        if (const json* ext = c.object(buffer, "extensions", path)) {
+            for (const char* name : MESHOPT_EXTENSIONS) {
+                if (const json* meshopt = c.object(*ext, name, path + ".extensions")) {
+                    c.boolean(*meshopt, "fallback", path + ".extensions." + name);
+                }
+            }
+        }
+        fallback.push_back(is_meshopt_fallback(buffer));
+        if (fallback.back()) {
+            c.string(buffer, "uri", path);
+            return;
+        }
         total += std::min(length, source.max_total_bytes + 1); // saturates: no overflow
         if (total > source.max_total_bytes) {
             c.fail(path + ".byteLength", "buffers total more than the limit of " +
@@ -500,15 +522,45 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
         }
         files.add(raw, *file, length);
     });
-    c.each("bufferViews", [&](const json& view, const std::string& path) {
-        c.index(view, "buffer", path, buffer_lengths.size(), "buffers", true);
-        uint64_t buffer_length = buffer_lengths[*c.uint(view, "buffer", path)];
-        uint64_t offset = c.uint(view, "byteOffset", path).value_or(0);
-        uint64_t length = *c.uint(view, "byteLength", path, true);
+    // A byte range [byteOffset, + byteLength) of obj, inside its buffer; returns the buffer index.
+    auto buffer_range = [&](const json& obj, const std::string& path) {
+        c.index(obj, "buffer", path, buffer_lengths.size(), "buffers", true);
+        uint64_t buffer = *c.uint(obj, "buffer", path);
+        uint64_t offset = c.uint(obj, "byteOffset", path).value_or(0);
+        uint64_t length = *c.uint(obj, "byteLength", path, true);
         // Both are below 2^53, so the sum cannot overflow 64 bits.
-        if (length == 0 || offset + length > buffer_length) {
+        if (length == 0 || offset + length > buffer_lengths[buffer]) {
             c.fail(path, "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(length) +
-                             " is outside the buffer (" + std::to_string(buffer_length) + " bytes)");
+                             " is outside the buffer (" + std::to_string(buffer_lengths[buffer]) + " bytes)");
+        }
+        return buffer;
+    };
+    c.each("bufferViews", [&](const json& view, const std::string& path) {
+        uint64_t buffer = buffer_range(view, path);
+        const char* meshopt = meshopt_extension_name(view);
+        if (fallback[buffer] && meshopt == nullptr) {
+            c.fail(path + ".buffer", "buffer " + std::to_string(buffer) +
+                                         " is a meshopt fallback buffer, which holds no data; only a "
+                                         "meshopt-compressed bufferView may use it");
+        }
+        if (meshopt != nullptr) {
+            // The compressed range; gltf_meshopt checks the extension's other rules.
+            std::string mp = path + ".extensions." + meshopt;
+            const json& extensions = view["extensions"];
+            if (extensions.contains(MESHOPT_EXTENSIONS[0]) && extensions.contains(MESHOPT_EXTENSIONS[1])) {
+                c.fail(path + ".extensions", "EXT_ and KHR_meshopt_compression must not both compress one "
+                                             "bufferView");
+            }
+            const json* ext = c.object(extensions, meshopt, path + ".extensions");
+            uint64_t source_buffer = buffer_range(*ext, mp);
+            if (fallback[source_buffer]) {
+                c.fail(mp + ".buffer",
+                       "buffer " + std::to_string(source_buffer) + " is a fallback buffer, which holds no data");
+            }
+            c.uint(*ext, "byteStride", mp, true);
+            c.uint(*ext, "count", mp, true);
+            c.string(*ext, "mode", mp, true);
+            c.string(*ext, "filter", mp);
         }
         if (std::optional<uint64_t> stride = c.uint(view, "byteStride", path)) {
             if (*stride < 4 || *stride > 252 || *stride % 4 != 0) {
@@ -544,12 +596,18 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
 } // namespace
 
 bool is_supported_extension(const std::string& name) {
-    static constexpr std::array<std::string_view, 6> supported{"KHR_materials_pbrSpecularGlossiness",
-                                                               "KHR_materials_specular",
-                                                               "KHR_texture_transform",
-                                                               "KHR_mesh_quantization",
-                                                               "KHR_lights_punctual",
-                                                               "KHR_materials_emissive_strength"};
+    // KHR_texture_basisu only through a texture's fallback source (textures without one are
+    // refused in gltf_images.cpp's texture_image when the extension is required).
+    static constexpr std::array<std::string_view, 10> supported{"KHR_materials_pbrSpecularGlossiness",
+                                                                "KHR_materials_specular",
+                                                                "KHR_texture_transform",
+                                                                "KHR_mesh_quantization",
+                                                                "KHR_lights_punctual",
+                                                                "KHR_materials_emissive_strength",
+                                                                "EXT_meshopt_compression",
+                                                                "KHR_meshopt_compression",
+                                                                "EXT_texture_webp",
+                                                                "KHR_texture_basisu"};
     return std::find(supported.begin(), supported.end(), name) != supported.end();
 }
 

@@ -1,0 +1,26 @@
+// WebP images (glTF's EXT_texture_webp) through libwebp: the header's size first, so that callers
+// check it against their limits before any pixel memory exists, then a decode into RGBA8.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace image {
+
+// True when `bytes` start like a WebP file ("RIFF", a length, "WEBP").
+bool is_webp(std::span<const uint8_t> bytes);
+
+struct WebpSize {
+    uint32_t width = 0;
+    uint32_t height = 0;
+};
+
+// The size the WebP header gives, or nullopt when libwebp cannot read a header from `bytes`.
+std::optional<WebpSize> webp_size(std::span<const uint8_t> bytes);
+
+// The pixels as RGBA8, rows top to bottom, for an image whose header gave `size`; nullopt when
+// the data does not decode (truncated, corrupt, animated).
+std::optional<std::vector<uint8_t>> decode_webp(std::span<const uint8_t> bytes, WebpSize size);
+
+} // namespace image

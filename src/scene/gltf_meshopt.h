@@ -1,0 +1,59 @@
+// EXT_meshopt_compression and KHR_meshopt_compression (the same bitstream): a bufferView whose
+// extension names a compressed byte range is decoded by libmeshoptimizer into a buffer of its
+// own, and the view is pointed at it, so every later stage reads ordinary bufferView data.
+// Fallback buffers (placeholders tagged `fallback: true`) are never read, by us or by tinygltf.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
+
+#include "scene/gltf_context.h"
+
+namespace scene::gltf {
+
+inline constexpr const char* MESHOPT_EXTENSIONS[] = {"EXT_meshopt_compression", "KHR_meshopt_compression"};
+
+// True for a buffer whose EXT_ or KHR_meshopt_compression extension says `fallback: true`.
+bool is_meshopt_fallback(const nlohmann::json& buffer);
+
+// The bufferView's meshopt extension name, or nullptr when it has none.
+const char* meshopt_extension_name(const nlohmann::json& view);
+
+enum class MeshoptMode { Attributes, Triangles, Indices };
+enum class MeshoptFilter { None, Octahedral, Quaternion, Exponential };
+
+struct MeshoptView {
+    size_t view = 0;   // the bufferView that receives the decoded bytes
+    std::string path;  // "bufferViews[3].extensions.EXT_meshopt_compression"
+    size_t buffer = 0; // where the compressed bytes are
+    uint64_t offset = 0;
+    uint64_t length = 0;
+    uint64_t stride = 0;
+    uint64_t count = 0;
+    MeshoptMode mode = MeshoptMode::Attributes;
+    MeshoptFilter filter = MeshoptFilter::None;
+};
+
+struct MeshoptPlan {
+    std::vector<MeshoptView> views;
+    std::vector<size_t> fallback_buffers;
+};
+
+// Checks each compressed view against the extension's rules (mode, filter, byteStride, count,
+// the parent view's byteLength and byteStride) and the decoded bytes, with the buffers that are
+// read, against max_total_bytes; nothing is allocated. Runs after check_document, which has
+// checked the types, indices and byte ranges. Throws InputError.
+MeshoptPlan plan_meshopt(const Context& ctx, const nlohmann::json& doc, uint64_t max_total_bytes);
+
+// The document as tinygltf must see it: each fallback buffer replaced by a one-byte data: URI.
+// tinygltf would otherwise copy a GLB's BIN chunk into a uri-less buffer, or fail on a .gltf.
+std::string json_without_fallback_buffers(nlohmann::json doc, const MeshoptPlan& plan);
+
+// Decodes every planned view into a new buffer of `model` and points the view at it; the
+// fallback buffers' placeholder bytes are dropped. Throws InputError for data that does not decode.
+void decode_meshopt(const Context& ctx, const MeshoptPlan& plan, tinygltf::Model& model);
+
+} // namespace scene::gltf
