@@ -84,6 +84,8 @@ if(TARGET interface_tests)
   target_compile_definitions(interface_tests PRIVATE VKPHONG_GLSLANG="${GLSLANG_VALIDATOR}")
 endif()
 vkphong_unit_tests(scene vkphong_scene)
+# The compressed-glTF tests make their files with the codecs' encoders (and PNGs with image's writer).
+target_link_libraries(scene_tests PRIVATE vkphong_image meshoptimizer::meshoptimizer PkgConfig::WEBP)
 if(NOT VKPHONG_CORPUS_DIR)
   vkphong_left_out(scene.Tangents.AgreeWithSuppliedOnCorpusModels) # under #ifdef VKPHONG_CORPUS_DIR
 endif()
