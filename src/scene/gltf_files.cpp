@@ -157,8 +157,8 @@ GlbChunks split_glb(const Context& ctx, std::span<const uint8_t> bytes) {
 
 std::vector<uint8_t> replace_glb_json(const Context& ctx, std::span<const uint8_t> bytes,
                                       const GlbChunks& chunks, std::string_view json) {
-    size_t json_end = size_t(reinterpret_cast<const uint8_t*>(chunks.json.data()) - bytes.data()) +
-                      chunks.json.size();
+    size_t json_end =
+        size_t(reinterpret_cast<const uint8_t*>(chunks.json.data()) - bytes.data()) + chunks.json.size();
     std::span<const uint8_t> rest = bytes.subspan(json_end, chunks.total_length - json_end);
     size_t json_start = GLB_HEADER_SIZE + GLB_CHUNK_HEADER_SIZE;
     size_t padded = (json.size() + 3) / 4 * 4;

@@ -7,7 +7,6 @@
 #include <array>
 #include <atomic>
 #include <climits>
-#include <cstring>
 #include <optional>
 #include <span>
 #include <thread>
@@ -95,7 +94,8 @@ std::optional<Header> read_header(std::span<const uint8_t> bytes, const std::str
 // KHR_texture_basisu's images are KTX2 files (Basis Universal payload), which no Debian
 // package decodes.
 bool is_ktx2(std::span<const uint8_t> bytes, const std::string& mime_type) {
-    static constexpr std::array<uint8_t, 12> magic{0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, '\r', '\n', 0x1A, '\n'};
+    static constexpr std::array<uint8_t, 12> magic{0xAB, 'K',  'T',  'X',  ' ',  '2',
+                                                   '0',  0xBB, '\r', '\n', 0x1A, '\n'};
     return mime_type == "image/ktx2" ||
            (bytes.size() >= magic.size() && std::equal(magic.begin(), magic.end(), bytes.begin()));
 }

@@ -111,7 +111,7 @@ std::string decode_error(const MeshoptView& v, const std::vector<unsigned char>&
 bool is_meshopt_fallback(const json& buffer) {
     for (const char* name : MESHOPT_EXTENSIONS) {
         const json* ext = extension(buffer, name);
-        if (ext != nullptr && ext->is_object() && ext->value("fallback", false) == true) {
+        if (ext != nullptr && ext->is_object() && ext->contains("fallback") && (*ext)["fallback"] == true) {
             return true;
         }
     }
@@ -168,7 +168,8 @@ MeshoptPlan plan_meshopt(const Context& ctx, const json& doc, uint64_t max_total
         uint64_t parent_stride = uint_or(parent, "byteStride", 0);
         if (name == std::string_view("EXT_meshopt_compression") && parent_stride != 0 &&
             parent_stride != v.stride) {
-            ctx.fail(v.path + ".byteStride", std::to_string(v.stride) + " differs from the bufferView's byteStride " +
+            ctx.fail(v.path + ".byteStride", std::to_string(v.stride) +
+                                                 " differs from the bufferView's byteStride " +
                                                  std::to_string(parent_stride));
         }
         // Both are below 2^53 (check_document), so the product fits 64 bits only when it is small
@@ -176,8 +177,9 @@ MeshoptPlan plan_meshopt(const Context& ctx, const json& doc, uint64_t max_total
         uint64_t decoded = 0;
         uint64_t parent_length = parent["byteLength"].get<uint64_t>();
         if (__builtin_mul_overflow(v.count, v.stride, &decoded) || decoded != parent_length) {
-            ctx.fail(v.path, "count " + std::to_string(v.count) + " * byteStride " + std::to_string(v.stride) +
-                                 " is not the bufferView's byteLength " + std::to_string(parent_length));
+            ctx.fail(v.path, "count " + std::to_string(v.count) + " * byteStride " +
+                                 std::to_string(v.stride) + " is not the bufferView's byteLength " +
+                                 std::to_string(parent_length));
         }
         total += decoded;
         if (total > max_total_bytes) {

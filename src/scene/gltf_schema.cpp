@@ -554,8 +554,8 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
             const json* ext = c.object(extensions, meshopt, path + ".extensions");
             uint64_t source_buffer = buffer_range(*ext, mp);
             if (fallback[source_buffer]) {
-                c.fail(mp + ".buffer",
-                       "buffer " + std::to_string(source_buffer) + " is a fallback buffer, which holds no data");
+                c.fail(mp + ".buffer", "buffer " + std::to_string(source_buffer) +
+                                           " is a fallback buffer, which holds no data");
             }
             c.uint(*ext, "byteStride", mp, true);
             c.uint(*ext, "count", mp, true);

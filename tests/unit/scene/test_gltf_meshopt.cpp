@@ -83,7 +83,7 @@ struct MeshoptDoc {
     int view(const std::vector<uint8_t>& encoded, size_t count, size_t stride, const char* mode,
              const char* filter = "NONE", bool vertex = true) {
         pad4(bin, 0);
-        json ext = {{"buffer", 0},         {"byteOffset", bin.size()}, {"byteLength", encoded.size()},
+        json ext = {{"buffer", 0},          {"byteOffset", bin.size()}, {"byteLength", encoded.size()},
                     {"byteStride", stride}, {"count", count},           {"mode", mode}};
         if (std::string(filter) != "NONE") {
             ext["filter"] = filter;
@@ -119,20 +119,22 @@ struct MeshoptDoc {
         if (!glb) {
             compressed["uri"] = "c.bin";
         }
-        doc["buffers"] = {compressed,
-                          {{"byteLength", fallback_length}, {"extensions", {{extension, {{"fallback", true}}}}}}};
+        doc["buffers"] = {
+            compressed,
+            {{"byteLength", fallback_length}, {"extensions", {{extension, {{"fallback", true}}}}}}};
         return doc;
     }
 };
 
 // The quad both meshes use, and what went into each compressed stream.
 const std::vector<int16_t> SHORT_POSITIONS = {0, 0, 0, 0, 100, 0, 0, 0, 100, 200, 0, 0, 0, 200, 0, 0};
-const std::vector<float> FLOAT_POSITIONS = {0.1f, -2.5f, 3.0f, 1.75f, 0.0f, 1e-3f,
-                                            -7.0f, 12.5f, 0.5f, 0.0f, 4.0f, -0.25f};
+const std::vector<float> FLOAT_POSITIONS = {0.1f,  -2.5f, 3.0f, 1.75f, 0.0f, 1e-3f,
+                                            -7.0f, 12.5f, 0.5f, 0.0f,  4.0f, -0.25f};
 const std::vector<float> NORMALS = {0, 0, 1, 0, 0.6f, 0, 0.8f, 0, 0, -0.6f, 0.8f, 0, -0.48f, 0.6f, 0.64f, 0};
 // Unit quaternions whose largest component is positive: the encoder stores q or -q (the same
 // rotation), and with these it keeps q.
-const std::vector<float> QUATERNIONS = {0, 0, 0, 1, 0.6f, 0, 0, 0.8f, 0.5f, 0.5f, 0.5f, 0.5f, 0, -0.6f, 0, 0.8f};
+const std::vector<float> QUATERNIONS = {0,    0,    0,    1,    0.6f, 0,     0, 0.8f,
+                                        0.5f, 0.5f, 0.5f, 0.5f, 0,    -0.6f, 0, 0.8f};
 const std::vector<uint32_t> QUAD = {0, 1, 2, 0, 2, 3};
 
 struct Filtered {
@@ -158,8 +160,9 @@ protected:
     MeshoptDoc quad_doc(const char* extension = "EXT_meshopt_compression") {
         MeshoptDoc doc;
         doc.extension = extension;
-        normals_ = filtered(4, 4, [](uint8_t* out) { meshopt_encodeFilterOct(out, 4, 4, 8, NORMALS.data()); },
-                            [](uint8_t* out) { meshopt_decodeFilterOct(out, 4, 4); });
+        normals_ = filtered(
+            4, 4, [](uint8_t* out) { meshopt_encodeFilterOct(out, 4, 4, 8, NORMALS.data()); },
+            [](uint8_t* out) { meshopt_decodeFilterOct(out, 4, 4); });
         floats_ = filtered(
             4, 12, [](uint8_t* out) { meshopt_encodeFilterExp(out, 4, 12, 15, FLOAT_POSITIONS.data()); },
             [](uint8_t* out) { meshopt_decodeFilterExp(out, 4, 12); });
@@ -168,22 +171,24 @@ protected:
             [](uint8_t* out) { meshopt_decodeFilterQuat(out, 4, 8); });
         int pos = doc.accessor(doc.view(encode_attributes(bytes_of(SHORT_POSITIONS), 8), 4, 8, "ATTRIBUTES"),
                                SHORT, "VEC3", 4);
-        int normal = doc.accessor(
-            doc.view(encode_attributes(normals_.encoded, 4), 4, 4, "ATTRIBUTES", "OCTAHEDRAL"), BYTE, "VEC3",
-            4, true);
+        int normal =
+            doc.accessor(doc.view(encode_attributes(normals_.encoded, 4), 4, 4, "ATTRIBUTES", "OCTAHEDRAL"),
+                         BYTE, "VEC3", 4, true);
         int tri = doc.accessor(doc.view(encode_triangles(QUAD, 4), 6, 2, "TRIANGLES", "NONE", false), USHORT,
                                "SCALAR", 6);
-        int fpos = doc.accessor(
-            doc.view(encode_attributes(floats_.encoded, 12), 4, 12, "ATTRIBUTES", "EXPONENTIAL"), FLOAT, "VEC3",
-            4);
-        int uv = doc.accessor(doc.view(encode_attributes(quats_.encoded, 8), 4, 8, "ATTRIBUTES", "QUATERNION"),
-                              SHORT, "VEC2", 4, true);
+        int fpos =
+            doc.accessor(doc.view(encode_attributes(floats_.encoded, 12), 4, 12, "ATTRIBUTES", "EXPONENTIAL"),
+                         FLOAT, "VEC3", 4);
+        int uv =
+            doc.accessor(doc.view(encode_attributes(quats_.encoded, 8), 4, 8, "ATTRIBUTES", "QUATERNION"),
+                         SHORT, "VEC2", 4, true);
         int seq = doc.accessor(doc.view(encode_sequence(QUAD, 4), 6, 4, "INDICES", "NONE", false), UINT,
                                "SCALAR", 6);
         doc.gltf["meshes"] = {
             {{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", normal}}}, {"indices", tri}}}}},
             {{"primitives",
-              {{{"attributes", {{"POSITION", fpos}, {"NORMAL", normal}, {"TEXCOORD_0", uv}}}, {"indices", seq}}}}}};
+              {{{"attributes", {{"POSITION", fpos}, {"NORMAL", normal}, {"TEXCOORD_0", uv}}},
+                {"indices", seq}}}}}};
         doc.gltf["nodes"] = {{{"mesh", 0}}, {{"mesh", 1}}};
         doc.gltf["scenes"] = {{{"nodes", {0, 1}}}};
         return doc;
@@ -263,7 +268,7 @@ TEST_F(Meshopt, GltfFallbackBufferWithAFileIsNotOpened) {
     expect_quad(scene::load_gltf(write_json("m.gltf", gltf), {}));
 }
 
-// KHR_mesh_quantization through the same decoder: SHORT positions, normalized BYTE normals.
+// KHR_mesh_quantization after the meshopt decoder as without it: a normalized SHORT is value / 32767.
 TEST_F(Meshopt, QuantizedAttributesKeepTheirMeaning) {
     MeshoptDoc doc = quad_doc();
     doc.gltf["accessors"][0]["normalized"] = true;
@@ -274,7 +279,7 @@ TEST_F(Meshopt, QuantizedAttributesKeepTheirMeaning) {
 
 struct BadCase {
     const char* name;
-    std::function<void(MeshoptDoc&, json&)> change; // on the builder and on the finished JSON
+    std::function<void(json&)> change; // on the finished document
     std::string message;
 };
 
@@ -284,62 +289,61 @@ TEST_F(Meshopt, EachRuleIsEnforcedWithItsMessage) {
     const std::string e2 = "m.gltf: bufferViews[2].extensions.EXT_meshopt_compression";
     const MeshoptDoc reference = quad_doc();
     const std::string bin_size = std::to_string(reference.bin.size());
-    const std::string view0_length = reference.gltf["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]
-                                                      ["byteLength"]
-                                                          .dump();
+    const std::string view0_length =
+        reference.gltf["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteLength"].dump();
     auto ext = [](json& gltf, int view) -> json& {
         return gltf["bufferViews"][size_t(view)]["extensions"]["EXT_meshopt_compression"];
     };
     std::vector<BadCase> cases = {
-        {"mode", [&](MeshoptDoc&, json& g) { ext(g, 0)["mode"] = "STRIPS"; },
+        {"mode", [&](json& g) { ext(g, 0)["mode"] = "STRIPS"; },
          e0 + ".mode: 'STRIPS' is not ATTRIBUTES, TRIANGLES or INDICES"},
-        {"filter", [&](MeshoptDoc&, json& g) { ext(g, 0)["filter"] = "COLOR"; },
+        {"filter", [&](json& g) { ext(g, 0)["filter"] = "COLOR"; },
          e0 + ".filter: 'COLOR' is not NONE, OCTAHEDRAL, QUATERNION or EXPONENTIAL"},
-        {"mode type", [&](MeshoptDoc&, json& g) { ext(g, 0)["mode"] = 0; },
-         e0 + ".mode: expected a string, got number"},
-        {"count missing", [&](MeshoptDoc&, json& g) { ext(g, 0).erase("count"); },
+        {"mode type", [&](json& g) { ext(g, 0)["mode"] = 0; }, e0 + ".mode: expected a string, got number"},
+        {"count missing", [&](json& g) { ext(g, 0).erase("count"); },
          e0 + ": required property 'count' is missing"},
-        {"attribute stride", [&](MeshoptDoc&, json& g) { ext(g, 0)["byteStride"] = 6; },
+        {"attribute stride", [&](json& g) { ext(g, 0)["byteStride"] = 6; },
          e0 + ".byteStride: byteStride 6 is not a multiple of 4 in 4..256 (mode ATTRIBUTES)"},
-        {"parent stride", [&](MeshoptDoc&, json& g) { g["bufferViews"][0]["byteStride"] = 12; },
+        {"parent stride", [&](json& g) { g["bufferViews"][0]["byteStride"] = 12; },
          e0 + ".byteStride: 8 differs from the bufferView's byteStride 12"},
-        {"byteLength", [&](MeshoptDoc&, json& g) { ext(g, 0)["count"] = 3; },
+        {"byteLength", [&](json& g) { ext(g, 0)["count"] = 3; },
          e0 + ": count 3 * byteStride 8 is not the bufferView's byteLength 32"},
-        {"index stride", [&](MeshoptDoc&, json& g) { ext(g, 2)["byteStride"] = 1; },
+        {"index stride", [&](json& g) { ext(g, 2)["byteStride"] = 1; },
          e2 + ".byteStride: byteStride 1 is not 2 or 4 (mode TRIANGLES)"},
-        {"triangle count", [&](MeshoptDoc&, json& g) { ext(g, 2)["count"] = 4; },
+        {"triangle count", [&](json& g) { ext(g, 2)["count"] = 4; },
          e2 + ".count: 4 is not a multiple of 3 (mode TRIANGLES)"},
-        {"index filter", [&](MeshoptDoc&, json& g) { ext(g, 2)["filter"] = "OCTAHEDRAL"; },
+        {"index filter", [&](json& g) { ext(g, 2)["filter"] = "OCTAHEDRAL"; },
          e2 + ".filter: mode TRIANGLES takes no filter"},
-        {"octahedral stride", [&](MeshoptDoc&, json& g) {
+        {"octahedral stride",
+         [&](json& g) {
              ext(g, 0)["filter"] = "OCTAHEDRAL";
              ext(g, 0)["byteStride"] = 12;
          },
          e0 + ".byteStride: byteStride 12 is not 4 or 8 (filter OCTAHEDRAL)"},
-        {"quaternion stride", [&](MeshoptDoc&, json& g) { ext(g, 1)["filter"] = "QUATERNION"; },
+        {"quaternion stride", [&](json& g) { ext(g, 1)["filter"] = "QUATERNION"; },
          e1 + ".byteStride: byteStride 4 is not 8 (filter QUATERNION)"},
-        {"range", [&](MeshoptDoc& d, json& g) { ext(g, 0)["byteOffset"] = d.bin.size(); },
-         e0 + ": byteOffset " + bin_size + " + byteLength " + view0_length + " is outside the buffer (" + bin_size +
-             " bytes)"},
-        {"source is fallback", [&](MeshoptDoc&, json& g) { ext(g, 0)["buffer"] = 1; },
+        {"range", [&](json& g) { ext(g, 0)["byteOffset"] = reference.bin.size(); },
+         e0 + ": byteOffset " + bin_size + " + byteLength " + view0_length + " is outside the buffer (" +
+             bin_size + " bytes)"},
+        {"source is fallback", [&](json& g) { ext(g, 0)["buffer"] = 1; },
          e0 + ".buffer: buffer 1 is a fallback buffer, which holds no data"},
-        {"plain view on fallback", [&](MeshoptDoc&, json& g) { g["bufferViews"][0].erase("extensions"); },
+        {"plain view on fallback", [&](json& g) { g["bufferViews"][0].erase("extensions"); },
          "m.gltf: bufferViews[0].buffer: buffer 1 is a meshopt fallback buffer, which holds no data; only a "
          "meshopt-compressed bufferView may use it"},
         {"fallback type",
-         [&](MeshoptDoc&, json& g) { g["buffers"][1]["extensions"]["EXT_meshopt_compression"]["fallback"] = "yes"; },
+         [&](json& g) { g["buffers"][1]["extensions"]["EXT_meshopt_compression"]["fallback"] = "yes"; },
          "m.gltf: buffers[1].extensions.EXT_meshopt_compression.fallback: expected a boolean, got string"},
-        {"both extensions", [&](MeshoptDoc&, json& g) {
-             g["bufferViews"][0]["extensions"]["KHR_meshopt_compression"] = ext(g, 0);
-         }, "m.gltf: bufferViews[0].extensions: EXT_ and KHR_meshopt_compression must not both compress one "
-            "bufferView"},
-        {"truncated", [&](MeshoptDoc&, json& g) { ext(g, 0)["byteLength"] = 6; },
+        {"both extensions",
+         [&](json& g) { g["bufferViews"][0]["extensions"]["KHR_meshopt_compression"] = ext(g, 0); },
+         "m.gltf: bufferViews[0].extensions: EXT_ and KHR_meshopt_compression must not both compress one "
+         "bufferView"},
+        {"truncated", [&](json& g) { ext(g, 0)["byteLength"] = 6; },
          e0 + ": the compressed data does not decode as mode ATTRIBUTES (libmeshoptimizer error -2)"},
     };
     for (const BadCase& c : cases) {
         MeshoptDoc doc = quad_doc();
         json gltf = doc.finished();
-        c.change(doc, gltf);
+        c.change(gltf);
         write_bytes("c.bin", doc.bin);
         EXPECT_EQ(error_of(write_json("m.gltf", gltf)), c.message) << c.name;
     }
@@ -349,8 +353,9 @@ TEST_F(Meshopt, AttributeBitstreamVersionOneIsNamed) {
     MeshoptDoc doc = quad_doc();
     ASSERT_EQ(doc.bin[0], 0xa0);
     doc.bin[0] = 0xa1;
-    EXPECT_EQ(error_of(write_gltf(doc)), "m.gltf: bufferViews[0].extensions.EXT_meshopt_compression: attribute "
-                                         "bitstream version 1 needs a newer libmeshoptimizer than 0.18");
+    EXPECT_EQ(error_of(write_gltf(doc)),
+              "m.gltf: bufferViews[0].extensions.EXT_meshopt_compression: attribute "
+              "bitstream version 1 needs a newer libmeshoptimizer than 0.18");
 }
 
 TEST_F(Meshopt, KhrColourFilterIsNamed) {
@@ -380,10 +385,11 @@ TEST_F(Meshopt, DecodedSizeIsCheckedAgainstTheLimit) {
     doc.bin.resize(doc.bin.size() + 65536);
     scene::LoadOptions options;
     options.limits.max_total_bytes = doc.bin.size() + 32 + 16 + 12 + 48 + 32 + 24 - 1;
-    EXPECT_EQ(error_of(write_gltf(doc), options),
-              "m.gltf: bufferViews[5].extensions.EXT_meshopt_compression: decoding 24 bytes takes the buffers "
-              "and decoded views over the limit of " +
-                  std::to_string(options.limits.max_total_bytes) + " bytes");
+    EXPECT_EQ(
+        error_of(write_gltf(doc), options),
+        "m.gltf: bufferViews[5].extensions.EXT_meshopt_compression: decoding 24 bytes takes the buffers "
+        "and decoded views over the limit of " +
+            std::to_string(options.limits.max_total_bytes) + " bytes");
     options.limits.max_total_bytes += 1;
     EXPECT_EQ(error_of(write_gltf(doc), options), "(loaded)");
 }

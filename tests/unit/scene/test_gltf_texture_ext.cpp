@@ -95,9 +95,10 @@ TEST_F(TextureExtensions, HeaderlessWebpWarnsAndFallsBack) {
     write_bytes("bad.webp", riff);
     json texture = {{"extensions", {{"EXT_texture_webp", {{"source", 1}}}}}};
     scene::Model m = scene::load_gltf(write_json("m.gltf", webp_doc(texture, "bad.webp")), {});
-    EXPECT_EQ(m.warnings,
-              std::vector<std::string>{
-                  "m.gltf: images[1]: 'bad.webp' is not an image libwebp can read; using a neutral 1x1 image"});
+    EXPECT_EQ(
+        m.warnings,
+        std::vector<std::string>{
+            "m.gltf: images[1]: 'bad.webp' is not an image libwebp can read; using a neutral 1x1 image"});
     EXPECT_EQ(shown(m).rgba, white());
 }
 
@@ -129,9 +130,10 @@ TEST_F(TextureExtensions, BasisuUsesTheFallbackSource) {
 TEST_F(TextureExtensions, BasisuWithoutFallbackWarnsWhenOnlyUsed) {
     json texture = {{"extensions", {{"KHR_texture_basisu", {{"source", 1}}}}}};
     scene::Model m = scene::load_gltf(write_json("m.gltf", basisu_doc(texture)), {});
-    EXPECT_EQ(m.warnings, std::vector<std::string>{"m.gltf: images[1]: 'pic.ktx2' is a KTX2 image "
-                                                   "(KHR_texture_basisu), which cannot be decoded here; using a "
-                                                   "neutral 1x1 image"});
+    EXPECT_EQ(m.warnings,
+              std::vector<std::string>{"m.gltf: images[1]: 'pic.ktx2' is a KTX2 image "
+                                       "(KHR_texture_basisu), which cannot be decoded here; using a "
+                                       "neutral 1x1 image"});
     EXPECT_EQ(shown(m).rgba, white());
 }
 
@@ -139,9 +141,10 @@ TEST_F(TextureExtensions, BasisuWithoutFallbackIsRefusedWhenRequired) {
     json texture = {{"extensions", {{"KHR_texture_basisu", {{"source", 1}}}}}};
     json gltf = basisu_doc(texture);
     gltf["extensionsRequired"] = {"KHR_texture_basisu"};
-    EXPECT_EQ(error_of(write_json("m.gltf", gltf)),
-              "m.gltf: textures[0]: KHR_texture_basisu is required, but its KTX2 images cannot be decoded here "
-              "and the texture has no fallback source");
+    EXPECT_EQ(
+        error_of(write_json("m.gltf", gltf)),
+        "m.gltf: textures[0]: KHR_texture_basisu is required, but its KTX2 images cannot be decoded here "
+        "and the texture has no fallback source");
 }
 
 } // namespace
