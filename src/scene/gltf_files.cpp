@@ -146,39 +146,13 @@ GlbChunks split_glb(const Context& ctx, std::span<const uint8_t> bytes) {
             out.json = std::string_view(reinterpret_cast<const char*>(bytes.data() + offset), chunk_length);
         } else if (index == 1 && chunk_type == GLB_CHUNK_BIN) {
             out.bin_length = chunk_length;
+            out.bin = bytes.subspan(offset, chunk_length);
         }
         offset += chunk_length;
     }
     if (out.json.data() == nullptr) {
         ctx.fail("GLB header", "no JSON chunk");
     }
-    return out;
-}
-
-std::vector<uint8_t> replace_glb_json(const Context& ctx, std::span<const uint8_t> bytes,
-                                      const GlbChunks& chunks, std::string_view json) {
-    size_t json_end =
-        size_t(reinterpret_cast<const uint8_t*>(chunks.json.data()) - bytes.data()) + chunks.json.size();
-    std::span<const uint8_t> rest = bytes.subspan(json_end, chunks.total_length - json_end);
-    size_t json_start = GLB_HEADER_SIZE + GLB_CHUNK_HEADER_SIZE;
-    size_t padded = (json.size() + 3) / 4 * 4;
-    size_t total = json_start + padded + rest.size();
-    if (total > UINT32_MAX) {
-        ctx.fail("GLB header", "the file with its JSON rewritten would not fit the 4 GiB GLB length");
-    }
-    std::vector<uint8_t> out(total, ' ');
-    auto put_u32_le = [&](size_t offset, uint32_t value) {
-        for (size_t i = 0; i < 4; ++i) {
-            out[offset + i] = uint8_t(value >> (8 * i));
-        }
-    };
-    put_u32_le(0, GLB_MAGIC);
-    put_u32_le(4, 2);
-    put_u32_le(8, uint32_t(total));
-    put_u32_le(12, uint32_t(padded));
-    put_u32_le(16, GLB_CHUNK_JSON);
-    std::copy(json.begin(), json.end(), out.begin() + ptrdiff_t(json_start));
-    std::copy(rest.begin(), rest.end(), out.begin() + ptrdiff_t(json_start + padded));
     return out;
 }
 

@@ -27,15 +27,11 @@ struct GlbChunks {
     std::string_view json;
     size_t total_length = 0; // the header's length: what tinygltf may read
     std::optional<size_t> bin_length;
+    std::span<const uint8_t> bin; // the BIN chunk's bytes, when there is one
 };
 
 // Checks the header and walks the chunk table; every length is checked against the file.
 GlbChunks split_glb(const Context& ctx, std::span<const uint8_t> bytes);
-
-// The GLB with its JSON chunk replaced by `json` (padded with spaces to 4 bytes) and every
-// later chunk kept as it is; `chunks` is what split_glb returned for `bytes`.
-std::vector<uint8_t> replace_glb_json(const Context& ctx, std::span<const uint8_t> bytes,
-                                      const GlbChunks& chunks, std::string_view json);
 
 // RFC 3986 percent-decoding; nullopt for a '%' not followed by two hex digits.
 std::optional<std::string> percent_decode(std::string_view uri);

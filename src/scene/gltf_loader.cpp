@@ -79,16 +79,12 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     gltf::VettedFiles files;
     std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
     gltf::MeshoptPlan meshopt = gltf::plan_meshopt(ctx, doc, options.limits.max_total_bytes);
-    std::span<const uint8_t> glb_bytes(bytes.data(), chunks.total_length);
-    std::string patched_json;
-    std::vector<uint8_t> patched_glb;
+    std::string without_fallback;
     if (!meshopt.fallback_buffers.empty()) {
-        patched_json = gltf::json_without_fallback_buffers(std::move(doc), meshopt);
-        text = patched_json;
-        if (glb) {
-            patched_glb = gltf::replace_glb_json(ctx, bytes, chunks, patched_json);
-            glb_bytes = patched_glb;
-        }
+        // tinygltf must not see the fallback buffers; a GLB is then parsed as its JSON alone.
+        without_fallback = gltf::json_without_fallback_buffers(std::move(doc), meshopt);
+        text = without_fallback;
+        glb = false;
     }
 
     tinygltf::TinyGLTF loader;
@@ -98,13 +94,13 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     std::string err;
     std::string warn;
     // base_dir "" so tinygltf asks VettedFiles for exactly the URI strings it vetted.
-    bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, glb_bytes.data(),
-                                                unsigned(glb_bytes.size()), "")
+    bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                                unsigned(chunks.total_length), "")
                   : loader.LoadASCIIFromString(&model, &err, &warn, text.data(), unsigned(text.size()), "");
     if (!ok) {
         throw base::InputError(ctx.file_name + ": glTF: " + first_line(err));
     }
-    gltf::decode_meshopt(ctx, meshopt, model);
+    gltf::decode_meshopt(ctx, meshopt, chunks.bin, model);
     // The later stages fetch image bytes themselves, from the URI as written in the file.
     for (size_t i = 0; i < model.images.size() && i < image_uris.size(); ++i) {
         model.images[i].uri = image_uris[i];

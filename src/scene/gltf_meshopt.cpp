@@ -137,8 +137,12 @@ MeshoptPlan plan_meshopt(const Context& ctx, const json& doc, uint64_t max_total
     for (size_t i = 0; i < buffers.size(); ++i) {
         if (is_meshopt_fallback(buffers[i])) {
             plan.fallback_buffers.push_back(i);
-        } else {
-            total += buffers[i]["byteLength"].get<uint64_t>(); // check_document capped the sum
+            continue;
+        }
+        uint64_t length = buffers[i]["byteLength"].get<uint64_t>();
+        total += length;                   // check_document capped the sum
+        if (!buffers[i].contains("uri")) { // only a GLB's BIN buffer may have none (check_document)
+            plan.glb_bin_length = length;
         }
     }
     for (size_t i = 0; i < views.size(); ++i) {
@@ -193,14 +197,23 @@ MeshoptPlan plan_meshopt(const Context& ctx, const json& doc, uint64_t max_total
 }
 
 std::string json_without_fallback_buffers(json doc, const MeshoptPlan& plan) {
+    // One byte, because tinygltf refuses an empty data: URI.
+    const json placeholder = {{"byteLength", 1}, {"uri", "data:application/octet-stream;base64,AA=="}};
     for (size_t i : plan.fallback_buffers) {
-        // One byte, because tinygltf refuses an empty data: URI.
-        doc["buffers"][i] = {{"byteLength", 1}, {"uri", "data:application/octet-stream;base64,AA=="}};
+        doc["buffers"][i] = placeholder;
+    }
+    if (plan.glb_bin_length) {
+        doc["buffers"][0] = placeholder;
     }
     return doc.dump();
 }
 
-void decode_meshopt(const Context& ctx, const MeshoptPlan& plan, tinygltf::Model& model) {
+void decode_meshopt(const Context& ctx, const MeshoptPlan& plan, std::span<const uint8_t> glb_bin,
+                    tinygltf::Model& model) {
+    if (plan.glb_bin_length && !plan.fallback_buffers.empty()) {
+        // check_document checked that byteLength fits inside the chunk.
+        model.buffers[0].data.assign(glb_bin.begin(), glb_bin.begin() + ptrdiff_t(*plan.glb_bin_length));
+    }
     for (size_t i : plan.fallback_buffers) {
         model.buffers[i].data = {};
     }

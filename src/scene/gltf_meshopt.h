@@ -4,6 +4,8 @@
 // Fallback buffers (placeholders tagged `fallback: true`) are never read, by us or by tinygltf.
 #pragma once
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,7 @@ struct MeshoptView {
 struct MeshoptPlan {
     std::vector<MeshoptView> views;
     std::vector<size_t> fallback_buffers;
+    std::optional<uint64_t> glb_bin_length; // buffer 0's byteLength when it is a GLB's BIN chunk
 };
 
 // Checks each compressed view against the extension's rules (mode, filter, byteStride, count,
@@ -48,12 +51,16 @@ struct MeshoptPlan {
 // checked the types, indices and byte ranges. Throws InputError.
 MeshoptPlan plan_meshopt(const Context& ctx, const nlohmann::json& doc, uint64_t max_total_bytes);
 
-// The document as tinygltf must see it: each fallback buffer replaced by a one-byte data: URI.
-// tinygltf would otherwise copy a GLB's BIN chunk into a uri-less buffer, or fail on a .gltf.
+// The JSON text tinygltf is to parse when there are fallback buffers: each replaced by a
+// one-byte data: URI, since tinygltf would copy a GLB's BIN chunk into a uri-less buffer, or fail
+// on a .gltf. A GLB is then parsed as this text alone, so its BIN buffer is replaced too, and
+// decode_meshopt attaches the chunk (one copy, as tinygltf makes).
 std::string json_without_fallback_buffers(nlohmann::json doc, const MeshoptPlan& plan);
 
-// Decodes every planned view into a new buffer of `model` and points the view at it; the
-// fallback buffers' placeholder bytes are dropped. Throws InputError for data that does not decode.
-void decode_meshopt(const Context& ctx, const MeshoptPlan& plan, tinygltf::Model& model);
+// Attaches a GLB's BIN chunk to buffer 0 when json_without_fallback_buffers took it out, drops
+// the fallback buffers' placeholder bytes, and decodes every planned view into a new buffer of
+// `model`, pointing the view at it. Throws InputError for data that does not decode.
+void decode_meshopt(const Context& ctx, const MeshoptPlan& plan, std::span<const uint8_t> glb_bin,
+                    tinygltf::Model& model);
 
 } // namespace scene::gltf
