@@ -168,7 +168,6 @@ MeshoptPlan plan_meshopt(const Context& ctx, const json& doc, uint64_t max_total
         check_layout(ctx, v);
 
         const json& parent = views[i];
-        std::string parent_path = item("bufferViews", i);
         uint64_t parent_stride = uint_or(parent, "byteStride", 0);
         if (name == std::string_view("EXT_meshopt_compression") && parent_stride != 0 &&
             parent_stride != v.stride) {
@@ -176,8 +175,7 @@ MeshoptPlan plan_meshopt(const Context& ctx, const json& doc, uint64_t max_total
                                                  " differs from the bufferView's byteStride " +
                                                  std::to_string(parent_stride));
         }
-        // Both are below 2^53 (check_document), so the product fits 64 bits only when it is small
-        // enough to compare; a larger one cannot equal byteLength.
+        // A product that overflows 64 bits cannot equal byteLength (below 2^53, check_document).
         uint64_t decoded = 0;
         uint64_t parent_length = parent["byteLength"].get<uint64_t>();
         if (__builtin_mul_overflow(v.count, v.stride, &decoded) || decoded != parent_length) {
