@@ -157,6 +157,7 @@ GlbChunks split_glb(const Context& ctx, std::span<const uint8_t> bytes) {
             out.json = std::string_view(reinterpret_cast<const char*>(bytes.data() + offset), chunk_length);
         } else if (index == 1 && chunk_type == GLB_CHUNK_BIN) {
             out.bin_length = chunk_length;
+            out.bin = bytes.subspan(offset, chunk_length);
         }
         offset += chunk_length;
     }

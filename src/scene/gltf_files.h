@@ -27,6 +27,7 @@ struct GlbChunks {
     std::string_view json;
     size_t total_length = 0; // the header's length: what tinygltf may read
     std::optional<size_t> bin_length;
+    std::span<const uint8_t> bin; // the BIN chunk's bytes, when there is one
 };
 
 // Checks the header and walks the chunk table; every length is checked against the file.

@@ -1,6 +1,7 @@
 // load_gltf: the stages in order. Bytes are checked before anything trusts them: the GLB
-// container and the JSON (gltf_schema) before tinygltf parses, accessors before they are read,
-// image headers before pixels are allocated.
+// container and the JSON (gltf_schema, then gltf_meshopt's plan) before tinygltf parses,
+// meshopt-compressed views decoded right after it, accessors before they are read, image
+// headers before pixels are allocated.
 #include "scene/gltf_loader.h"
 
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "scene/gltf_images.h"
 #include "scene/gltf_material.h"
 #include "scene/gltf_mesh.h"
+#include "scene/gltf_meshopt.h"
 #include "scene/gltf_nodes.h"
 #include "scene/gltf_rules.h"
 #include "scene/gltf_schema.h"
@@ -79,6 +81,14 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     gltf::VettedFiles files;
     std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
     info = gltf::describe_source(doc, glb);
+    gltf::MeshoptPlan meshopt = gltf::plan_meshopt(ctx, doc, options.limits.max_total_bytes);
+    std::string without_fallback;
+    if (!meshopt.fallback_buffers.empty()) {
+        // tinygltf must not see the fallback buffers; a GLB is then parsed as its JSON alone.
+        without_fallback = gltf::json_without_fallback_buffers(std::move(doc), meshopt);
+        text = without_fallback;
+        glb = false;
+    }
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&skip_image_decode, nullptr);
@@ -93,6 +103,7 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     if (!ok) {
         throw base::InputError(ctx.file_name + ": glTF: " + first_line(err));
     }
+    gltf::decode_meshopt(ctx, meshopt, chunks.bin, model);
     // The later stages fetch image bytes themselves, from the URI as written in the file.
     for (size_t i = 0; i < model.images.size() && i < image_uris.size(); ++i) {
         model.images[i].uri = image_uris[i];
