@@ -61,6 +61,7 @@ nlohmann::json load_json(const LoadedScene& scene, double load_ms) {
             {"load_ms",
              {{"total", load_ms},
               {"parse", t.parse_ms},
+              {"mesh_decode", t.mesh_decode_ms},
               {"validate", t.validate_ms},
               {"tangents", t.tangents_ms},
               {"image_decode", t.decode_ms}}}};

@@ -9,36 +9,6 @@ namespace scene::gltf {
 
 namespace {
 
-uint64_t component_size(int component_type) {
-    switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        return 2;
-    default: // UNSIGNED_INT and FLOAT; the JSON pre-pass admitted no other value
-        return 4;
-    }
-}
-
-const char* component_name(int component_type) {
-    switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-        return "BYTE";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return "UNSIGNED_BYTE";
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-        return "SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        return "UNSIGNED_SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        return "UNSIGNED_INT";
-    default:
-        return "FLOAT";
-    }
-}
-
 // a * b + c, or max() when the exact value does not fit 64 bits (then it fails every range check).
 uint64_t mul_add(uint64_t a, uint64_t b, uint64_t c) {
     uint64_t product = 0;
@@ -53,24 +23,6 @@ template <class T> T load(const uint8_t* p) {
     T value; // host is little-endian like glTF (x86-64 and AArch64 Linux)
     std::memcpy(&value, p, sizeof(T));
     return value;
-}
-
-// One component as the glTF spec's normalized mapping, or as its plain value.
-double decode_component(const uint8_t* p, int component_type, bool normalized) {
-    switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-        return normalized ? std::max(load<int8_t>(p) / 127.0, -1.0) : load<int8_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return normalized ? load<uint8_t>(p) / 255.0 : load<uint8_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-        return normalized ? std::max(load<int16_t>(p) / 32767.0, -1.0) : load<int16_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        return normalized ? load<uint16_t>(p) / 65535.0 : load<uint16_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        return normalized ? load<uint32_t>(p) / 4294967295.0 : load<uint32_t>(p);
-    default:
-        return load<float>(p);
-    }
 }
 
 uint32_t decode_uint(const uint8_t* p, int component_type) {
@@ -156,6 +108,53 @@ void validate_sparse(const Context& ctx, const tinygltf::Model& model, const tin
 }
 
 } // namespace
+
+uint64_t component_size(int component_type) {
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 2;
+    default: // UNSIGNED_INT and FLOAT; the JSON pre-pass admitted no other value
+        return 4;
+    }
+}
+
+const char* component_name(int component_type) {
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return "UNSIGNED_INT";
+    default:
+        return "FLOAT";
+    }
+}
+
+double decode_component(const uint8_t* p, int component_type, bool normalized) {
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return normalized ? std::max(load<int8_t>(p) / 127.0, -1.0) : load<int8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? load<uint8_t>(p) / 255.0 : load<uint8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return normalized ? std::max(load<int16_t>(p) / 32767.0, -1.0) : load<int16_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return normalized ? load<uint16_t>(p) / 65535.0 : load<uint16_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return normalized ? load<uint32_t>(p) / 4294967295.0 : load<uint32_t>(p);
+    default:
+        return load<float>(p);
+    }
+}
 
 int component_count(int type) {
     switch (type) {

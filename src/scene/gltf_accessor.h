@@ -36,4 +36,11 @@ std::vector<uint32_t> read_uints(const tinygltf::Model& model, int accessor);
 // Number of components of a tinygltf TINYGLTF_TYPE_* value.
 int component_count(int type);
 
+// Bytes of one component of a glTF componentType, and its name as the spec writes it.
+uint64_t component_size(int component_type);
+const char* component_name(int component_type);
+
+// One component at p as the glTF spec's normalized mapping, or as its plain value.
+double decode_component(const uint8_t* p, int component_type, bool normalized);
+
 } // namespace scene::gltf

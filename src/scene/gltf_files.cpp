@@ -1,6 +1,7 @@
 #include "scene/gltf_files.h"
 
 #include <fstream>
+#include <limits>
 
 namespace scene::gltf {
 
@@ -152,6 +153,34 @@ GlbChunks split_glb(const Context& ctx, std::span<const uint8_t> bytes) {
     if (out.json.data() == nullptr) {
         ctx.fail("GLB header", "no JSON chunk");
     }
+    return out;
+}
+
+std::vector<uint8_t> replace_glb_json(const Context& ctx, std::span<const uint8_t> bytes,
+                                      const GlbChunks& chunks, std::string_view json) {
+    size_t json_end =
+        size_t(reinterpret_cast<const uint8_t*>(chunks.json.data()) - bytes.data()) + chunks.json.size();
+    std::span<const uint8_t> rest = bytes.subspan(json_end, chunks.total_length - json_end);
+    size_t padded = (json.size() + 3) & ~size_t(3);
+    uint64_t total = GLB_HEADER_SIZE + GLB_CHUNK_HEADER_SIZE + uint64_t(padded) + rest.size();
+    if (total > std::numeric_limits<uint32_t>::max()) {
+        ctx.fail("GLB header", "the rewritten file would exceed 4 GiB");
+    }
+    std::vector<uint8_t> out;
+    out.reserve(size_t(total));
+    auto put_u32 = [&](uint32_t v) {
+        for (int shift = 0; shift < 32; shift += 8) {
+            out.push_back(uint8_t(v >> shift));
+        }
+    };
+    put_u32(GLB_MAGIC);
+    put_u32(2);
+    put_u32(uint32_t(total));
+    put_u32(uint32_t(padded));
+    put_u32(GLB_CHUNK_JSON);
+    out.insert(out.end(), json.begin(), json.end());
+    out.resize(out.size() + padded - json.size(), ' ');
+    out.insert(out.end(), rest.begin(), rest.end());
     return out;
 }
 

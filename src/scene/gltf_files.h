@@ -32,6 +32,10 @@ struct GlbChunks {
 // Checks the header and walks the chunk table; every length is checked against the file.
 GlbChunks split_glb(const Context& ctx, std::span<const uint8_t> bytes);
 
+// The GLB with its JSON chunk replaced by `json` (space-padded); the chunks after it are kept.
+std::vector<uint8_t> replace_glb_json(const Context& ctx, std::span<const uint8_t> bytes,
+                                      const GlbChunks& chunks, std::string_view json);
+
 // RFC 3986 percent-decoding; nullopt for a '%' not followed by two hex digits.
 std::optional<std::string> percent_decode(std::string_view uri);
 

@@ -10,6 +10,7 @@
 #include <tiny_gltf.h>
 
 #include "scene/gltf_accessor.h"
+#include "scene/gltf_draco.h"
 #include "scene/gltf_files.h"
 #include "scene/gltf_images.h"
 #include "scene/gltf_material.h"
@@ -76,6 +77,20 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     source.max_nodes = options.limits.max_nodes;
     gltf::VettedFiles files;
     std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
+    // tinygltf would refuse the indices of Draco primitives (accessors without a bufferView), so
+    // it parses the document without them; they are put back after.
+    std::vector<gltf::DetachedIndices> draco_indices = gltf::detach_draco_indices(doc);
+    std::span<const uint8_t> glb_bytes(bytes.data(), chunks.total_length);
+    std::string edited_json;
+    std::vector<uint8_t> edited_glb;
+    if (!draco_indices.empty()) {
+        edited_json = doc.dump();
+        text = edited_json;
+        if (glb) {
+            edited_glb = gltf::replace_glb_json(ctx, bytes, chunks, edited_json);
+            glb_bytes = edited_glb;
+        }
+    }
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&skip_image_decode, nullptr);
@@ -84,12 +99,13 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     std::string err;
     std::string warn;
     // base_dir "" so tinygltf asks VettedFiles for exactly the URI strings it vetted.
-    bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                                unsigned(chunks.total_length), "")
+    bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, glb_bytes.data(),
+                                                unsigned(glb_bytes.size()), "")
                   : loader.LoadASCIIFromString(&model, &err, &warn, text.data(), unsigned(text.size()), "");
     if (!ok) {
         throw base::InputError(ctx.file_name + ": glTF: " + first_line(err));
     }
+    gltf::restore_draco_indices(model, draco_indices);
     // The later stages fetch image bytes themselves, from the URI as written in the file.
     for (size_t i = 0; i < model.images.size() && i < image_uris.size(); ++i) {
         model.images[i].uri = image_uris[i];
@@ -118,6 +134,10 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     tinygltf::Model model = parse(ctx, *bytes, file, options);
     bytes.reset();
     t.parse_ms = ms_since(start);
+
+    start = Clock::now();
+    gltf::decode_draco_primitives(ctx, model, options.limits.max_total_bytes);
+    t.mesh_decode_ms = ms_since(start);
 
     start = Clock::now();
     Model out;

@@ -22,6 +22,7 @@ struct LoadOptions {
 // Milliseconds spent in each stage, for `vkphong bench`.
 struct LoadTimings {
     double parse_ms = 0;
+    double mesh_decode_ms = 0; // compressed geometry (KHR_draco_mesh_compression)
     double validate_ms = 0;
     double tangents_ms = 0;
     double decode_ms = 0;

@@ -266,6 +266,22 @@ void check_scenes_and_nodes(const Checker& c, const json& doc, const DocumentSou
     });
 }
 
+// The shape of KHR_draco_mesh_compression; what the ids and counts mean is checked when the data
+// is decoded (gltf_draco.cpp).
+void check_draco_extension(const Checker& c, const json& prim, const std::string& prim_path) {
+    const json* ext = c.object(prim, "extensions", prim_path);
+    const json* draco =
+        ext != nullptr ? c.object(*ext, "KHR_draco_mesh_compression", prim_path + ".extensions") : nullptr;
+    if (draco == nullptr) {
+        return;
+    }
+    std::string path = prim_path + ".extensions.KHR_draco_mesh_compression";
+    c.index(*draco, "bufferView", path, c.count("bufferViews"), "bufferViews", true);
+    for (const auto& [name, id] : c.object(*draco, "attributes", path, true)->items()) {
+        c.as_uint(id, path + ".attributes." + name);
+    }
+}
+
 void check_meshes(const Checker& c) {
     c.each("meshes", [&](const json& mesh, const std::string& path) {
         c.string(mesh, "name", path);
@@ -290,6 +306,7 @@ void check_meshes(const Checker& c) {
                 c.fail(prim_path + ".mode",
                        "mode " + std::to_string(*mode) + " is not a glTF primitive mode (0..6)");
             }
+            check_draco_extension(c, prim, prim_path);
             if (const json* targets = c.array(prim, "targets", prim_path)) {
                 for (const json& target : *targets) {
                     if (!target.is_object()) {
@@ -544,12 +561,13 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
 } // namespace
 
 bool is_supported_extension(const std::string& name) {
-    static constexpr std::array<std::string_view, 6> supported{"KHR_materials_pbrSpecularGlossiness",
+    static constexpr std::array<std::string_view, 7> supported{"KHR_materials_pbrSpecularGlossiness",
                                                                "KHR_materials_specular",
                                                                "KHR_texture_transform",
                                                                "KHR_mesh_quantization",
                                                                "KHR_lights_punctual",
-                                                               "KHR_materials_emissive_strength"};
+                                                               "KHR_materials_emissive_strength",
+                                                               "KHR_draco_mesh_compression"};
     return std::find(supported.begin(), supported.end(), name) != supported.end();
 }
 

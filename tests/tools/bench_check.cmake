@@ -40,7 +40,7 @@ expect_equal("${MODE}" mode)
 expect_equal(96x64 size)
 expect_equal(26 triangles) # the built-in scene: two crates and a floor
 expect_number(1 load_ms total)
-foreach(stage parse validate tangents image_decode)
+foreach(stage parse mesh_decode validate tangents image_decode)
   expect_number(0 load_ms ${stage})
 endforeach()
 expect_number(1 peak_rss_mib)

@@ -1,0 +1,379 @@
+#include "scene/gltf_draco.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <draco/compression/decode.h>
+
+#include "scene/gltf_accessor.h"
+
+namespace scene::gltf {
+
+namespace {
+
+constexpr int MODE_TRIANGLES = 4;
+
+// The glTF componentType that holds a Draco data type as it is; 0 for the types glTF lacks
+// (64-bit, INT32, bool), which no glTF attribute can come from.
+int gltf_type_of(draco::DataType type) {
+    switch (type) {
+    case draco::DT_INT8:
+        return TINYGLTF_COMPONENT_TYPE_BYTE;
+    case draco::DT_UINT8:
+        return TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    case draco::DT_INT16:
+        return TINYGLTF_COMPONENT_TYPE_SHORT;
+    case draco::DT_UINT16:
+        return TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    case draco::DT_UINT32:
+        return TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    case draco::DT_FLOAT32:
+        return TINYGLTF_COMPONENT_TYPE_FLOAT;
+    default:
+        return 0;
+    }
+}
+
+// Largest value of an integer componentType (the normalized mapping divides by it).
+double integer_max(int component_type) {
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return 127.0;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 255.0;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return 32767.0;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 65535.0;
+    default: // UNSIGNED_INT
+        return 4294967295.0;
+    }
+}
+
+template <class T> void store(uint8_t* out, T value) {
+    std::memcpy(out, &value, sizeof(T));
+}
+
+// Writes `value` as one component of component_type: normalized integers by the glTF mapping
+// (rounded, clamped to the type's range), plain integers only when exact. False when the type
+// cannot hold the value.
+bool encode_component(double value, int component_type, bool normalized, uint8_t* out) {
+    if (!std::isfinite(value)) {
+        return false;
+    }
+    if (component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+        store(out, float(value));
+        return true;
+    }
+    double max = integer_max(component_type);
+    bool is_signed =
+        component_type == TINYGLTF_COMPONENT_TYPE_BYTE || component_type == TINYGLTF_COMPONENT_TYPE_SHORT;
+    double min = is_signed ? -max : 0.0;
+    if (normalized) {
+        value = std::clamp(std::round(value * max), min, max);
+    } else if (value != std::floor(value) || value < (is_signed ? -max - 1.0 : 0.0) || value > max) {
+        return false;
+    }
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        store(out, int8_t(value));
+        break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        store(out, uint8_t(value));
+        break;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        store(out, int16_t(value));
+        break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        store(out, uint16_t(value));
+        break;
+    default:
+        store(out, uint32_t(value));
+    }
+    return true;
+}
+
+std::string one_line(std::string text) {
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    return text.empty() ? "no reason given" : text;
+}
+
+// One attribute of the extension: the primitive's accessor it fills and the decoded values.
+struct MappedAttribute {
+    std::string name;
+    int accessor;
+    const draco::PointAttribute* source;
+};
+
+// Decodes the primitives one at a time into one growing buffer, which becomes the model's last.
+class DracoStage {
+public:
+    DracoStage(const Context& ctx, tinygltf::Model& model, uint64_t max_bytes)
+        : ctx_(ctx), model_(model), max_bytes_(max_bytes), buffer_index_(int(model.buffers.size())) {
+        for (const tinygltf::Buffer& buffer : model.buffers) {
+            used_bytes_ += buffer.data.size();
+        }
+    }
+
+    void decode(tinygltf::Primitive& prim, const std::string& path) {
+        std::string ext_path = path + ".extensions." + DRACO_EXTENSION;
+        if (prim.mode != -1 && prim.mode != MODE_TRIANGLES) {
+            ctx_.fail(path + ".mode", "mode " + std::to_string(prim.mode) + " with " + DRACO_EXTENSION +
+                                          ": only TRIANGLES (4) is supported");
+        }
+        const tinygltf::Value& ext = prim.extensions.at(DRACO_EXTENSION);
+        std::unique_ptr<draco::Mesh> mesh = decode_mesh(ext, ext_path);
+        std::vector<MappedAttribute> attributes = map_attributes(prim, *mesh, ext.Get("attributes"), path);
+
+        // Every count is checked, and the bytes they need are within the limit, before the
+        // buffer grows by them.
+        uint64_t index_count = uint64_t(mesh->num_faces()) * 3;
+        if (prim.indices >= 0 && model_.accessors[size_t(prim.indices)].count != index_count) {
+            ctx_.fail(path + ".indices", "accessor " + std::to_string(prim.indices) + " has count " +
+                                             std::to_string(model_.accessors[size_t(prim.indices)].count) +
+                                             " but the Draco data decodes to " +
+                                             std::to_string(mesh->num_faces()) + " triangles (" +
+                                             std::to_string(index_count) + " indices)");
+        }
+        tinygltf::Accessor indices;
+        if (prim.indices >= 0) {
+            indices = model_.accessors[size_t(prim.indices)];
+        } else {
+            // Without an indices accessor the decoded faces still define the triangles.
+            indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+            indices.type = TINYGLTF_TYPE_SCALAR;
+            indices.count = index_count;
+        }
+        uint64_t needed = aligned(index_count * component_size(indices.componentType));
+        for (const MappedAttribute& a : attributes) {
+            needed += aligned(element_size(model_.accessors[size_t(a.accessor)]) * mesh->num_points());
+        }
+        if (used_bytes_ + needed > max_bytes_) {
+            ctx_.fail(ext_path, "the decoded data (" + std::to_string(needed) +
+                                    " bytes) takes the model past the limit of " +
+                                    std::to_string(max_bytes_) + " bytes");
+        }
+        used_bytes_ += needed;
+
+        for (const MappedAttribute& a : attributes) {
+            tinygltf::Accessor out = model_.accessors[size_t(a.accessor)];
+            uint8_t* dst = add_view(out, element_size(out) * mesh->num_points());
+            write_attribute(*a.source, out, mesh->num_points(), dst, path + ".attributes." + a.name);
+            prim.attributes[a.name] = add_accessor(std::move(out));
+        }
+        uint8_t* dst = add_view(indices, index_count * component_size(indices.componentType));
+        write_indices(*mesh, indices, dst, path + ".indices");
+        prim.indices = add_accessor(std::move(indices));
+    }
+
+    // Hands the decoded bytes to the model (the new views already name this buffer's index).
+    void finish() {
+        if (views_added_) {
+            tinygltf::Buffer buffer;
+            buffer.name = "decoded Draco geometry";
+            buffer.data = std::move(data_);
+            model_.buffers.push_back(std::move(buffer));
+        }
+    }
+
+private:
+    static uint64_t aligned(uint64_t bytes) { return (bytes + 3) & ~uint64_t(3); }
+    static uint64_t element_size(const tinygltf::Accessor& acc) {
+        return component_size(acc.componentType) * uint64_t(component_count(acc.type));
+    }
+
+    std::unique_ptr<draco::Mesh> decode_mesh(const tinygltf::Value& ext, const std::string& ext_path) {
+        // The JSON pre-pass made bufferView a valid index and tinygltf loaded its buffer.
+        int view_index = ext.Get("bufferView").GetNumberAsInt();
+        const tinygltf::BufferView& view = model_.bufferViews[size_t(view_index)];
+        const std::vector<unsigned char>& bytes = model_.buffers[size_t(view.buffer)].data;
+        if (view.byteOffset > bytes.size() || view.byteLength > bytes.size() - view.byteOffset) {
+            ctx_.fail(ext_path + ".bufferView",
+                      "bufferView " + std::to_string(view_index) + " runs past the end of buffer " +
+                          std::to_string(view.buffer) + " (" + std::to_string(bytes.size()) + " bytes)");
+        }
+        draco::DecoderBuffer in;
+        in.Init(reinterpret_cast<const char*>(bytes.data() + view.byteOffset), view.byteLength);
+        draco::StatusOr<draco::EncodedGeometryType> type = draco::Decoder::GetEncodedGeometryType(&in);
+        if (!type.ok()) {
+            ctx_.fail(ext_path, "not Draco data: " + one_line(type.status().error_msg_string()));
+        }
+        if (type.value() != draco::TRIANGULAR_MESH) {
+            ctx_.fail(ext_path, "the Draco data is a point cloud, not a triangle mesh");
+        }
+        draco::Decoder decoder;
+        draco::StatusOr<std::unique_ptr<draco::Mesh>> mesh = decoder.DecodeMeshFromBuffer(&in);
+        if (!mesh.ok()) {
+            ctx_.fail(ext_path, "Draco decoding failed: " + one_line(mesh.status().error_msg_string()));
+        }
+        return std::move(mesh).value();
+    }
+
+    std::vector<MappedAttribute> map_attributes(const tinygltf::Primitive& prim, const draco::Mesh& mesh,
+                                                const tinygltf::Value& ids, const std::string& path) {
+        std::vector<MappedAttribute> out;
+        for (const std::string& name : ids.Keys()) {
+            std::string ext_path = path + ".extensions." + DRACO_EXTENSION + ".attributes." + name;
+            auto it = prim.attributes.find(name);
+            if (it == prim.attributes.end()) {
+                ctx_.fail(ext_path,
+                          "the primitive has no " + name +
+                              " attribute (the extension's attributes must be a subset of the primitive's)");
+            }
+            // A non-negative integer below 2^53 (JSON pre-pass); ids above 32 bits exist nowhere.
+            double id = ids.Get(name).GetNumberAsDouble();
+            const draco::PointAttribute* source = id <= double(std::numeric_limits<uint32_t>::max())
+                                                      ? mesh.GetAttributeByUniqueId(uint32_t(id))
+                                                      : nullptr;
+            if (source == nullptr) {
+                ctx_.fail(ext_path,
+                          "attribute id " + std::to_string(uint64_t(id)) + " is not in the Draco data");
+            }
+            const tinygltf::Accessor& acc = model_.accessors[size_t(it->second)];
+            if (gltf_type_of(source->data_type()) == 0) {
+                ctx_.fail(ext_path, "Draco data type " + std::to_string(int(source->data_type())) +
+                                        " has no glTF componentType");
+            }
+            if (source->num_components() != component_count(acc.type)) {
+                ctx_.fail(ext_path, "the Draco attribute has " + std::to_string(source->num_components()) +
+                                        " components but accessor " + std::to_string(it->second) + " has " +
+                                        std::to_string(component_count(acc.type)));
+            }
+            if (acc.count != mesh.num_points()) {
+                ctx_.fail(path + ".attributes." + name, "accessor " + std::to_string(it->second) +
+                                                            " has count " + std::to_string(acc.count) +
+                                                            " but the Draco data decodes to " +
+                                                            std::to_string(mesh.num_points()) + " vertices");
+            }
+            // The decoder's own tables, checked once here so the per-vertex reads stay inside.
+            uint64_t stored = uint64_t(source->byte_stride()) * source->size();
+            bool table_ok = source->is_mapping_identity() ? source->size() >= mesh.num_points()
+                                                          : source->indices_map_size() >= mesh.num_points();
+            if (!table_ok || source->byte_offset() < 0 ||
+                source->byte_stride() <
+                    int64_t(source->num_components() * component_size(gltf_type_of(source->data_type()))) ||
+                uint64_t(source->byte_offset()) + stored > source->buffer()->data_size()) {
+                ctx_.fail(ext_path, "the decoded Draco attribute is inconsistent");
+            }
+            out.push_back({name, it->second, source});
+        }
+        return out;
+    }
+
+    // A new bufferView of `bytes` at the end of the decoded buffer, with `acc` pointed at it.
+    uint8_t* add_view(tinygltf::Accessor& acc, uint64_t bytes) {
+        size_t offset = size_t(aligned(data_.size()));
+        data_.resize(offset + size_t(bytes));
+        tinygltf::BufferView view;
+        view.buffer = buffer_index_;
+        view.byteOffset = offset;
+        view.byteLength = size_t(bytes);
+        model_.bufferViews.push_back(std::move(view));
+        views_added_ = true;
+        acc.bufferView = int(model_.bufferViews.size() - 1);
+        acc.byteOffset = 0;
+        acc.sparse.isSparse = false; // the extension's accessors have none; decoded data is whole
+        return data_.data() + offset;
+    }
+
+    int add_accessor(tinygltf::Accessor acc) {
+        model_.accessors.push_back(std::move(acc));
+        return int(model_.accessors.size() - 1);
+    }
+
+    // The values in the accessor's componentType. The same type is copied as it is, so the
+    // accessor's normalized flag says what it means (encoders do not always set Draco's);
+    // another type goes through the value the Draco data stands for.
+    void write_attribute(const draco::PointAttribute& source, const tinygltf::Accessor& acc, uint32_t points,
+                         uint8_t* dst, const std::string& path) {
+        int source_type = gltf_type_of(source.data_type());
+        size_t components = source.num_components();
+        size_t in_size = size_t(component_size(source_type));
+        size_t out_size = size_t(component_size(acc.componentType));
+        for (uint32_t p = 0; p < points; ++p) {
+            draco::AttributeValueIndex value = source.mapped_index(draco::PointIndex(p));
+            if (value.value() >= source.size()) {
+                ctx_.fail(path, "the Draco data maps vertex " + std::to_string(p) + " to a missing value");
+            }
+            const uint8_t* src = source.GetAddress(value);
+            for (size_t c = 0; c < components; ++c, src += in_size, dst += out_size) {
+                if (source_type == acc.componentType) {
+                    std::memcpy(dst, src, in_size);
+                    continue;
+                }
+                double v = decode_component(src, source_type, source.normalized());
+                if (!encode_component(v, acc.componentType, acc.normalized, dst)) {
+                    ctx_.fail(path, "decoded value " + std::to_string(v) + " of vertex " + std::to_string(p) +
+                                        " does not fit componentType " + component_name(acc.componentType));
+                }
+            }
+        }
+    }
+
+    void write_indices(const draco::Mesh& mesh, const tinygltf::Accessor& acc, uint8_t* dst,
+                       const std::string& path) {
+        size_t size = size_t(component_size(acc.componentType));
+        for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
+            for (draco::PointIndex point : mesh.face(f)) {
+                if (!encode_component(double(point.value()), acc.componentType, false, dst)) {
+                    ctx_.fail(path, "decoded index " + std::to_string(point.value()) +
+                                        " does not fit componentType " + component_name(acc.componentType));
+                }
+                dst += size;
+            }
+        }
+    }
+
+    const Context& ctx_;
+    tinygltf::Model& model_;
+    uint64_t max_bytes_;
+    int buffer_index_;
+    uint64_t used_bytes_ = 0;
+    std::vector<uint8_t> data_;
+    bool views_added_ = false;
+};
+
+} // namespace
+
+std::vector<DetachedIndices> detach_draco_indices(nlohmann::json& doc) {
+    std::vector<DetachedIndices> detached;
+    auto meshes = doc.find("meshes");
+    if (meshes == doc.end()) {
+        return detached;
+    }
+    for (size_t m = 0; m < meshes->size(); ++m) {
+        nlohmann::json& primitives = (*meshes)[m]["primitives"];
+        for (size_t p = 0; p < primitives.size(); ++p) {
+            nlohmann::json& prim = primitives[p];
+            auto ext = prim.find("extensions");
+            if (ext != prim.end() && ext->contains(DRACO_EXTENSION) && prim.contains("indices")) {
+                detached.push_back({m, p, prim["indices"].get<int>()});
+                prim.erase("indices");
+            }
+        }
+    }
+    return detached;
+}
+
+void restore_draco_indices(tinygltf::Model& model, const std::vector<DetachedIndices>& detached) {
+    for (const DetachedIndices& d : detached) {
+        model.meshes[d.mesh].primitives[d.primitive].indices = d.accessor;
+    }
+}
+
+void decode_draco_primitives(const Context& ctx, tinygltf::Model& model, uint64_t max_bytes) {
+    DracoStage stage(ctx, model, max_bytes);
+    for (size_t m = 0; m < model.meshes.size(); ++m) {
+        for (size_t p = 0; p < model.meshes[m].primitives.size(); ++p) {
+            tinygltf::Primitive& prim = model.meshes[m].primitives[p];
+            if (prim.extensions.count(DRACO_EXTENSION) != 0) {
+                stage.decode(prim, item("meshes", m) + "." + item("primitives", p));
+            }
+        }
+    }
+    stage.finish();
+}
+
+} // namespace scene::gltf
