@@ -2,6 +2,7 @@
 // says; new rows are picked up with no code change. Built only when there is a corpus.
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -15,9 +16,21 @@ struct CorpusCase {
     std::string path; // relative to the corpus folder
     std::string expect;
     std::string intent;
+    std::string why_not_manifest; // set where this version expects other than the manifest says
 };
 
 const std::string CORPUS_DIR = VKPHONG_CORPUS_DIR;
+
+// The manifest is shared and not ours to edit: where the loader has moved on, the new expectation
+// and its reason are here.
+const std::map<std::string, std::pair<std::string, std::string>> EXPECT_INSTEAD{
+    {"valid/aleph_Box_glb/Box.glb",
+     {"load", "the manifest rejects it only for want of a Draco decoder; KHR_draco_mesh_compression is "
+              "decoded since issue 13"}},
+    {"valid/aleph_BoxTextured_glb/BoxTextured.glb",
+     {"load", "the manifest rejects it only for want of a Draco decoder; KHR_draco_mesh_compression is "
+              "decoded since issue 13"}},
+};
 
 std::vector<CorpusCase> read_manifest() {
     std::vector<CorpusCase> cases;
@@ -32,14 +45,19 @@ std::vector<CorpusCase> read_manifest() {
             fields.push_back(field);
         }
         if (fields.size() >= 3) {
-            cases.push_back({fields[0], fields[1], fields[2]});
+            cases.push_back({fields[0], fields[1], fields[2], ""});
+            if (auto it = EXPECT_INSTEAD.find(fields[0]); it != EXPECT_INSTEAD.end()) {
+                cases.back().expect = it->second.first;
+                cases.back().why_not_manifest = it->second.second;
+            }
         }
     }
     return cases;
 }
 
 void PrintTo(const CorpusCase& c, std::ostream* os) {
-    *os << c.path << " (" << c.expect << ")";
+    *os << c.path << " (" << c.expect
+        << (c.why_not_manifest.empty() ? "" : ", not the manifest's: " + c.why_not_manifest) << ")";
 }
 
 std::string test_name(const testing::TestParamInfo<CorpusCase>& info) {
@@ -62,6 +80,9 @@ class Corpus : public testing::TestWithParam<CorpusCase> {};
 TEST_P(Corpus, BehavesAsManifestSays) {
     const CorpusCase& c = GetParam();
     std::filesystem::path file = CORPUS_DIR + "/" + c.path;
+    if (!c.why_not_manifest.empty()) {
+        std::cout << "  expecting " << c.expect << ": " << c.why_not_manifest << "\n";
+    }
     if (c.expect == "reject") {
         try {
             scene::load_gltf(file, scene::LoadOptions{});
@@ -101,7 +122,8 @@ scene::Model load_case(const std::string& path) {
 TEST(CorpusCounts, BoxTextured) {
     for (const char* path : {"valid/assimp_BoxTextured-glTF/BoxTextured.gltf",
                              "valid/assimp_BoxTextured-glTF-Binary/BoxTextured.glb",
-                             "valid/assimp_BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
+                             "valid/assimp_BoxTextured-glTF-Embedded/BoxTextured.gltf",
+                             "valid/aleph_BoxTextured_glb/BoxTextured.glb"}) { // the last one Draco
         scene::Model m = load_case(path);
         EXPECT_EQ(m.mesh_count, 1u) << path;
         ASSERT_EQ(m.primitives.size(), 1u) << path;
@@ -163,8 +185,13 @@ TEST(CorpusCounts, RejectMessagesNameTheProblem) {
     };
     EXPECT_EQ(message("invalid/assimp_IndexOutOfRange/IndexOutOfRange.gltf"),
               "IndexOutOfRange.gltf: meshes[0].primitives[0].indices: index 255 >= vertex count 24");
-    EXPECT_EQ(message("valid/aleph_Box_glb/Box.glb"),
-              "Box.glb: extensionsRequired: unsupported extension KHR_draco_mesh_compression");
+    EXPECT_EQ(message("invalid/gen_extension_required_unsupported/extension_required_unsupported.gltf"),
+              "extension_required_unsupported.gltf: extensionsRequired: unsupported extension "
+              "EXT_corpus_unsupported_required");
+    EXPECT_EQ(
+        message("invalid/gen_extension_required_draco_no_decoder/extension_required_draco_no_decoder.gltf"),
+        "extension_required_draco_no_decoder.gltf: meshes[0].primitives[0].extensions."
+        "KHR_draco_mesh_compression: not Draco data: Not a Draco file.");
     EXPECT_NE(message("invalid/gen_uri_path_traversal/uri_path_traversal.gltf").find("buffers[0].uri"),
               std::string::npos);
 }
