@@ -22,6 +22,11 @@ if(VKPHONG_REQUIRE_CORPUS AND NOT VKPHONG_CORPUS_DIR)
   message(FATAL_ERROR "VKPHONG_REQUIRE_CORPUS is on but VKPHONG_CORPUS_DIR is empty "
                       "(and ${CMAKE_SOURCE_DIR}/../shared/corpus has no MANIFEST.tsv)")
 endif()
+# corpus-ext (compressed glTF made from corpus models) sits beside the corpus; empty without it.
+set(VKPHONG_CORPUS_EXT_DIR "")
+if(VKPHONG_CORPUS_DIR AND EXISTS ${VKPHONG_CORPUS_DIR}/../corpus-ext/MANIFEST.tsv)
+  get_filename_component(VKPHONG_CORPUS_EXT_DIR ${VKPHONG_CORPUS_DIR}/../corpus-ext ABSOLUTE)
+endif()
 # vkphong_left_out(NAME...): tests that need the corpus and are not added without one.
 function(vkphong_left_out)
   set_property(GLOBAL APPEND PROPERTY VKPHONG_LEFT_OUT_TESTS ${ARGN})

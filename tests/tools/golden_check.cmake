@@ -21,7 +21,7 @@
 # case, instead of NAME's own) and expect ("match", the default, or "differ": the diff must
 # exit 1, so a change the thresholds must catch is proven caught).
 cmake_minimum_required(VERSION 3.25)
-include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/render_checked.cmake)
 
 # Measured on lavapipe (README, golden images): moving --time by 1e-5 s, the size of the float
 # noise another Mesa/LLVM could add, leaves at most 1 pixel in 50000 over 8 levels and PSNR
@@ -124,14 +124,7 @@ set(heatmap "${WORK_DIR}/${name}.heatmap.png")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 function(render output)
-  file(REMOVE "${output}")
-  execute_process(COMMAND "${VKPHONG_EXE}" ${render_args} -o "${output}"
-                  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  string(JOIN " " shown "${VKPHONG_EXE}" ${render_args} -o "${output}")
-  if(NOT code STREQUAL "0")
-    message(FATAL_ERROR "${name}: render failed (exit ${code})\ncommand: ${shown}\n${out}${err}")
-  endif()
-  fail_on_validation_messages("${out}${err}" "${name}: ${shown}")
+  render_checked("${name}" "${output}" ${render_args})
 endfunction()
 
 # compare(CODE_VAR OUTPUT_VAR): vkphong diff of ACTUAL against the golden, with the heatmap.
