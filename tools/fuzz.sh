@@ -1,22 +1,29 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, build-fuzz/) and runs one of them.
 #
-#   tools/fuzz.sh TARGET SECONDS [LIBFUZZER_ARGS...]   fuzz TARGET for SECONDS from its seeds
-#   tools/fuzz.sh minimize TARGET CRASH_FILE           minimise a crasher into tests/fuzz-regressions/
-#   tools/fuzz.sh build                                only build
+#   tools/fuzz.sh TARGET[:SEEDS] SECONDS [LIBFUZZER_ARGS...]   fuzz TARGET for SECONDS from its seeds
+#   tools/fuzz.sh minimize TARGET CRASH_FILE                   minimise a crasher into tests/fuzz-regressions/
+#   tools/fuzz.sh build                                        only build
 #
 # TARGET is one of gltf_glb, gltf_json, scene_file, png. Seeds are read where they live (the test
 # corpus when there is one: VKPHONG_CORPUS_DIR, default ../shared/corpus; the project's test data and
-# assets); inputs that add coverage accumulate in
-# build-fuzz/corpus/TARGET and crashers land in build-fuzz/artifacts/TARGET/. Extra arguments go
-# to libFuzzer, e.g. -jobs=2 -workers=2 or -max_len=100000. VKPHONG_FUZZ_BUILD picks another
-# build folder; VKPHONG_FUZZ_NO_BUILD=1 runs what is there without building; VKPHONG_WERROR=ON
-# treats warnings as errors (tools/test.sh sets it).
+# assets). :SEEDS picks another seed set for the same target, for compressed glTF, whose decoders
+# plain seeds seldom reach: gltf_glb:draco, gltf_glb:meshopt and gltf_glb:webp start from the files
+# of corpus-ext/compressed (VKPHONG_CORPUS_EXT_DIR, default the corpus's ../corpus-ext) named
+# *_draco.glb, *_meshopt*.glb and *_webp.glb; draco adds the corpus's .glb files that use
+# KHR_draco_mesh_compression, and without corpus-ext starts from those alone. A set without seed
+# files says so and exits 0. libFuzzer truncates seeds to -max_len, so give one as large as the
+# seeds worth keeping (tests/cmake/fuzz.cmake does). Inputs that add coverage accumulate in
+# build-fuzz/corpus/TARGET[-SEEDS] and crashers land in build-fuzz/artifacts/TARGET[-SEEDS]/.
+# Extra arguments go to libFuzzer, e.g. -jobs=2 -workers=2 or -max_len=100000. VKPHONG_FUZZ_BUILD
+# picks another build folder; VKPHONG_FUZZ_NO_BUILD=1 runs what is there without building;
+# VKPHONG_WERROR=ON treats warnings as errors (tools/test.sh sets it).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${VKPHONG_FUZZ_BUILD:-$root/build-fuzz}
 corpus=${VKPHONG_CORPUS_DIR-$root/../shared/corpus}
+corpus_ext=${VKPHONG_CORPUS_EXT_DIR-${corpus:+$corpus/../corpus-ext}}
 
 usage() {
     sed -n '4,7p' "$0" >&2
@@ -44,22 +51,35 @@ corpus_files() {
     fi
 }
 
-# The seed files of a target, one per line. Without a corpus the .glb target starts from the
-# project's own .glb regressions.
+# The files of corpus-ext/compressed named like $1, none without corpus-ext.
+compressed_files() {
+    if [[ -n $corpus_ext && -d $corpus_ext/compressed ]]; then
+        find "$corpus_ext/compressed" -name "$1"
+    fi
+}
+
+# The seed files of a target (or TARGET:SEEDS), one per line. Without a corpus the .glb target
+# starts from the project's own .glb regressions.
 seeds() {
     case $1 in
     gltf_glb) corpus_files '*.glb' | grep . || find "$root/tests/fuzz-regressions/gltf_glb" -name '*.glb' ;;
+    gltf_glb:draco)
+        compressed_files '*_draco.glb'
+        corpus_files '*.glb' | xargs -r grep -l KHR_draco_mesh_compression || true
+        ;;
+    gltf_glb:meshopt) compressed_files '*_meshopt*.glb' ;;
+    gltf_glb:webp) compressed_files '*_webp.glb' ;;
     gltf_json) corpus_files '*.gltf' && find "$root/assets/default_scene" -name '*.gltf' ;;
     scene_file) ls "$root"/tests/data/scenes_bad/*.json "$root/assets/default_scene/default_scene.json" ;;
     png) ls "$root"/tests/data/diff/*.png "$root"/assets/default_scene/*.png ;;
-    *) echo "unknown target '$1' (gltf_glb, gltf_json, scene_file, png)" >&2 && exit 2 ;;
+    *) echo "unknown target '$1' (gltf_glb[:draco|:meshopt|:webp], gltf_json, scene_file, png)" >&2 && exit 2 ;;
     esac
 }
 
 # The JSON targets share a dictionary of glTF and scene-file keys: mutations that splice in whole
 # keys reach the checks behind them far sooner than byte flips.
 dictionary() {
-    case $1 in
+    case ${1%%:*} in
     gltf_glb | gltf_json) echo "-dict=$root/fuzz/gltf.dict" ;;
     scene_file) echo "-dict=$root/fuzz/scene.dict" ;;
     esac
@@ -90,12 +110,17 @@ minimize)
     seconds=$2
     shift 2
     list=$(seeds "$target" | paste -sd, -)
+    if [[ -z $list ]]; then
+        echo "fuzz.sh: no seed files for $target (corpus-ext: '$corpus_ext'); nothing fuzzed"
+        exit 0
+    fi
     build_fuzzers
-    mkdir -p "$build/corpus/$target" "$build/artifacts/$target"
+    run=${target/:/-}
+    mkdir -p "$build/corpus/$run" "$build/artifacts/$run"
     # The seeds are read in place (-seed_inputs), never copied; rss_limit stays at libFuzzer's
     # 2 GB so that an input the loader lets allocate without bound shows up as a finding.
-    "$build/fuzz/fuzz_$target" "$build/corpus/$target" -seed_inputs="$list" \
-        -max_total_time="$seconds" -artifact_prefix="$build/artifacts/$target/" \
+    "$build/fuzz/fuzz_${target%%:*}" "$build/corpus/$run" -seed_inputs="$list" \
+        -max_total_time="$seconds" -artifact_prefix="$build/artifacts/$run/" \
         -print_final_stats=1 $(dictionary "$target") "$@"
     ;;
 esac
