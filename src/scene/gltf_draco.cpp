@@ -4,8 +4,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 #include <draco/compression/decode.h>
+#include <draco/compression/point_cloud/point_cloud_decoder.h>
+#include <draco/core/varint_decoding.h>
+#include <draco/metadata/metadata_decoder.h>
 
 #include "scene/gltf_accessor.h"
 
@@ -100,11 +104,20 @@ std::string one_line(std::string text) {
     return text.empty() ? "no reason given" : text;
 }
 
-// One attribute of the extension: the primitive's accessor it fills and the decoded values.
+// One attribute of the extension: its name, the primitive's accessor it fills, its Draco id and,
+// once decoded, its values.
 struct MappedAttribute {
     std::string name;
     int accessor;
-    const draco::PointAttribute* source;
+    double id;
+    const draco::PointAttribute* source = nullptr;
+};
+
+// What a Draco mesh's header declares. libdraco sizes its tables from these counts before it has
+// read the data they describe, so they are checked against the accessors and the byte limit first.
+struct DeclaredCounts {
+    uint32_t faces = 0;
+    std::optional<uint32_t> points; // the sequential encoding's; edgebreaker's follow from its data
 };
 
 // Decodes the primitives one at a time into one growing buffer, which becomes the model's last.
@@ -124,19 +137,10 @@ public:
                                           ": only TRIANGLES (4) is supported");
         }
         const tinygltf::Value& ext = prim.extensions.at(DRACO_EXTENSION);
-        std::unique_ptr<draco::Mesh> mesh = decode_mesh(ext, ext_path);
-        std::vector<MappedAttribute> attributes = map_attributes(prim, *mesh, ext.Get("attributes"), path);
+        std::vector<MappedAttribute> attributes = map_attributes(prim, ext.Get("attributes"), path);
+        draco::DecoderBuffer in = compressed_bytes(ext, ext_path);
+        DeclaredCounts declared = read_header(in, ext_path);
 
-        // Every count is checked, and the bytes they need are within the limit, before the
-        // buffer grows by them.
-        uint64_t index_count = uint64_t(mesh->num_faces()) * 3;
-        if (prim.indices >= 0 && model_.accessors[size_t(prim.indices)].count != index_count) {
-            ctx_.fail(path + ".indices", "accessor " + std::to_string(prim.indices) + " has count " +
-                                             std::to_string(model_.accessors[size_t(prim.indices)].count) +
-                                             " but the Draco data decodes to " +
-                                             std::to_string(mesh->num_faces()) + " triangles (" +
-                                             std::to_string(index_count) + " indices)");
-        }
         tinygltf::Accessor indices;
         if (prim.indices >= 0) {
             indices = model_.accessors[size_t(prim.indices)];
@@ -144,11 +148,15 @@ public:
             // Without an indices accessor the decoded faces still define the triangles.
             indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
             indices.type = TINYGLTF_TYPE_SCALAR;
-            indices.count = index_count;
+            indices.count = uint64_t(declared.faces) * 3;
         }
-        uint64_t needed = aligned(index_count * component_size(indices.componentType));
+        check_counts(prim, attributes, declared, path);
+        // Every accessor's count now is what decoding must give (checked again after), so these are
+        // the bytes the buffer will grow by.
+        uint64_t needed = aligned(indices.count * component_size(indices.componentType));
         for (const MappedAttribute& a : attributes) {
-            needed += aligned(element_size(model_.accessors[size_t(a.accessor)]) * mesh->num_points());
+            const tinygltf::Accessor& acc = model_.accessors[size_t(a.accessor)];
+            needed += aligned(element_size(acc) * acc.count);
         }
         if (used_bytes_ + needed > max_bytes_) {
             ctx_.fail(ext_path, "the decoded data (" + std::to_string(needed) +
@@ -157,13 +165,19 @@ public:
         }
         used_bytes_ += needed;
 
+        std::unique_ptr<draco::Mesh> mesh = decode_mesh(in, ext_path);
+        declared = {mesh->num_faces(), mesh->num_points()};
+        check_counts(prim, attributes, declared, path);
+        for (MappedAttribute& a : attributes) {
+            a.source = decoded_attribute(*mesh, a, ext_path + ".attributes." + a.name);
+        }
         for (const MappedAttribute& a : attributes) {
             tinygltf::Accessor out = model_.accessors[size_t(a.accessor)];
-            uint8_t* dst = add_view(out, element_size(out) * mesh->num_points());
+            uint8_t* dst = add_view(out, element_size(out) * out.count);
             write_attribute(*a.source, out, mesh->num_points(), dst, path + ".attributes." + a.name);
             prim.attributes[a.name] = add_accessor(std::move(out));
         }
-        uint8_t* dst = add_view(indices, index_count * component_size(indices.componentType));
+        uint8_t* dst = add_view(indices, indices.count * component_size(indices.componentType));
         write_indices(*mesh, indices, dst, path + ".indices");
         prim.indices = add_accessor(std::move(indices));
     }
@@ -184,7 +198,24 @@ private:
         return component_size(acc.componentType) * uint64_t(component_count(acc.type));
     }
 
-    std::unique_ptr<draco::Mesh> decode_mesh(const tinygltf::Value& ext, const std::string& ext_path) {
+    // The extension's attribute names, each one of the primitive's (the extension's are a subset).
+    std::vector<MappedAttribute> map_attributes(const tinygltf::Primitive& prim, const tinygltf::Value& ids,
+                                                const std::string& path) {
+        std::vector<MappedAttribute> out;
+        for (const std::string& name : ids.Keys()) {
+            auto it = prim.attributes.find(name);
+            if (it == prim.attributes.end()) {
+                ctx_.fail(path + ".extensions." + DRACO_EXTENSION + ".attributes." + name,
+                          "the primitive has no " + name +
+                              " attribute (the extension's attributes must be a subset of the primitive's)");
+            }
+            // A non-negative integer below 2^53 (the JSON pre-pass).
+            out.push_back({name, it->second, ids.Get(name).GetNumberAsDouble()});
+        }
+        return out;
+    }
+
+    draco::DecoderBuffer compressed_bytes(const tinygltf::Value& ext, const std::string& ext_path) {
         // The JSON pre-pass made bufferView a valid index and tinygltf loaded its buffer.
         int view_index = ext.Get("bufferView").GetNumberAsInt();
         const tinygltf::BufferView& view = model_.bufferViews[size_t(view_index)];
@@ -196,13 +227,71 @@ private:
         }
         draco::DecoderBuffer in;
         in.Init(reinterpret_cast<const char*>(bytes.data() + view.byteOffset), view.byteLength);
-        draco::StatusOr<draco::EncodedGeometryType> type = draco::Decoder::GetEncodedGeometryType(&in);
-        if (!type.ok()) {
-            ctx_.fail(ext_path, "not Draco data: " + one_line(type.status().error_msg_string()));
+        return in;
+    }
+
+    // Reads the header and the first connectivity fields of a copy of `in` (Draco bitstream 2.2,
+    // the version the extension is written against).
+    DeclaredCounts read_header(draco::DecoderBuffer in, const std::string& ext_path) {
+        draco::DracoHeader header;
+        draco::Status status = draco::PointCloudDecoder::DecodeHeader(&in, &header);
+        if (!status.ok()) {
+            ctx_.fail(ext_path, "not Draco data: " + one_line(status.error_msg_string()));
         }
-        if (type.value() != draco::TRIANGULAR_MESH) {
+        if (header.encoder_type != draco::TRIANGULAR_MESH) {
             ctx_.fail(ext_path, "the Draco data is a point cloud, not a triangle mesh");
         }
+        if (header.version_major != 2 || header.version_minor != 2) {
+            ctx_.fail(ext_path, "Draco bitstream version " + std::to_string(header.version_major) + "." +
+                                    std::to_string(header.version_minor) + " (" + DRACO_EXTENSION +
+                                    " uses 2.2)");
+        }
+        in.set_bitstream_version(DRACO_BITSTREAM_VERSION(2, 2));
+        draco::GeometryMetadata metadata;
+        bool ok = (header.flags & METADATA_FLAG_MASK) == 0 ||
+                  draco::MetadataDecoder().DecodeGeometryMetadata(&in, &metadata);
+        DeclaredCounts out;
+        if (header.encoder_method == draco::MESH_SEQUENTIAL_ENCODING) {
+            uint32_t points = 0;
+            ok = ok && draco::DecodeVarint(&out.faces, &in) && draco::DecodeVarint(&points, &in);
+            out.points = points;
+        } else if (header.encoder_method == draco::MESH_EDGEBREAKER_ENCODING) {
+            uint8_t traversal = 0;
+            uint32_t vertices = 0;
+            ok = ok && in.Decode(&traversal) && draco::DecodeVarint(&vertices, &in) &&
+                 draco::DecodeVarint(&out.faces, &in);
+        } else {
+            ctx_.fail(ext_path, "unknown Draco encoding method " + std::to_string(header.encoder_method));
+        }
+        if (!ok) {
+            ctx_.fail(ext_path, "the Draco header is cut short");
+        }
+        return out;
+    }
+
+    // The accessors' counts against the declared (or decoded) ones.
+    void check_counts(const tinygltf::Primitive& prim, const std::vector<MappedAttribute>& attributes,
+                      const DeclaredCounts& counts, const std::string& path) {
+        uint64_t index_count = uint64_t(counts.faces) * 3;
+        if (prim.indices >= 0 && model_.accessors[size_t(prim.indices)].count != index_count) {
+            ctx_.fail(path + ".indices", "accessor " + std::to_string(prim.indices) + " has count " +
+                                             std::to_string(model_.accessors[size_t(prim.indices)].count) +
+                                             " but the Draco data decodes to " +
+                                             std::to_string(counts.faces) + " triangles (" +
+                                             std::to_string(index_count) + " indices)");
+        }
+        for (const MappedAttribute& a : attributes) {
+            const tinygltf::Accessor& acc = model_.accessors[size_t(a.accessor)];
+            if (counts.points && acc.count != *counts.points) {
+                ctx_.fail(path + ".attributes." + a.name, "accessor " + std::to_string(a.accessor) +
+                                                              " has count " + std::to_string(acc.count) +
+                                                              " but the Draco data decodes to " +
+                                                              std::to_string(*counts.points) + " vertices");
+            }
+        }
+    }
+
+    std::unique_ptr<draco::Mesh> decode_mesh(draco::DecoderBuffer& in, const std::string& ext_path) {
         draco::Decoder decoder;
         draco::StatusOr<std::unique_ptr<draco::Mesh>> mesh = decoder.DecodeMeshFromBuffer(&in);
         if (!mesh.ok()) {
@@ -211,55 +300,36 @@ private:
         return std::move(mesh).value();
     }
 
-    std::vector<MappedAttribute> map_attributes(const tinygltf::Primitive& prim, const draco::Mesh& mesh,
-                                                const tinygltf::Value& ids, const std::string& path) {
-        std::vector<MappedAttribute> out;
-        for (const std::string& name : ids.Keys()) {
-            std::string ext_path = path + ".extensions." + DRACO_EXTENSION + ".attributes." + name;
-            auto it = prim.attributes.find(name);
-            if (it == prim.attributes.end()) {
-                ctx_.fail(ext_path,
-                          "the primitive has no " + name +
-                              " attribute (the extension's attributes must be a subset of the primitive's)");
-            }
-            // A non-negative integer below 2^53 (JSON pre-pass); ids above 32 bits exist nowhere.
-            double id = ids.Get(name).GetNumberAsDouble();
-            const draco::PointAttribute* source = id <= double(std::numeric_limits<uint32_t>::max())
-                                                      ? mesh.GetAttributeByUniqueId(uint32_t(id))
-                                                      : nullptr;
-            if (source == nullptr) {
-                ctx_.fail(ext_path,
-                          "attribute id " + std::to_string(uint64_t(id)) + " is not in the Draco data");
-            }
-            const tinygltf::Accessor& acc = model_.accessors[size_t(it->second)];
-            if (gltf_type_of(source->data_type()) == 0) {
-                ctx_.fail(ext_path, "Draco data type " + std::to_string(int(source->data_type())) +
-                                        " has no glTF componentType");
-            }
-            if (source->num_components() != component_count(acc.type)) {
-                ctx_.fail(ext_path, "the Draco attribute has " + std::to_string(source->num_components()) +
-                                        " components but accessor " + std::to_string(it->second) + " has " +
-                                        std::to_string(component_count(acc.type)));
-            }
-            if (acc.count != mesh.num_points()) {
-                ctx_.fail(path + ".attributes." + name, "accessor " + std::to_string(it->second) +
-                                                            " has count " + std::to_string(acc.count) +
-                                                            " but the Draco data decodes to " +
-                                                            std::to_string(mesh.num_points()) + " vertices");
-            }
-            // The decoder's own tables, checked once here so the per-vertex reads stay inside.
-            uint64_t stored = uint64_t(source->byte_stride()) * source->size();
-            bool table_ok = source->is_mapping_identity() ? source->size() >= mesh.num_points()
-                                                          : source->indices_map_size() >= mesh.num_points();
-            if (!table_ok || source->byte_offset() < 0 ||
-                source->byte_stride() <
-                    int64_t(source->num_components() * component_size(gltf_type_of(source->data_type()))) ||
-                uint64_t(source->byte_offset()) + stored > source->buffer()->data_size()) {
-                ctx_.fail(ext_path, "the decoded Draco attribute is inconsistent");
-            }
-            out.push_back({name, it->second, source});
+    const draco::PointAttribute* decoded_attribute(const draco::Mesh& mesh, const MappedAttribute& a,
+                                                   const std::string& path) {
+        // Ids above 32 bits exist nowhere.
+        const draco::PointAttribute* source = a.id <= double(std::numeric_limits<uint32_t>::max())
+                                                  ? mesh.GetAttributeByUniqueId(uint32_t(a.id))
+                                                  : nullptr;
+        if (source == nullptr) {
+            ctx_.fail(path, "attribute id " + std::to_string(uint64_t(a.id)) + " is not in the Draco data");
         }
-        return out;
+        const tinygltf::Accessor& acc = model_.accessors[size_t(a.accessor)];
+        int source_type = gltf_type_of(source->data_type());
+        if (source_type == 0) {
+            ctx_.fail(path, "Draco data type " + std::to_string(int(source->data_type())) +
+                                " has no glTF componentType");
+        }
+        if (source->num_components() != component_count(acc.type)) {
+            ctx_.fail(path, "the Draco attribute has " + std::to_string(source->num_components()) +
+                                " components but accessor " + std::to_string(a.accessor) + " has " +
+                                std::to_string(component_count(acc.type)));
+        }
+        // The decoder's own tables, checked once here so that the per-vertex reads stay inside.
+        uint64_t stored = uint64_t(source->byte_stride()) * source->size();
+        bool mapped = source->is_mapping_identity() ? source->size() >= mesh.num_points()
+                                                    : source->indices_map_size() >= mesh.num_points();
+        uint64_t value_size = source->num_components() * component_size(source_type);
+        if (!mapped || source->byte_offset() < 0 || uint64_t(source->byte_stride()) < value_size ||
+            uint64_t(source->byte_offset()) + stored > source->buffer()->data_size()) {
+            ctx_.fail(path, "the decoded Draco attribute is inconsistent");
+        }
+        return source;
     }
 
     // A new bufferView of `bytes` at the end of the decoded buffer, with `acc` pointed at it.

@@ -374,6 +374,43 @@ TEST_F(DracoStage, BadBitstreamsAreRefused) {
     EXPECT_EQ(error_of(model), ext + "the Draco data is a point cloud, not a triangle mesh");
 }
 
+// libdraco sizes its tables from the header's counts before reading the data, so the header is
+// read first: a sequential mesh that claims a billion triangles in 60 bytes is refused before
+// libdraco sees it.
+TEST_F(DracoStage, HeaderCountsAreCheckedBeforeDecoding) {
+    Encoded encoded = encode_grid(grid, draco::MESH_SEQUENTIAL_ENCODING, false);
+    const size_t header = 11; // "DRACO", version 2.2, mesh, method, flags (no metadata)
+    ASSERT_EQ(encoded.bytes[header], grid.indices.size() / 3); // faces and points: one-byte varints
+    ASSERT_EQ(encoded.bytes[header + 1], Grid::VERTICES);
+    std::vector<uint8_t> huge(encoded.bytes.begin(), encoded.bytes.begin() + header);
+    huge.insert(huge.end(), {0x80, 0x94, 0xEB, 0xDC, 0x03}); // 10^9 as a varint
+    huge.insert(huge.end(), encoded.bytes.begin() + header + 1, encoded.bytes.end());
+    const std::string ext = "t.glb: meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: ";
+
+    tinygltf::Model model = model_of(encoded);
+    model.buffers[0].data = huge;
+    model.bufferViews[0].byteLength = huge.size();
+    EXPECT_EQ(error_of(model),
+              "t.glb: meshes[0].primitives[0].indices: accessor 0 has count 24 but the Draco data "
+              "decodes to 1000000000 triangles (3000000000 indices)");
+    model.meshes[0].primitives[0].indices = -1; // then only the byte limit bounds the faces
+    EXPECT_EQ(error_of(model), ext +
+                                   "the decoded data (12000000648 bytes) takes the model past the limit of " +
+                                   std::to_string(LIMIT) + " bytes");
+
+    model = model_of(encoded);
+    model.accessors[size_t(model.meshes[0].primitives[0].attributes.at("POSITION"))].count = 10;
+    EXPECT_EQ(error_of(model),
+              "t.glb: meshes[0].primitives[0].attributes.POSITION: accessor 4 has count 10 but "
+              "the Draco data decodes to 9 vertices");
+    model = model_of(encoded);
+    model.buffers[0].data[6] = 1;
+    EXPECT_EQ(error_of(model), ext + "Draco bitstream version 2.1 (KHR_draco_mesh_compression uses 2.2)");
+    model = model_of(encoded);
+    model.bufferViews[0].byteLength = header + 1;
+    EXPECT_EQ(error_of(model), ext + "the Draco header is cut short");
+}
+
 TEST_F(DracoStage, OnlyTrianglesAndWithinTheLimit) {
     tinygltf::Model model = model_of(encode_grid(grid, draco::MESH_SEQUENTIAL_ENCODING, false));
     model.meshes[0].primitives[0].mode = 0;
