@@ -152,15 +152,18 @@ public:
         }
         check_counts(prim, attributes, declared, path);
         // Every accessor's count now is what decoding must give (checked again after), so these are
-        // the bytes the buffer will grow by.
+        // the bytes the buffer will grow by. Counts come from JSON (< 2^53), so only the sum can wrap.
         uint64_t needed = aligned(indices.count * component_size(indices.componentType));
         for (const MappedAttribute& a : attributes) {
             const tinygltf::Accessor& acc = model_.accessors[size_t(a.accessor)];
-            needed += aligned(element_size(acc) * acc.count);
+            if (__builtin_add_overflow(needed, aligned(element_size(acc) * acc.count), &needed)) {
+                needed = std::numeric_limits<uint64_t>::max();
+            }
         }
-        if (used_bytes_ + needed > max_bytes_) {
-            ctx_.fail(ext_path, "the decoded data (" + std::to_string(needed) +
-                                    " bytes) takes the model past the limit of " +
+        if (used_bytes_ > max_bytes_ || needed > max_bytes_ - used_bytes_) {
+            std::string amount =
+                needed == std::numeric_limits<uint64_t>::max() ? "more than 2^64" : std::to_string(needed);
+            ctx_.fail(ext_path, "the decoded data (" + amount + " bytes) takes the model past the limit of " +
                                     std::to_string(max_bytes_) + " bytes");
         }
         used_bytes_ += needed;

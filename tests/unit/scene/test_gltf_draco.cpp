@@ -296,6 +296,16 @@ TEST_F(DracoStage, EdgebreakerQuantisedMatchesWithinTheSteps) {
     EXPECT_EQ(decoded, expected);
 }
 
+TEST_F(DracoStage, WithoutIndicesAccessorTheFacesStillCount) {
+    tinygltf::Model model = model_of(encode_grid(grid, draco::MESH_SEQUENTIAL_ENCODING, false));
+    model.meshes[0].primitives[0].indices = -1;
+    decode(model);
+    const tinygltf::Primitive& prim = model.meshes[0].primitives[0];
+    ASSERT_GE(prim.indices, 0);
+    EXPECT_EQ(model.accessors[size_t(prim.indices)].componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+    EXPECT_EQ(scene::gltf::read_uints(model, prim.indices), grid.indices);
+}
+
 TEST_F(DracoStage, ConvertsToTheDeclaredComponentType) {
     tinygltf::Model model = model_of(encode_grid(grid, draco::MESH_SEQUENTIAL_ENCODING, false));
     const tinygltf::Primitive& prim = model.meshes[0].primitives[0];
