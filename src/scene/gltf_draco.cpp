@@ -6,7 +6,8 @@
 #include <limits>
 #include <optional>
 
-#include <draco/compression/decode.h>
+#include <draco/compression/mesh/mesh_edgebreaker_decoder.h>
+#include <draco/compression/mesh/mesh_sequential_decoder.h>
 #include <draco/compression/point_cloud/point_cloud_decoder.h>
 #include <draco/core/varint_decoding.h>
 #include <draco/metadata/metadata_decoder.h>
@@ -104,6 +105,26 @@ std::string one_line(std::string text) {
     return text.empty() ? "no reason given" : text;
 }
 
+// libdraco 1.5.5 sizes each texture-coordinate attribute's orientation table from a 32-bit count
+// in the data before reading it (up to 2^31 bits, 256 MiB; fuzz finding,
+// tests/fuzz-regressions/gltf_glb/draco_texcoord_orientations.glb). That count is deep in the
+// stream, so what is bounded is how many such attributes a stream may have: the two this renderer
+// reads.
+constexpr int MAX_TEXCOORD_ATTRIBUTES = 2;
+
+// A libdraco mesh decoder that stops, once the stream has described its attributes and before any
+// of their data is decoded, when there are more texture-coordinate attributes than that.
+template <class Base> class BoundedDecoder : public Base {
+public:
+    int texcoord_attributes = 0; // as described by the stream, once Decode has got that far
+
+protected:
+    bool DecodeAllAttributes() override {
+        texcoord_attributes = this->point_cloud()->NumNamedAttributes(draco::GeometryAttribute::TEX_COORD);
+        return texcoord_attributes <= MAX_TEXCOORD_ATTRIBUTES && Base::DecodeAllAttributes();
+    }
+};
+
 // One attribute of the extension: its name, the primitive's accessor it fills, its Draco id and,
 // once decoded, its values.
 struct MappedAttribute {
@@ -116,6 +137,7 @@ struct MappedAttribute {
 // What a Draco mesh's header declares. libdraco sizes its tables from these counts before it has
 // read the data they describe, so they are checked against the accessors and the byte limit first.
 struct DeclaredCounts {
+    int method = 0; // draco::MESH_SEQUENTIAL_ENCODING or MESH_EDGEBREAKER_ENCODING
     uint32_t faces = 0;
     std::optional<uint32_t> points; // the sequential encoding's; edgebreaker's follow from its data
 };
@@ -168,8 +190,9 @@ public:
         }
         used_bytes_ += needed;
 
-        std::unique_ptr<draco::Mesh> mesh = decode_mesh(in, ext_path);
-        declared = {mesh->num_faces(), mesh->num_points()};
+        std::unique_ptr<draco::Mesh> mesh = decode_mesh(in, declared.method, ext_path);
+        declared.faces = mesh->num_faces();
+        declared.points = mesh->num_points();
         check_counts(prim, attributes, declared, path);
         for (MappedAttribute& a : attributes) {
             a.source = decoded_attribute(*mesh, a, ext_path + ".attributes." + a.name);
@@ -254,6 +277,7 @@ private:
         bool ok = (header.flags & METADATA_FLAG_MASK) == 0 ||
                   draco::MetadataDecoder().DecodeGeometryMetadata(&in, &metadata);
         DeclaredCounts out;
+        out.method = header.encoder_method;
         if (header.encoder_method == draco::MESH_SEQUENTIAL_ENCODING) {
             uint32_t points = 0;
             ok = ok && draco::DecodeVarint(&out.faces, &in) && draco::DecodeVarint(&points, &in);
@@ -294,13 +318,26 @@ private:
         }
     }
 
-    std::unique_ptr<draco::Mesh> decode_mesh(draco::DecoderBuffer& in, const std::string& ext_path) {
-        draco::Decoder decoder;
-        draco::StatusOr<std::unique_ptr<draco::Mesh>> mesh = decoder.DecodeMeshFromBuffer(&in);
-        if (!mesh.ok()) {
-            ctx_.fail(ext_path, "Draco decoding failed: " + one_line(mesh.status().error_msg_string()));
+    // What draco::Decoder does, with the decoder for the header's method bounded as above.
+    std::unique_ptr<draco::Mesh> decode_mesh(draco::DecoderBuffer& in, int method,
+                                             const std::string& ext_path) {
+        BoundedDecoder<draco::MeshSequentialDecoder> sequential;
+        BoundedDecoder<draco::MeshEdgebreakerDecoder> edgebreaker;
+        draco::MeshDecoder& decoder = method == draco::MESH_SEQUENTIAL_ENCODING
+                                          ? static_cast<draco::MeshDecoder&>(sequential)
+                                          : static_cast<draco::MeshDecoder&>(edgebreaker);
+        auto mesh = std::make_unique<draco::Mesh>();
+        draco::Status status = decoder.Decode(draco::DecoderOptions(), &in, mesh.get());
+        int texcoords = std::max(sequential.texcoord_attributes, edgebreaker.texcoord_attributes);
+        if (texcoords > MAX_TEXCOORD_ATTRIBUTES) {
+            ctx_.fail(ext_path, "the Draco data has " + std::to_string(texcoords) +
+                                    " texture-coordinate attributes; at most " +
+                                    std::to_string(MAX_TEXCOORD_ATTRIBUTES) + " are decoded");
         }
-        return std::move(mesh).value();
+        if (!status.ok()) {
+            ctx_.fail(ext_path, "Draco decoding failed: " + one_line(status.error_msg_string()));
+        }
+        return mesh;
     }
 
     const draco::PointAttribute* decoded_attribute(const draco::Mesh& mesh, const MappedAttribute& a,

@@ -82,7 +82,7 @@ struct Encoded {
     std::map<std::string, uint32_t> ids; // glTF name -> Draco unique id
 };
 
-Encoded encode_grid(const Grid& g, int method, bool quantize) {
+Encoded encode(const Grid& g, const std::vector<AttributeSpec>& specs, int method, bool quantize) {
     draco::Mesh mesh;
     mesh.set_num_points(Grid::VERTICES);
     for (size_t i = 0; i < g.indices.size(); i += 3) {
@@ -90,7 +90,7 @@ Encoded encode_grid(const Grid& g, int method, bool quantize) {
                       draco::PointIndex(g.indices[i + 2])});
     }
     Encoded out;
-    for (const AttributeSpec& spec : specs_of(g)) {
+    for (const AttributeSpec& spec : specs) {
         int64_t stride = draco::DataTypeLength(spec.data_type) * spec.components;
         draco::GeometryAttribute attribute;
         attribute.Init(spec.type, nullptr, uint8_t(spec.components), spec.data_type, spec.normalized, stride,
@@ -115,6 +115,10 @@ Encoded encode_grid(const Grid& g, int method, bool quantize) {
     EXPECT_TRUE(status.ok()) << status.error_msg_string();
     out.bytes.assign(buffer.data(), buffer.data() + buffer.size());
     return out;
+}
+
+Encoded encode_grid(const Grid& g, int method, bool quantize) {
+    return encode(g, specs_of(g), method, quantize);
 }
 
 std::vector<uint8_t> encode_point_cloud(const Grid& g) {
@@ -419,6 +423,19 @@ TEST_F(DracoStage, HeaderCountsAreCheckedBeforeDecoding) {
     model = model_of(encoded);
     model.bufferViews[0].byteLength = header + 1;
     EXPECT_EQ(error_of(model), ext + "the Draco header is cut short");
+}
+
+TEST_F(DracoStage, AtMostTwoTextureCoordinateAttributes) {
+    Grid three_sets;
+    std::vector<AttributeSpec> specs = specs_of(three_sets);
+    for (const char* name : {"TEXCOORD_1", "TEXCOORD_2"}) {
+        specs.push_back(specs[2]);
+        specs.back().name = name;
+    }
+    tinygltf::Model model = model_of(encode(three_sets, specs, draco::MESH_EDGEBREAKER_ENCODING, true));
+    EXPECT_EQ(error_of(model),
+              "t.glb: meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: the Draco "
+              "data has 3 texture-coordinate attributes; at most 2 are decoded");
 }
 
 TEST_F(DracoStage, OnlyTrianglesAndWithinTheLimit) {
