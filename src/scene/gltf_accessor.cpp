@@ -27,24 +27,6 @@ template <class T> T load(const uint8_t* p) {
     return value;
 }
 
-// One component as the glTF spec's normalized mapping, or as its plain value.
-double decode_component(const uint8_t* p, int component_type, bool normalized) {
-    switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-        return normalized ? std::max(load<int8_t>(p) / 127.0, -1.0) : load<int8_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return normalized ? load<uint8_t>(p) / 255.0 : load<uint8_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-        return normalized ? std::max(load<int16_t>(p) / 32767.0, -1.0) : load<int16_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        return normalized ? load<uint16_t>(p) / 65535.0 : load<uint16_t>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        return normalized ? load<uint32_t>(p) / 4294967295.0 : load<uint32_t>(p);
-    default:
-        return load<float>(p);
-    }
-}
-
 uint32_t decode_uint(const uint8_t* p, int component_type) {
     switch (component_type) {
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
@@ -189,6 +171,23 @@ const char* component_name(int component_type) {
         return "UNSIGNED_INT";
     default:
         return "FLOAT";
+    }
+}
+
+double decode_component(const uint8_t* p, int component_type, bool normalized) {
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return normalized ? std::max(load<int8_t>(p) / 127.0, -1.0) : load<int8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? load<uint8_t>(p) / 255.0 : load<uint8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return normalized ? std::max(load<int16_t>(p) / 32767.0, -1.0) : load<int16_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return normalized ? load<uint16_t>(p) / 65535.0 : load<uint16_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return normalized ? load<uint32_t>(p) / 4294967295.0 : load<uint32_t>(p);
+    default:
+        return load<float>(p);
     }
 }
 

@@ -11,6 +11,7 @@
 #include <tiny_gltf.h>
 
 #include "scene/gltf_accessor.h"
+#include "scene/gltf_draco.h"
 #include "scene/gltf_files.h"
 #include "scene/gltf_images.h"
 #include "scene/gltf_material.h"
@@ -82,11 +83,16 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
     info = gltf::describe_source(doc, glb);
     gltf::MeshoptPlan meshopt = gltf::plan_meshopt(ctx, doc, options.limits.max_total_bytes);
-    std::string without_fallback;
-    if (!meshopt.fallback_buffers.empty()) {
-        // tinygltf must not see the fallback buffers; a GLB is then parsed as its JSON alone.
-        without_fallback = gltf::json_without_fallback_buffers(std::move(doc), meshopt);
-        text = without_fallback;
+    // tinygltf parses an edited document where it would refuse or misread the file as written: it
+    // refuses the indices of Draco primitives (accessors without a bufferView), and it would copy a
+    // GLB's BIN chunk into meshopt's fallback buffers. A GLB is then parsed as its JSON alone and
+    // decode_meshopt attaches its BIN chunk (one copy, as tinygltf makes).
+    std::vector<gltf::DetachedIndices> draco_indices = gltf::detach_draco_indices(doc);
+    bool edited = !draco_indices.empty() || !meshopt.fallback_buffers.empty();
+    std::string edited_json;
+    if (edited) {
+        edited_json = gltf::json_with_placeholder_buffers(std::move(doc), meshopt);
+        text = edited_json;
         glb = false;
     }
 
@@ -103,7 +109,8 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     if (!ok) {
         throw base::InputError(ctx.file_name + ": glTF: " + first_line(err));
     }
-    gltf::decode_meshopt(ctx, meshopt, chunks.bin, model);
+    gltf::restore_draco_indices(model, draco_indices);
+    gltf::decode_meshopt(ctx, meshopt, edited ? chunks.bin : std::span<const uint8_t>(), model);
     // The later stages fetch image bytes themselves, from the URI as written in the file.
     for (size_t i = 0; i < model.images.size() && i < image_uris.size(); ++i) {
         model.images[i].uri = image_uris[i];
@@ -133,6 +140,10 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     tinygltf::Model model = parse(ctx, *bytes, file, options, source_info);
     bytes.reset();
     t.parse_ms = ms_since(start);
+
+    start = Clock::now();
+    gltf::decode_draco_primitives(ctx, model, options.limits.max_total_bytes);
+    t.mesh_decode_ms = ms_since(start);
 
     start = Clock::now();
     Model out;

@@ -194,7 +194,7 @@ MeshoptPlan plan_meshopt(const Context& ctx, const json& doc, uint64_t max_total
     return plan;
 }
 
-std::string json_without_fallback_buffers(json doc, const MeshoptPlan& plan) {
+std::string json_with_placeholder_buffers(json doc, const MeshoptPlan& plan) {
     // One byte, because tinygltf refuses an empty data: URI.
     const json placeholder = {{"byteLength", 1}, {"uri", "data:application/octet-stream;base64,AA=="}};
     for (size_t i : plan.fallback_buffers) {
@@ -208,7 +208,7 @@ std::string json_without_fallback_buffers(json doc, const MeshoptPlan& plan) {
 
 void decode_meshopt(const Context& ctx, const MeshoptPlan& plan, std::span<const uint8_t> glb_bin,
                     tinygltf::Model& model) {
-    if (plan.glb_bin_length && !plan.fallback_buffers.empty()) {
+    if (plan.glb_bin_length && !glb_bin.empty()) {
         // check_document checked that byteLength fits inside the chunk.
         model.buffers[0].data.assign(glb_bin.begin(), glb_bin.begin() + ptrdiff_t(*plan.glb_bin_length));
     }

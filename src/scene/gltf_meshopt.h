@@ -51,13 +51,13 @@ struct MeshoptPlan {
 // checked the types, indices and byte ranges. Throws InputError.
 MeshoptPlan plan_meshopt(const Context& ctx, const nlohmann::json& doc, uint64_t max_total_bytes);
 
-// The JSON text tinygltf is to parse when there are fallback buffers: each replaced by a
-// one-byte data: URI, since tinygltf would copy a GLB's BIN chunk into a uri-less buffer, or fail
-// on a .gltf. A GLB is then parsed as this text alone, so its BIN buffer is replaced too, and
-// decode_meshopt attaches the chunk (one copy, as tinygltf makes).
-std::string json_without_fallback_buffers(nlohmann::json doc, const MeshoptPlan& plan);
+// The JSON text tinygltf is to parse when the loader edits the document (fallback buffers, Draco
+// indices): each fallback buffer replaced by a one-byte data: URI, since tinygltf would copy a
+// GLB's BIN chunk into a uri-less buffer, or fail on a .gltf. A GLB is then parsed as this text
+// alone, so its BIN buffer is replaced too, and decode_meshopt attaches the chunk.
+std::string json_with_placeholder_buffers(nlohmann::json doc, const MeshoptPlan& plan);
 
-// Attaches a GLB's BIN chunk to buffer 0 when json_without_fallback_buffers took it out, drops
+// Attaches glb_bin (empty when tinygltf parsed the GLB itself) to buffer 0, drops
 // the fallback buffers' placeholder bytes, and decodes every planned view into a new buffer of
 // `model`, pointing the view at it. Throws InputError for data that does not decode.
 void decode_meshopt(const Context& ctx, const MeshoptPlan& plan, std::span<const uint8_t> glb_bin,
