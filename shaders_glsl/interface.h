@@ -82,6 +82,8 @@ VKPHONG_CONST MATERIAL_UV_TRANSFORM = 32;          // some slot has a KHR_textur
                                                    // and their derivatives
 VKPHONG_CONST MATERIAL_NORMAL_IN_SPECULAR_MAP = 64; // metallic-roughness packed with the normal map:
                                                    // rg = normal xy, b = roughness, a = metallic
+VKPHONG_CONST MATERIAL_EXPLICIT_SHININESS = 128;   // Phong inputs (OBJ/MTL): the exponent is
+                                                   // MaterialBlock.shininess, not derived from a map
 VKPHONG_CONST MATERIAL_UV1_SHIFT = 8;              // bits 8-11: slot s reads TEXCOORD_1 (bit 8 + s)
 
 // Texture slots inside MaterialBlock.uv_transform and the uv-set bits of SPEC_MATERIAL.
@@ -137,8 +139,8 @@ struct MaterialBlock {
     float metallic_factor;    // metallic-roughness workflow
     float roughness_factor;   // metallic-roughness workflow
     float shininess_override; // the scene file's material.shininess; <= 0: none
-    float padding0;           // std140 aligns the vec4 array below to 16 bytes; C++ does not
-    float padding1;
+    float shininess;          // MATERIAL_EXPLICIT_SHININESS: the specular exponent (MTL Ns)
+    float padding;            // std140 aligns the vec4 array below to 16 bytes; C++ does not
     vec4 uv_transform[TEXTURE_SLOTS * 2]; // per slot two rows of the 2x3 KHR_texture_transform matrix
 };
 

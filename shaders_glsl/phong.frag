@@ -83,7 +83,10 @@ void main() {
         s.ks = material.specular_factor.rgb * spec_texel.rgb;
         bool gloss_in_alpha = (MATERIAL & MATERIAL_GLOSS_IN_SPECULAR_ALPHA) != 0u;
         float gloss = material.glossiness_factor * (gloss_in_alpha ? spec_texel.a : 1.0);
-        s.shininess = shininess_from_roughness(1.0 - gloss);
+        if ((MATERIAL & MATERIAL_EXPLICIT_SHININESS) != 0u)
+            s.shininess = material.shininess;
+        else
+            s.shininess = shininess_from_roughness(1.0 - gloss);
     }
     if (material.shininess_override > 0.0)
         s.shininess = material.shininess_override; // the scene file's material.shininess

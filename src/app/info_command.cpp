@@ -8,7 +8,7 @@
 #include "app/assets.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "scene/gltf_loader.h"
+#include "scene/model_loader.h"
 
 namespace app {
 
@@ -27,6 +27,8 @@ const char* workflow_name(scene::SpecularWorkflow w) {
         return "specular-glossiness";
     case scene::SpecularWorkflow::SpecularExtension:
         return "specular-extension";
+    case scene::SpecularWorkflow::Phong:
+        return "phong";
     default:
         return "metallic-roughness";
     }
@@ -170,7 +172,7 @@ int run_info(const InfoOptions& opts) {
     load.allow_external_uris = opts.allow_external_uris;
     std::filesystem::path path =
         opts.model.empty() ? default_model_path() : std::filesystem::path(opts.model);
-    nlohmann::json description = describe(scene::load_gltf(path, load));
+    nlohmann::json description = describe(scene::load_model(path, load));
     if (opts.json) {
         std::cout << description.dump(2) << "\n";
     } else {

@@ -117,7 +117,7 @@ LoadedScene load_scene(const SceneOptions& options) {
     scene::LoadOptions load_options;
     load_options.recompute_tangents = options.recompute_tangents;
     load_options.allow_external_uris = options.allow_external_uris;
-    loaded.model = scene::load_gltf(model_path, load_options, &loaded.load_timings);
+    loaded.model = scene::load_model(model_path, load_options, &loaded.load_timings);
     for (const std::string& warning : loaded.model.warnings)
         std::cerr << "warning: " << warning << "\n";
 

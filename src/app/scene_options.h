@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <vulkan/vulkan.h>
 
-#include "scene/gltf_loader.h"
+#include "scene/model_loader.h"
 #include "scene/model.h"
 #include "scene/frame_state.h"
 #include "scene/scene_config.h"

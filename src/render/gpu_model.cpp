@@ -267,11 +267,13 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         block.metallic_factor = material.metallic_factor;
         block.roughness_factor = material.roughness_factor;
         block.shininess_override = shininess_override.value_or(0.0f);
+        block.shininess = material.shininess;
         uint32_t features =
             (material.workflow == scene::SpecularWorkflow::MetallicRoughness
                  ? gpu::MATERIAL_METALLIC_ROUGHNESS
                  : 0u) |
             (material.gloss_in_specular_alpha ? gpu::MATERIAL_GLOSS_IN_SPECULAR_ALPHA : 0u) |
+            (material.workflow == scene::SpecularWorkflow::Phong ? gpu::MATERIAL_EXPLICIT_SHININESS : 0u) |
             (material.double_sided ? gpu::MATERIAL_DOUBLE_SIDED : 0u) |
             (material.normal.valid() ? 0u : gpu::MATERIAL_NO_NORMAL_MAP) |
             (material.emissive.valid() ? gpu::MATERIAL_EMISSIVE_MAP : 0u) |

@@ -16,17 +16,12 @@ namespace scene::gltf {
 
 namespace {
 
-struct Encoded {
-    std::vector<uint8_t> owned;
-    std::span<const uint8_t> bytes; // into owned or into a tinygltf buffer
-};
-
 // The image's encoded bytes, or nullopt (with a warning) when they cannot be had.
-std::optional<Encoded> fetch(Context& ctx, const tinygltf::Model& model, size_t index,
+std::optional<EncodedImage> fetch(Context& ctx, const tinygltf::Model& model, size_t index,
                              const std::filesystem::path& model_dir, const LoadOptions& options) {
     const tinygltf::Image& image = model.images[index];
     std::string path = item("images", index);
-    Encoded out;
+    EncodedImage out;
     if (image.bufferView >= 0) {
         const tinygltf::BufferView& view = model.bufferViews[size_t(image.bufferView)];
         const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
@@ -72,7 +67,7 @@ void fill_fallback(Image& image, bool normal_map) {
         normal_map ? std::vector<uint8_t>{128, 128, 255, 255} : std::vector<uint8_t>{255, 255, 255, 255};
 }
 
-void decode_one(const Encoded& encoded, Image& image, bool& ok) {
+void decode_one(const EncodedImage& encoded, Image& image, bool& ok) {
     int w = 0;
     int h = 0;
     int channels = 0;
@@ -89,15 +84,22 @@ void decode_one(const Encoded& encoded, Image& image, bool& ok) {
 
 void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesystem::path& model_dir,
                    const LoadOptions& options, uint64_t bytes_used, Model& out) {
+    std::vector<std::optional<EncodedImage>> encoded(out.images.size());
+    for (size_t i = 0; i < out.images.size(); ++i) {
+        encoded[i] = fetch(ctx, model, i, model_dir, options);
+    }
+    decode_fetched_images(ctx, encoded, options, bytes_used, out);
+}
+
+void decode_fetched_images(Context& ctx, std::vector<std::optional<EncodedImage>>& encoded,
+                           const LoadOptions& options, uint64_t bytes_used, Model& out) {
     std::vector<bool> normal_map(out.images.size(), false);
     for (const Material& m : out.materials) {
         if (m.normal.valid()) {
             normal_map[out.textures[size_t(m.normal.texture)].image] = true;
         }
     }
-    std::vector<std::optional<Encoded>> encoded(out.images.size());
     for (size_t i = 0; i < out.images.size(); ++i) {
-        encoded[i] = fetch(ctx, model, i, model_dir, options);
         if (!encoded[i]) {
             continue;
         }

@@ -3,6 +3,9 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <span>
+#include <vector>
 
 #include <tiny_gltf.h>
 
@@ -12,9 +15,22 @@
 
 namespace scene::gltf {
 
+// An image file's bytes, as fetched: owned, or a view into a buffer the caller keeps alive.
+struct EncodedImage {
+    std::vector<uint8_t> owned;
+    std::span<const uint8_t> bytes; // into owned or into a tinygltf buffer
+};
+
 // Fills out.images[i].rgba/width/height (records made by build_materials). bytes_used counts
 // buffer bytes already held, toward options.limits.max_total_bytes.
 void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesystem::path& model_dir,
                    const LoadOptions& options, uint64_t bytes_used, Model& out);
+
+// The part shared with the OBJ loader: encoded[i] holds out.images[i]'s bytes, or nullopt when
+// they could not be had (the fetcher warned). Checks each header against the limits (throws),
+// decodes the used images in parallel with their mip chains, and gives every image that has no
+// bytes or fails to decode the neutral 1x1 fallback (flat normal for normal maps).
+void decode_fetched_images(Context& ctx, std::vector<std::optional<EncodedImage>>& encoded,
+                           const LoadOptions& options, uint64_t bytes_used, Model& out);
 
 } // namespace scene::gltf

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "scene/gltf_accessor.h"
+#include "scene/primitive_append.h"
 #include "scene/tangents.h"
 
 namespace scene::gltf {
@@ -270,26 +271,7 @@ private:
 
     uint32_t append(Primitive prim, const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices,
                     const std::string& path) {
-        constexpr size_t max_vertices = size_t(std::numeric_limits<int32_t>::max());
-        if (out_.vertices.size() + vertices.size() > max_vertices ||
-            out_.indices.size() + indices.size() > std::numeric_limits<uint32_t>::max()) {
-            ctx_.fail(path, "the model has more vertices or indices than 32-bit draws can address");
-        }
-        prim.vertex_offset = int32_t(out_.vertices.size());
-        prim.vertex_count = uint32_t(vertices.size());
-        prim.first_index = uint32_t(out_.indices.size());
-        prim.index_count = uint32_t(indices.size());
-        if (!indices.empty()) {
-            prim.bounds = {vertices[indices[0]].position, vertices[indices[0]].position};
-            for (uint32_t index : indices) {
-                prim.bounds.min = glm::min(prim.bounds.min, vertices[index].position);
-                prim.bounds.max = glm::max(prim.bounds.max, vertices[index].position);
-            }
-        }
-        out_.vertices.insert(out_.vertices.end(), vertices.begin(), vertices.end());
-        out_.indices.insert(out_.indices.end(), indices.begin(), indices.end());
-        out_.primitives.push_back(std::move(prim));
-        return uint32_t(out_.primitives.size() - 1);
+        return append_primitive(ctx_, path, std::move(prim), vertices, indices, out_);
     }
 
     Context& ctx_;

@@ -69,6 +69,7 @@ enum class SpecularWorkflow {
     SpecularGlossiness, // KHR_materials_pbrSpecularGlossiness: specular map rgb = Ks, a = glossiness
     SpecularExtension,  // KHR_materials_specular: specular map rgb = Ks
     MetallicRoughness,  // core: specular map = metallicRoughnessTexture (g roughness, b metallic)
+    Phong,              // OBJ/MTL: Kd, Ks (specular map rgb = Ks) and an explicit exponent (shininess)
 };
 
 struct Material {
@@ -77,6 +78,7 @@ struct Material {
     glm::vec4 diffuse_factor{1.0f};  // Kd factor, linear RGBA
     glm::vec3 specular_factor{1.0f}; // Ks factor (spec-gloss and specular extension)
     float glossiness_factor = 1.0f;  // spec-gloss
+    float shininess = 32.0f;         // Phong: the specular exponent (MTL Ns)
     float metallic_factor = 1.0f;
     float roughness_factor = 1.0f;
     glm::vec3 emissive_factor{0.0f};

@@ -47,6 +47,7 @@ const std::map<std::string, size_t>& expected_offsets() {
         {"material.metallic_factor", offsetof(MaterialBlock, metallic_factor)},
         {"material.roughness_factor", offsetof(MaterialBlock, roughness_factor)},
         {"material.shininess_override", offsetof(MaterialBlock, shininess_override)},
+        {"material.shininess", offsetof(MaterialBlock, shininess)},
         {"material.uv_transform", offsetof(MaterialBlock, uv_transform)},
         {"draw.model", offsetof(DrawPush, model)},
         {"draw.normal_matrix", offsetof(DrawPush, normal_matrix)},

@@ -1,0 +1,15 @@
+// Loads a Wavefront OBJ file with its MTL materials into a scene::Model (tinyobjloader parses,
+// after obj_scan has checked every line it will read).
+#pragma once
+#include <filesystem>
+
+#include "scene/gltf_loader.h"
+#include "scene/model.h"
+
+namespace scene {
+
+// Throws InputError with one line "FILE: line N: problem" for invalid OBJ or MTL input.
+// Recoverable problems (a missing .mtl or map) become Model::warnings with fallbacks.
+Model load_obj(const std::filesystem::path& file, const LoadOptions& options, LoadTimings* timings = nullptr);
+
+} // namespace scene
