@@ -90,23 +90,23 @@ TEST_F(ObjLoader, SmoothingOffGivesFlatNormalsPerFace) {
     scene::Model m = load("s off\nv 0 0 0\nv 0 1 0\nv -1 0 1\nv 1 0 1\nf 1 2 3\nf 2 1 4\n");
     ASSERT_EQ(m.vertices.size(), 6u); // every face keeps its own corners
     float s = std::sqrt(0.5f);
-    EXPECT_NEAR(m.vertices[0].normal.x, -s, 1e-6f);
+    EXPECT_NEAR(m.vertices[0].normal.x, s, 1e-6f);
     EXPECT_NEAR(m.vertices[0].normal.z, s, 1e-6f);
-    EXPECT_NEAR(m.vertices[3].normal.x, s, 1e-6f);
+    EXPECT_NEAR(m.vertices[3].normal.x, -s, 1e-6f);
 }
 
 TEST_F(ObjLoader, SmoothingGroupsSplitAtTheirBorder) {
     scene::Model m = load("v 0 0 0\nv 0 1 0\nv -1 0 1\nv 1 0 1\ns 1\nf 1 2 3\ns 2\nf 2 1 4\n");
     ASSERT_EQ(m.vertices.size(), 6u);
-    EXPECT_LT(m.vertices[0].normal.x, -0.7f);
-    EXPECT_GT(m.vertices[4].normal.x, 0.7f);
+    EXPECT_GT(m.vertices[0].normal.x, 0.7f);  // face 1 alone
+    EXPECT_LT(m.vertices[4].normal.x, -0.7f); // the same position in face 2's group
 }
 
 TEST_F(ObjLoader, SmoothNormalsAreAreaWeighted) {
-    // At vertex 1, a large face facing +Z and a small one facing +X: the sum leans to +Z by area.
+    // At vertex 1, a face of area 8 facing +Z and one of area 0.5 facing -X: weighted by area.
     scene::Model m = load("v 0 0 0\nv 4 0 0\nv 0 4 0\nv 0 0 -1\nv 0 1 0\nf 1 2 3\nf 1 5 4\n");
     glm::vec3 n = m.vertices[0].normal;
-    EXPECT_NEAR(n.z / n.x, 16.0f / 1.0f, 1e-4f);
+    EXPECT_NEAR(n.z / n.x, -16.0f, 1e-4f);
 }
 
 TEST_F(ObjLoader, GivenNormalsAreUsedAndNormalised) {
@@ -272,7 +272,7 @@ TEST_F(ObjLoader, GiganticModelIsRefusedAtTheLineThatCrossesTheLimit) {
     for (int i = 0; i < 100; ++i) {
         obj += "f 1 2 3\n";
     }
-    EXPECT_EQ(error_of(obj, "", small), "m.obj: line 16: the model needs more than the limit of 4096 bytes by here");
+    EXPECT_EQ(error_of(obj, "", small), "m.obj: line 14: the model needs more than the limit of 4096 bytes by here");
 }
 
 TEST_F(ObjLoader, HugePolygonIsRefused) {
