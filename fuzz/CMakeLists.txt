@@ -8,7 +8,8 @@ endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake)
 # Compiled once (it is the slowest file of the build) and linked into every target.
 add_library(vkphong_fuzz_deps OBJECT instrumented_deps.cpp)
-target_link_libraries(vkphong_fuzz_deps PRIVATE tinygltf nlohmann_json::nlohmann_json PkgConfig::STB)
+target_link_libraries(vkphong_fuzz_deps PRIVATE tinygltf nlohmann_json::nlohmann_json PkgConfig::STB
+                      tinyobjloader::tinyobjloader)
 # stb_image's stbi__getn copies zero bytes from a null pointer on an empty IDAT chunk: undefined
 # by the letter of memcpy's contract, harmless in practice, and not ours to change. ASan still
 # checks every real access in stb.

@@ -6,8 +6,6 @@
 
 namespace fuzz {
 
-namespace {
-
 // Smaller than the defaults so that an input the loader accepts as within its limits still fits
 // libFuzzer's 2 GB RSS limit under ASan (whose shadow memory and quarantine multiply every
 // allocation); the checks exercised are the same, only the thresholds are lower.
@@ -18,8 +16,6 @@ scene::LoadOptions fuzz_options() {
     options.limits.max_nodes = 1u << 16;
     return options;
 }
-
-} // namespace
 
 void load_gltf_bytes(const char* name, const uint8_t* data, size_t size) {
     static const scene::LoadOptions options = fuzz_options();

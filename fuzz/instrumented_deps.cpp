@@ -7,3 +7,6 @@
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <tiny_gltf.h>
+// The same for tinyobjloader (libtinyobjloader.so), which parses the OBJ target's input.
+#define TINYOBJLOADER_IMPLEMENTATION
+#include <tiny_obj_loader.h>

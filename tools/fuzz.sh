@@ -5,7 +5,7 @@
 #   tools/fuzz.sh minimize TARGET CRASH_FILE           minimise a crasher into tests/fuzz-regressions/
 #   tools/fuzz.sh build                                only build
 #
-# TARGET is one of gltf_glb, gltf_json, scene_file, png. Seeds are read where they live (the test
+# TARGET is one of gltf_glb, gltf_json, scene_file, png, obj. Seeds are read where they live (the test
 # corpus when there is one: VKPHONG_CORPUS_DIR, default ../shared/corpus; the project's test data and
 # assets); inputs that add coverage accumulate in
 # build-fuzz/corpus/TARGET and crashers land in build-fuzz/artifacts/TARGET/. Extra arguments go
@@ -34,7 +34,7 @@ build_fuzzers() {
     cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
         -DVKPHONG_SANITIZE=ON -DVKPHONG_WERROR="${VKPHONG_WERROR:-OFF}" -DVKPHONG_FUZZ=ON >/dev/null
-    cmake --build "$build" --target fuzz_gltf_glb fuzz_gltf_json fuzz_scene_file fuzz_png
+    cmake --build "$build" --target fuzz_gltf_glb fuzz_gltf_json fuzz_scene_file fuzz_png fuzz_obj
 }
 
 # The corpus files named like $1, none when there is no corpus.
@@ -52,7 +52,8 @@ seeds() {
     gltf_json) corpus_files '*.gltf' && find "$root/assets/default_scene" -name '*.gltf' ;;
     scene_file) ls "$root"/tests/data/scenes_bad/*.json "$root/assets/default_scene/default_scene.json" ;;
     png) ls "$root"/tests/data/diff/*.png "$root"/assets/default_scene/*.png ;;
-    *) echo "unknown target '$1' (gltf_glb, gltf_json, scene_file, png)" >&2 && exit 2 ;;
+    obj) ls "$root"/tests/data/obj_models/*.fuzz ;;
+    *) echo "unknown target '$1' (gltf_glb, gltf_json, scene_file, png, obj)" >&2 && exit 2 ;;
     esac
 }
 
@@ -62,6 +63,7 @@ dictionary() {
     case $1 in
     gltf_glb | gltf_json) echo "-dict=$root/fuzz/gltf.dict" ;;
     scene_file) echo "-dict=$root/fuzz/scene.dict" ;;
+    obj) echo "-dict=$root/fuzz/obj.dict" ;;
     esac
 }
 

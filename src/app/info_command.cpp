@@ -187,7 +187,7 @@ void register_info_command(CLI::App& root, CommandAction& selected) {
     auto opts = std::make_shared<InfoOptions>();
     CLI::App* command = root.add_subcommand(
         "info", "what was loaded: nodes, meshes, primitives, triangles, materials, textures, tangents");
-    command->add_option("MODEL", opts->model, "glTF 2.0 file (.gltf or .glb); default: the built-in scene");
+    command->add_option("MODEL", opts->model, "glTF 2.0 file (.gltf or .glb) or OBJ file (.obj); default: the built-in scene");
     command->add_flag("--json", opts->json, "print one JSON object instead of text");
     command->add_flag("--recompute-tangents", opts->recompute_tangents,
                       "ignore TANGENT attributes and generate tangents for normal-mapped primitives");

@@ -44,7 +44,7 @@ const CLI::Validator finite_number(
 } // namespace
 
 void add_scene_options(CLI::App& command, SceneOptions& options, bool with_output) {
-    command.add_option("model", options.model, "glTF 2.0 model (.gltf or .glb); default: the built-in scene");
+    command.add_option("model", options.model, "glTF 2.0 model (.gltf or .glb) or OBJ model (.obj); default: the built-in scene");
     if (with_output) {
         command.add_option("-o,--output", options.output,
                            "PNG to write; with --frames N a pattern such as out_%04d.png");

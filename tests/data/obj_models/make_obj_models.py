@@ -12,6 +12,7 @@ panel.obj / panel.mtl / panel.gltf, in the XY plane facing +Z:
 panel.gltf holds the same triangles, UVs with the OBJ v flipped (1 - v), the normals the OBJ
 loader computes (+Z) and KHR_materials_specular materials with the same Kd, Ks and maps.
 panel_uv_unflipped.obj writes every v as 1 - v: rendered, it must differ (the UV flip matters).
+*.fuzz: the two OBJ files with their MTL in one input, the seeds of the obj fuzz target.
 """
 import base64
 import json
@@ -175,6 +176,10 @@ def main():
     write("panel_uv_unflipped.obj", obj_text(flip_v=True))
     write("panel.mtl", MTL)
     write("panel.gltf", json.dumps(gltf_document(), indent=1) + "\n")
+    # Seeds of the obj fuzz target (fuzz/fuzz_obj.cpp): the OBJ, a "#---mtl---" line, the MTL.
+    for name, flip_v in (("panel", False), ("panel_uv_unflipped", True)):
+        obj = obj_text(flip_v).replace("mtllib panel.mtl", "mtllib input.mtl")
+        write(name + ".fuzz", obj + "#---mtl---\n" + MTL)
 
 
 if __name__ == "__main__":
