@@ -12,6 +12,7 @@ panel.obj / panel.mtl / panel.gltf, in the XY plane facing +Z:
 panel.gltf holds the same triangles, UVs with the OBJ v flipped (1 - v), the normals the OBJ
 loader computes (+Z) and KHR_materials_specular materials with the same Kd, Ks and maps.
 panel_uv_unflipped.obj writes every v as 1 - v: rendered, it must differ (the UV flip matters).
+bad_index.obj, missing_map.obj/.mtl: an error and a warning for the command-line tests.
 *.fuzz: the two OBJ files with their MTL in one input, the seeds of the obj fuzz target.
 """
 import base64
@@ -176,6 +177,12 @@ def main():
     write("panel_uv_unflipped.obj", obj_text(flip_v=True))
     write("panel.mtl", MTL)
     write("panel.gltf", json.dumps(gltf_document(), indent=1) + "\n")
+    # For the command-line tests (tests/cmake/obj.cmake): a face past the last vertex, and a map
+    # that does not exist.
+    write("bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n")
+    write("missing_map.obj", "mtllib missing_map.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                             "usemtl m\nf 1/1 2/2 3/3\n")
+    write("missing_map.mtl", "newmtl m\nmap_Kd textures/nowhere.png\n")
     # Seeds of the obj fuzz target (fuzz/fuzz_obj.cpp): the OBJ, a "#---mtl---" line, the MTL.
     for name, flip_v in (("panel", False), ("panel_uv_unflipped", True)):
         obj = obj_text(flip_v).replace("mtllib panel.mtl", "mtllib input.mtl")
