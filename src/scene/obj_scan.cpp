@@ -1,5 +1,6 @@
 #include "scene/obj_scan.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -173,6 +174,28 @@ constexpr uint64_t BYTES_PER_NORMAL = 12;
 constexpr uint64_t BYTES_PER_FACE = 64;
 constexpr uint64_t BYTES_PER_CORNER = 12;
 constexpr uint64_t BYTES_PER_TRIANGLE = 3 * 12 + 12 + 3 * (sizeof(Vertex) + 4);
+// tinyobjloader's `t` (tag) extension: each statement allocates the int/real/string counts it
+// declares, up to 8192 of each, whatever the line holds.
+constexpr int64_t MAX_TAG_VALUES = 8192;
+constexpr uint64_t BYTES_PER_TAG_VALUE = 4 + 4 + 32;
+
+// The bytes a `t NAME INTS/REALS/STRINGS` statement makes tinyobjloader allocate.
+uint64_t tag_bytes(const LineChecker& check, const std::vector<std::string_view>& w) {
+    uint64_t values = 0;
+    const std::string_view written = w.size() > 2 ? w[2] : std::string_view();
+    std::string_view sizes = written;
+    for (size_t part = 0; !sizes.empty() && part < 3; ++part) {
+        std::string_view text = sizes.substr(0, sizes.find('/'));
+        int32_t count = 0;
+        auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), count);
+        if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+            check.fail("t needs its sizes as INTS/REALS/STRINGS, got " + quoted(written));
+        }
+        values += uint64_t(std::clamp<int64_t>(count, 0, MAX_TAG_VALUES));
+        sizes = text.size() < sizes.size() ? sizes.substr(text.size() + 1) : std::string_view();
+    }
+    return 64 + values * BYTES_PER_TAG_VALUE;
+}
 
 } // namespace
 
@@ -223,6 +246,8 @@ ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadL
                 check.fail("s needs 'off' or a smoothing group number");
             }
             summary.smoothing_statements = true;
+        } else if (key == "t") {
+            bytes += tag_bytes(check, w);
         }
         if (bytes > limits.max_total_bytes) {
             check.fail("the model needs more than the limit of " + std::to_string(limits.max_total_bytes) +

@@ -24,7 +24,7 @@ struct ObjSummary {
 // corners are v, v/vt, v//vn or v/vt/vn with each index in range (negative: relative to the ones
 // above); a face has 3 to MAX_FACE_CORNERS corners; `s` is off or a number. Fails with
 // "FILE: line N: problem", also at the line where what the model will need first exceeds
-// limits.max_total_bytes.
+// limits.max_total_bytes (tinyobjloader's `t` tags included, whose sizes it allocates as given).
 ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadLimits& limits);
 
 // What an MTL material states itself; tinyobjloader leaves an absent colour at 0.

@@ -275,6 +275,18 @@ TEST_F(ObjLoader, GiganticModelIsRefusedAtTheLineThatCrossesTheLimit) {
     EXPECT_EQ(error_of(obj, "", small), "m.obj: line 14: the model needs more than the limit of 4096 bytes by here");
 }
 
+TEST_F(ObjLoader, TagSizesCountTowardTheLimit) {
+    // Each line makes tinyobjloader allocate 3 x 8192 values, however short the line.
+    scene::LoadOptions small;
+    small.limits.max_total_bytes = 1u << 20;
+    std::string obj = TRIANGLE;
+    for (int i = 0; i < 10; ++i) {
+        obj += "t crease 8192/8192/8192\n";
+    }
+    EXPECT_EQ(error_of(obj, "", small), "m.obj: line 5: the model needs more than the limit of 1048576 bytes by here");
+    EXPECT_EQ(error_of(TRIANGLE + "t crease 2/x\n"), "m.obj: line 4: t needs its sizes as INTS/REALS/STRINGS, got '2/x'");
+}
+
 TEST_F(ObjLoader, HugePolygonIsRefused) {
     std::string obj = TRIANGLE + "f";
     for (int i = 0; i < 1025; ++i) {
