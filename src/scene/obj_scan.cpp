@@ -175,7 +175,8 @@ constexpr uint64_t BYTES_PER_FACE = 64;
 constexpr uint64_t BYTES_PER_CORNER = 12;
 constexpr uint64_t BYTES_PER_TRIANGLE = 3 * 12 + 12 + 3 * (sizeof(Vertex) + 4);
 // tinyobjloader's `t` (tag) extension: each statement allocates the int/real/string counts it
-// declares, up to 8192 of each, whatever the line holds.
+// declares, up to 8192 of each, whatever the line holds, and every shape (`o`, `g`) ends with a
+// copy of all the tags above it.
 constexpr int64_t MAX_TAG_VALUES = 8192;
 constexpr uint64_t BYTES_PER_TAG_VALUE = 4 + 4 + 32;
 
@@ -204,6 +205,7 @@ ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadL
     Counts above;
     ObjSummary summary;
     uint64_t bytes = 0;
+    uint64_t tags = 0; // bytes of the tags so far, which each later shape copies
     Lines lines(text);
     LineChecker check(ctx, lines);
     std::string_view line;
@@ -247,9 +249,14 @@ ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadL
             }
             summary.smoothing_statements = true;
         } else if (key == "t") {
-            bytes += tag_bytes(check, w);
+            uint64_t tags_before = tags;
+            tags += tag_bytes(check, w);
+            bytes += tags - tags_before;
+        } else if (key == "o" || key == "g") {
+            bytes += tags;
         }
-        if (bytes > limits.max_total_bytes) {
+        // The last shape's copy of the tags is made at the end of the file: counted on every line.
+        if (bytes + tags > limits.max_total_bytes) {
             check.fail("the model needs more than the limit of " + std::to_string(limits.max_total_bytes) +
                        " bytes by here");
         }

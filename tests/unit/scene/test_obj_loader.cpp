@@ -276,14 +276,15 @@ TEST_F(ObjLoader, GiganticModelIsRefusedAtTheLineThatCrossesTheLimit) {
 }
 
 TEST_F(ObjLoader, TagSizesCountTowardTheLimit) {
-    // Each line makes tinyobjloader allocate 3 x 8192 values, however short the line.
+    // Each line makes tinyobjloader allocate 3 x 8192 values however short it is, and the shape
+    // copies them: the first line already needs about 2 MB.
     scene::LoadOptions small;
     small.limits.max_total_bytes = 1u << 20;
     std::string obj = TRIANGLE;
     for (int i = 0; i < 10; ++i) {
         obj += "t crease 8192/8192/8192\n";
     }
-    EXPECT_EQ(error_of(obj, "", small), "m.obj: line 5: the model needs more than the limit of 1048576 bytes by here");
+    EXPECT_EQ(error_of(obj, "", small), "m.obj: line 4: the model needs more than the limit of 1048576 bytes by here");
     EXPECT_EQ(error_of(TRIANGLE + "t crease 2/x\n"), "m.obj: line 4: t needs its sizes as INTS/REALS/STRINGS, got '2/x'");
 }
 
