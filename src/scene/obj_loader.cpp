@@ -60,7 +60,7 @@ public:
             return false;
         }
         std::string text(bytes->begin(), bytes->end());
-        obj::MtlFile file{ctx.file_name, std::filesystem::path(written).parent_path(), obj::scan_mtl(ctx, text)};
+        obj::MtlFile file{ctx.file_name, std::filesystem::path(written).parent_path(), obj::scan_mtl(ctx, text, options_.limits)};
         size_t first = materials->size();
         std::istringstream in(std::move(text));
         std::string mtl_warn;

@@ -174,6 +174,7 @@ constexpr uint64_t BYTES_PER_NORMAL = 12;
 constexpr uint64_t BYTES_PER_FACE = 64;
 constexpr uint64_t BYTES_PER_CORNER = 12;
 constexpr uint64_t BYTES_PER_TRIANGLE = 3 * 12 + 12 + 3 * (sizeof(Vertex) + 4);
+constexpr uint64_t BYTES_PER_MATERIAL = 4096; // tinyobjloader's material_t with its strings, and ours
 // tinyobjloader's `t` (tag) extension: each statement allocates the int/real/string counts it
 // declares, up to 8192 of each, whatever the line holds, and every shape (`o`, `g`) ends with a
 // copy of all the tags above it.
@@ -264,7 +265,7 @@ ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadL
     return summary;
 }
 
-std::vector<MtlStatements> scan_mtl(const gltf::Context& ctx, std::string_view text) {
+std::vector<MtlStatements> scan_mtl(const gltf::Context& ctx, std::string_view text, const LoadLimits& limits) {
     // tinyobjloader keeps a material per `newmtl` and, when there is none, the unnamed one that
     // statements before any `newmtl` describe.
     std::vector<MtlStatements> out(1);
@@ -281,6 +282,10 @@ std::vector<MtlStatements> scan_mtl(const gltf::Context& ctx, std::string_view t
         if (key == "newmtl" && w.size() > 1) {
             if (named) {
                 out.emplace_back();
+                if (out.size() * BYTES_PER_MATERIAL > limits.max_total_bytes) {
+                    check.fail("the materials need more than the limit of " +
+                               std::to_string(limits.max_total_bytes) + " bytes by here");
+                }
             } else {
                 out[0] = {};
             }

@@ -36,7 +36,8 @@ struct MtlStatements {
 };
 
 // One entry per material tinyobjloader will make from this file, in its order, after checking that
-// the numbers of Ka, Kd, Ks, Ke, Ns, Ni, d and Tr are finite floats ("FILE: line N: problem").
-std::vector<MtlStatements> scan_mtl(const gltf::Context& ctx, std::string_view text);
+// the numbers of Ka, Kd, Ks, Ke, Ns, Ni, d and Tr are finite floats ("FILE: line N: problem") and
+// that the materials fit limits.max_total_bytes.
+std::vector<MtlStatements> scan_mtl(const gltf::Context& ctx, std::string_view text, const LoadLimits& limits);
 
 } // namespace scene::obj

@@ -288,6 +288,13 @@ TEST_F(ObjLoader, TagSizesCountTowardTheLimit) {
     EXPECT_EQ(error_of(TRIANGLE + "t crease 2/x\n"), "m.obj: line 4: t needs its sizes as INTS/REALS/STRINGS, got '2/x'");
 }
 
+TEST_F(ObjLoader, TooManyMaterialsAreRefused) {
+    scene::LoadOptions small;
+    small.limits.max_total_bytes = 4096 * 3;
+    EXPECT_EQ(error_of("mtllib m.mtl\n" + TRIANGLE, "newmtl a\nnewmtl b\nnewmtl c\nnewmtl d\n", small),
+              "m.mtl: line 4: the materials need more than the limit of 12288 bytes by here");
+}
+
 TEST_F(ObjLoader, HugePolygonIsRefused) {
     std::string obj = TRIANGLE + "f";
     for (int i = 0; i < 1025; ++i) {
