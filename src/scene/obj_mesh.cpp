@@ -48,15 +48,16 @@ public:
 
     double tangents_ms = 0;
 
-    // Sums the (area-weighted) face normals of every smoothing group at each position.
+    // Sums the (area-weighted) face normals of every smoothing group at each position, over the
+    // faces that need them: those with a corner the file gives no normal.
     void accumulate(const tinyobj::shape_t& shape) {
         check(shape);
         for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
             uint32_t group = group_of(shape, f);
-            if (group == 0) {
+            const tinyobj::index_t* tri = &shape.mesh.indices[3 * f];
+            if (group == 0 || (tri[0].normal_index >= 0 && tri[1].normal_index >= 0 && tri[2].normal_index >= 0)) {
                 continue;
             }
-            const tinyobj::index_t* tri = &shape.mesh.indices[3 * f];
             glm::vec3 n = face_normal(tri);
             for (int k = 0; k < 3; ++k) {
                 smooth_[smooth_key(tri[k].vertex_index, group)] += n;

@@ -20,12 +20,13 @@ public:
         if (pos_ >= text_.size()) {
             return false;
         }
-        size_t end = text_.find_first_of("\r\n", pos_);
-        if (end == std::string_view::npos) {
-            end = text_.size();
+        // One pass per character: string_view::find_first_of calls memchr on the set per character.
+        size_t end = pos_;
+        size_t nul = std::string_view::npos;
+        for (; end < text_.size() && text_[end] != '\n' && text_[end] != '\r'; ++end) {
+            nul = text_[end] == '\0' && nul == std::string_view::npos ? end : nul;
         }
-        line = text_.substr(pos_, end - pos_);
-        line = line.substr(0, line.find('\0'));
+        line = text_.substr(pos_, std::min(end, nul) - pos_);
         pos_ = end + (end + 1 < text_.size() && text_[end] == '\r' && text_[end + 1] == '\n' ? 2 : 1);
         ++number_;
         return true;
@@ -38,9 +39,10 @@ private:
     uint64_t number_ = 0;
 };
 
-// The space- and tab-separated words of a line (tinyobjloader's IS_SPACE).
-std::vector<std::string_view> words(std::string_view line) {
-    std::vector<std::string_view> out;
+// The space- and tab-separated words of a line (tinyobjloader's IS_SPACE), into `out`, which is
+// reused from line to line so that a scan does not allocate per line.
+void split_words(std::string_view line, std::vector<std::string_view>& out) {
+    out.clear();
     size_t i = 0;
     while (i < line.size()) {
         i = line.find_first_not_of(" \t", i);
@@ -52,7 +54,6 @@ std::vector<std::string_view> words(std::string_view line) {
         out.push_back(line.substr(i, end - i));
         i = end;
     }
-    return out;
 }
 
 std::string quoted(std::string_view word) {
@@ -108,8 +109,9 @@ Counts count_vertices(std::string_view text) {
     Counts counts;
     Lines lines(text);
     std::string_view line;
+    std::vector<std::string_view> w;
     while (lines.next(line)) {
-        std::vector<std::string_view> w = words(line);
+        split_words(line, w);
         if (!w.empty()) {
             counts.positions += w[0] == "v" ? 1 : 0;
             counts.texcoords += w[0] == "vt" ? 1 : 0;
@@ -210,8 +212,9 @@ ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadL
     Lines lines(text);
     LineChecker check(ctx, lines);
     std::string_view line;
+    std::vector<std::string_view> w;
     while (lines.next(line)) {
-        std::vector<std::string_view> w = words(line);
+        split_words(line, w);
         if (w.empty()) {
             continue;
         }
@@ -273,8 +276,9 @@ std::vector<MtlStatements> scan_mtl(const gltf::Context& ctx, std::string_view t
     Lines lines(text);
     LineChecker check(ctx, lines);
     std::string_view line;
+    std::vector<std::string_view> w;
     while (lines.next(line)) {
-        std::vector<std::string_view> w = words(line);
+        split_words(line, w);
         if (w.empty()) {
             continue;
         }
