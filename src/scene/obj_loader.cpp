@@ -91,17 +91,19 @@ std::vector<std::optional<gltf::EncodedImage>> fetch_images(gltf::Context& ctx,
     std::vector<std::optional<gltf::EncodedImage>> encoded(sources.size());
     for (size_t i = 0; i < sources.size(); ++i) {
         const obj::ImageSource& source = sources[i];
+        gltf::Context mtl_ctx;
+        mtl_ctx.file_name = source.mtl;
         std::optional<std::vector<uint8_t>> bytes;
         if (source.file) {
-            bytes = gltf::read_file(ctx, source.where, *source.file, options.limits.max_total_bytes);
+            bytes = gltf::read_file(mtl_ctx, source.use, *source.file, options.limits.max_total_bytes);
         }
         if (!bytes) {
-            ctx.warnings.push_back(source.where + ": " +
-                                   (source.file ? "cannot read '" + source.written + "'"
-                                                : "'" + source.written +
-                                                      "' is outside the model's folder (--allow-external-uris "
-                                                      "allows it)") +
-                                   "; using a neutral 1x1 image");
+            mtl_ctx.warn(source.use, (source.file ? "cannot read '" + source.written + "'"
+                                                  : "'" + source.written +
+                                                        "' is outside the model's folder (--allow-external-uris "
+                                                        "allows it)") +
+                                         "; using a neutral 1x1 image");
+            ctx.warnings.push_back(std::move(mtl_ctx.warnings.front()));
             continue;
         }
         encoded[i].emplace();

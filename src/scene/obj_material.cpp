@@ -29,7 +29,7 @@ public:
         Material mat;
         mat.name = m.name;
         mat.workflow = SpecularWorkflow::Phong;
-        std::string where = file.name + ": material '" + m.name + "'";
+        std::string where = "material '" + m.name + "'";
         mat.diffuse = ref(m.diffuse_texname, true, file, where + ": map_Kd");
         mat.specular = ref(m.specular_texname, true, file, where + ": map_Ks");
         mat.emissive = ref(m.emissive_texname, true, file, where + ": map_Ke");
@@ -40,7 +40,7 @@ public:
                           : ref(m.bump_texname, false, file, where + ": map_Bump");
         mat.normal_scale = float(norm ? m.normal_texopt.bump_multiplier : m.bump_texopt.bump_multiplier);
         if (!std::isfinite(mat.normal_scale)) {
-            throw base::InputError(where + ": -bm is not a finite number");
+            throw base::InputError(file.name + ": " + where + ": -bm is not a finite number");
         }
         // An absent Kd leaves the map alone (white); an absent Ks or Ke is none unless a map gives it.
         glm::vec3 kd = said.kd ? colour(m.diffuse) : glm::vec3(1.0f);
@@ -73,7 +73,7 @@ private:
             image.source = "file " + written;
             out_.images.push_back(std::move(image));
             out_.textures.push_back(Texture{uint32_t(out_.images.size() - 1), Sampler{}});
-            sources.push_back(ImageSource{path, written, where});
+            sources.push_back(ImageSource{path, written, file.name, where});
         }
         r.texture = it->second;
         Image& image = out_.images[out_.textures[size_t(r.texture)].image];

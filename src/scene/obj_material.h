@@ -21,11 +21,12 @@ struct MtlFile {
 };
 
 // Where image i's bytes are: nullopt when the map's path leaves the model's folder (refused).
-// `where` names the first use, "FILE.mtl: material 'm': map_Kd", for the warning if unreadable.
+// mtl and use name its first use ("m.mtl", "material 'm': map_Kd") for messages.
 struct ImageSource {
     std::optional<std::filesystem::path> file;
     std::string written; // the path as the MTL file wrote it
-    std::string where;
+    std::string mtl;
+    std::string use;
 };
 
 // Appends out.materials (one per tinyobjloader material), out.images and out.textures (one per
