@@ -8,7 +8,7 @@
 #include "app/assets.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "scene/gltf_loader.h"
+#include "scene/model_loader.h"
 
 namespace app {
 
@@ -27,6 +27,8 @@ const char* workflow_name(scene::SpecularWorkflow w) {
         return "specular-glossiness";
     case scene::SpecularWorkflow::SpecularExtension:
         return "specular-extension";
+    case scene::SpecularWorkflow::Phong:
+        return "phong";
     default:
         return "metallic-roughness";
     }
@@ -177,7 +179,7 @@ int run_info(const InfoOptions& opts) {
     load.allow_external_uris = opts.allow_external_uris;
     std::filesystem::path path =
         opts.model.empty() ? default_model_path() : std::filesystem::path(opts.model);
-    nlohmann::json description = describe(scene::load_gltf(path, load));
+    nlohmann::json description = describe(scene::load_model(path, load));
     if (opts.json) {
         std::cout << description.dump(2) << "\n";
     } else {
@@ -193,7 +195,8 @@ void register_info_command(CLI::App& root, CommandAction& selected) {
     CLI::App* command = root.add_subcommand(
         "info", "what was loaded: format, extensions, compression, nodes, meshes, primitives, triangles, "
                 "materials, textures, tangents");
-    command->add_option("MODEL", opts->model, "glTF 2.0 file (.gltf or .glb); default: the built-in scene");
+    command->add_option("MODEL", opts->model,
+                        "glTF 2.0 file (.gltf or .glb) or OBJ file (.obj); default: the built-in scene");
     command->add_flag("--json", opts->json, "print one JSON object instead of text");
     command->add_flag("--recompute-tangents", opts->recompute_tangents,
                       "ignore TANGENT attributes and generate tangents for normal-mapped primitives");

@@ -44,7 +44,7 @@ const CLI::Validator finite_number(
 } // namespace
 
 void add_scene_options(CLI::App& command, SceneOptions& options, bool with_output) {
-    command.add_option("model", options.model, "glTF 2.0 model (.gltf or .glb); default: the built-in scene");
+    command.add_option("model", options.model, "glTF 2.0 model (.gltf or .glb) or OBJ model (.obj); default: the built-in scene");
     if (with_output) {
         command.add_option("-o,--output", options.output,
                            "PNG to write; with --frames N a pattern such as out_%04d.png");
@@ -117,7 +117,7 @@ LoadedScene load_scene(const SceneOptions& options) {
     scene::LoadOptions load_options;
     load_options.recompute_tangents = options.recompute_tangents;
     load_options.allow_external_uris = options.allow_external_uris;
-    loaded.model = scene::load_gltf(model_path, load_options, &loaded.load_timings);
+    loaded.model = scene::load_model(model_path, load_options, &loaded.load_timings);
     for (const std::string& warning : loaded.model.warnings)
         std::cerr << "warning: " << warning << "\n";
 

@@ -19,17 +19,13 @@ namespace scene::gltf {
 
 namespace {
 
-struct Encoded {
-    std::vector<uint8_t> owned;
-    std::span<const uint8_t> bytes; // into owned or into a tinygltf buffer
-};
-
 // The image's encoded bytes, or nullopt (with a warning) when they cannot be had.
-std::optional<Encoded> fetch(Context& ctx, const tinygltf::Model& model, size_t index,
+std::optional<EncodedImage> fetch(Context& ctx, const tinygltf::Model& model, size_t index,
                              const std::filesystem::path& model_dir, const LoadOptions& options) {
     const tinygltf::Image& image = model.images[index];
     std::string path = item("images", index);
-    Encoded out;
+    EncodedImage out;
+    out.mime_type = image.mimeType;
     if (image.bufferView >= 0) {
         const tinygltf::BufferView& view = model.bufferViews[size_t(image.bufferView)];
         const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
@@ -122,7 +118,7 @@ void fill_fallback(Image& image, bool normal_map) {
         normal_map ? std::vector<uint8_t>{128, 128, 255, 255} : std::vector<uint8_t>{255, 255, 255, 255};
 }
 
-void decode_one(const Encoded& encoded, Codec codec, Image& image, bool& ok) {
+void decode_one(const EncodedImage& encoded, Codec codec, Image& image, bool& ok) {
     if (codec == Codec::Webp) {
         std::optional<std::vector<uint8_t>> rgba =
             image::decode_webp(encoded.bytes, image::WebpSize{image.width, image.height});
@@ -171,21 +167,28 @@ uint32_t texture_image(const Context& ctx, const tinygltf::Model& model, size_t 
 
 void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesystem::path& model_dir,
                    const LoadOptions& options, uint64_t bytes_used, Model& out) {
+    std::vector<std::optional<EncodedImage>> encoded(out.images.size());
+    for (size_t i = 0; i < out.images.size(); ++i) {
+        encoded[i] = fetch(ctx, model, i, model_dir, options);
+    }
+    decode_fetched_images(ctx, encoded, options, bytes_used, out);
+}
+
+void decode_fetched_images(Context& ctx, std::vector<std::optional<EncodedImage>>& encoded,
+                           const LoadOptions& options, uint64_t bytes_used, Model& out) {
     std::vector<bool> normal_map(out.images.size(), false);
     for (const Material& m : out.materials) {
         if (m.normal.valid()) {
             normal_map[out.textures[size_t(m.normal.texture)].image] = true;
         }
     }
-    std::vector<std::optional<Encoded>> encoded(out.images.size());
     std::vector<Codec> codec(out.images.size(), Codec::Stb);
     for (size_t i = 0; i < out.images.size(); ++i) {
-        encoded[i] = fetch(ctx, model, i, model_dir, options);
         if (!encoded[i]) {
             continue;
         }
         bool used = out.images[i].used_as_srgb || out.images[i].used_as_linear;
-        const std::string& mime_type = model.images[i].mimeType;
+        const std::string& mime_type = encoded[i]->mime_type;
         // Check the header's claims before any pixel memory is allocated.
         std::span<const uint8_t> bytes = encoded[i]->bytes;
         if (is_ktx2(bytes, mime_type)) {

@@ -69,6 +69,7 @@ enum class SpecularWorkflow {
     SpecularGlossiness, // KHR_materials_pbrSpecularGlossiness: specular map rgb = Ks, a = glossiness
     SpecularExtension,  // KHR_materials_specular: specular map rgb = Ks
     MetallicRoughness,  // core: specular map = metallicRoughnessTexture (g roughness, b metallic)
+    Phong,              // OBJ/MTL: Kd, Ks (specular map rgb = Ks) and an explicit exponent (shininess)
 };
 
 struct Material {
@@ -77,6 +78,7 @@ struct Material {
     glm::vec4 diffuse_factor{1.0f};  // Kd factor, linear RGBA
     glm::vec3 specular_factor{1.0f}; // Ks factor (spec-gloss and specular extension)
     float glossiness_factor = 1.0f;  // spec-gloss
+    float shininess = 32.0f;         // Phong: the specular exponent (MTL Ns)
     float metallic_factor = 1.0f;
     float roughness_factor = 1.0f;
     glm::vec3 emissive_factor{0.0f};
@@ -143,7 +145,7 @@ struct Camera {
 
 // What the file is and what it declared (`vkphong info`); every loader fills it.
 struct SourceInfo {
-    std::string format; // "glTF" or "GLB" for the glTF loader
+    std::string format; // "glTF" or "GLB" for the glTF loader, "OBJ" for the OBJ loader
     std::vector<std::string> extensions_used;     // as the file lists them (glTF extensionsUsed)
     std::vector<std::string> extensions_required; // glTF extensionsRequired
     // Compressed encodings the file uses, from this list in this order: "draco"
