@@ -264,9 +264,9 @@ TEST_F(GltfLoader, PercentEncodedAndRawSpaces) {
 
 TEST_F(GltfLoader, UnsupportedRequiredExtensionNamed) {
     Doc doc;
-    doc.gltf["extensionsRequired"] = {"KHR_texture_transform", "KHR_draco_mesh_compression"};
+    doc.gltf["extensionsRequired"] = {"KHR_texture_transform", "KHR_techniques_webgl"};
     EXPECT_EQ(error_of(write(doc, true, "x.gltf")),
-              "x.gltf: extensionsRequired: unsupported extension KHR_draco_mesh_compression");
+              "x.gltf: extensionsRequired: unsupported extension KHR_techniques_webgl");
 }
 
 TEST_F(GltfLoader, NodeLimit) {
