@@ -157,6 +157,7 @@ protected:
     // Two meshes over the quad: positions SHORT (no filter) and FLOAT (EXPONENTIAL), normals BYTE
     // normalized (OCTAHEDRAL), texture coordinates SHORT normalized (QUATERNION, read as the
     // quaternions' x and y), indices in TRIANGLES mode as USHORT and INDICES mode as UINT.
+    // bufferViews 0..5 are made in this order: the rule tests name them by index.
     MeshoptDoc quad_doc(const char* extension = "EXT_meshopt_compression") {
         MeshoptDoc doc;
         doc.extension = extension;
@@ -169,19 +170,18 @@ protected:
         quats_ = filtered(
             4, 8, [](uint8_t* out) { meshopt_encodeFilterQuat(out, 4, 8, 12, QUATERNIONS.data()); },
             [](uint8_t* out) { meshopt_decodeFilterQuat(out, 4, 8); });
-        int pos = doc.accessor(doc.view(encode_attributes(bytes_of(SHORT_POSITIONS), 8), 4, 8, "ATTRIBUTES"),
-                               SHORT, "VEC3", 4);
-        int normal =
-            doc.accessor(doc.view(encode_attributes(normals_.encoded, 4), 4, 4, "ATTRIBUTES", "OCTAHEDRAL"),
-                         BYTE, "VEC3", 4, true);
+        // Four vertices of `stride` bytes, compressed in mode ATTRIBUTES with `filter`.
+        auto attribute = [&](const std::vector<uint8_t>& raw, size_t stride, const char* filter,
+                             int component_type, const char* type, bool normalized) {
+            return doc.accessor(doc.view(encode_attributes(raw, stride), 4, stride, "ATTRIBUTES", filter),
+                                component_type, type, 4, normalized);
+        };
+        int pos = attribute(bytes_of(SHORT_POSITIONS), 8, "NONE", SHORT, "VEC3", false);
+        int normal = attribute(normals_.encoded, 4, "OCTAHEDRAL", BYTE, "VEC3", true);
         int tri = doc.accessor(doc.view(encode_triangles(QUAD, 4), 6, 2, "TRIANGLES", "NONE", false), USHORT,
                                "SCALAR", 6);
-        int fpos =
-            doc.accessor(doc.view(encode_attributes(floats_.encoded, 12), 4, 12, "ATTRIBUTES", "EXPONENTIAL"),
-                         FLOAT, "VEC3", 4);
-        int uv =
-            doc.accessor(doc.view(encode_attributes(quats_.encoded, 8), 4, 8, "ATTRIBUTES", "QUATERNION"),
-                         SHORT, "VEC2", 4, true);
+        int fpos = attribute(floats_.encoded, 12, "EXPONENTIAL", FLOAT, "VEC3", false);
+        int uv = attribute(quats_.encoded, 8, "QUATERNION", SHORT, "VEC2", true);
         int seq = doc.accessor(doc.view(encode_sequence(QUAD, 4), 6, 4, "INDICES", "NONE", false), UINT,
                                "SCALAR", 6);
         doc.gltf["meshes"] = {
