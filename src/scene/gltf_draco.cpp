@@ -201,6 +201,11 @@ public:
             tinygltf::Accessor out = model_.accessors[size_t(a.accessor)];
             uint8_t* dst = add_view(out, element_size(out) * out.count);
             write_attribute(*a.source, out, mesh->num_points(), dst, path + ".attributes." + a.name);
+            if (!out.minValues.empty() && !out.maxValues.empty()) {
+                // The file's min/max describe the values before Draco quantised them; the new
+                // accessor holds the decoded ones, so the spec's bounds check compares like with like.
+                set_bounds_from_data(out, dst);
+            }
             prim.attributes[a.name] = add_accessor(std::move(out));
         }
         uint8_t* dst = add_view(indices, indices.count * component_size(indices.componentType));
@@ -220,6 +225,18 @@ public:
 
 private:
     static uint64_t aligned(uint64_t bytes) { return (bytes + 3) & ~uint64_t(3); }
+    // min and max of the tightly packed elements at `data`, as stored (before normalization).
+    static void set_bounds_from_data(tinygltf::Accessor& acc, const uint8_t* data) {
+        size_t n = size_t(component_count(acc.type));
+        uint64_t size = component_size(acc.componentType);
+        acc.minValues.assign(n, std::numeric_limits<double>::infinity());
+        acc.maxValues.assign(n, -std::numeric_limits<double>::infinity());
+        for (size_t i = 0; i < acc.count * n; ++i) {
+            double v = decode_component(data + i * size, acc.componentType, false);
+            acc.minValues[i % n] = std::min(acc.minValues[i % n], v);
+            acc.maxValues[i % n] = std::max(acc.maxValues[i % n], v);
+        }
+    }
     static uint64_t element_size(const tinygltf::Accessor& acc) {
         return component_size(acc.componentType) * uint64_t(component_count(acc.type));
     }

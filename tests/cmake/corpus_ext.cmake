@@ -8,6 +8,12 @@ set(VKPHONG_COMPRESSED_MATCHES
   "DamagedHelmet_draco|DamagedHelmet_draco.glb|gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf"
   "BoxTextured_draco|BoxTextured_draco.glb|assimp_BoxTextured-glTF/BoxTextured.gltf"
   "2CylinderEngine_draco|2CylinderEngine_draco.glb|assimp_2CylinderEngine-glTF-Binary/2CylinderEngine.glb"
+  "DamagedHelmet_meshopt|DamagedHelmet_meshopt.glb|gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf"
+  "BoxTextured_meshopt|BoxTextured_meshopt.glb|assimp_BoxTextured-glTF/BoxTextured.gltf"
+  "2CylinderEngine_meshopt_high|2CylinderEngine_meshopt_high.glb|assimp_2CylinderEngine-glTF-Binary/2CylinderEngine.glb"
+  "AnimatedMorphCube_meshopt|AnimatedMorphCube_meshopt.glb|assimp_AnimatedMorphCube/AnimatedMorphCube.gltf"
+  "DamagedHelmet_webp|DamagedHelmet_webp.glb|gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf"
+  "BoxTextured_webp|BoxTextured_webp.glb|assimp_BoxTextured-glTF/BoxTextured.gltf"
 )
 
 set(names)

@@ -481,6 +481,8 @@ protected:
             ids[name] = encoded.ids.at(name);
             accessors.push_back({{"componentType", FLOAT}, {"count", Grid::VERTICES}, {"type", "VEC3"}});
         }
+        accessors[1]["min"] = {0.0, 0.0, 0.0}; // POSITION's bounds, which the spec requires
+        accessors[1]["max"] = {1.0, 0.5, 0.5};
         json views = json::array({{{"buffer", 0}, {"byteLength", encoded.bytes.size()}}});
         if (!fallback.empty()) {
             views.push_back({{"buffer", 0}, {"byteOffset", padded()}, {"byteLength", fallback.size() * 4}});

@@ -1,5 +1,6 @@
 // EXT_/KHR_meshopt_compression: files whose bytes are made here with libmeshoptimizer's encoders,
 // loaded and compared with the values that went in; and each rule of the extension broken once.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -184,6 +185,15 @@ protected:
         int uv = attribute(quats_.encoded, 8, "QUATERNION", SHORT, "VEC2", true);
         int seq = doc.accessor(doc.view(encode_sequence(QUAD, 4), 6, 4, "INDICES", "NONE", false), UINT,
                                "SCALAR", 6);
+        // POSITION's bounds, which the spec requires: of the stored (decoded) values.
+        doc.gltf["accessors"][size_t(pos)]["min"] = {0, 0, 0};
+        doc.gltf["accessors"][size_t(pos)]["max"] = {100, 200, 0};
+        std::vector<float> fxyz(12);
+        std::memcpy(fxyz.data(), floats_.decoded.data(), 48);
+        for (size_t c = 0; c < 3; ++c) {
+            doc.gltf["accessors"][size_t(fpos)]["min"][c] = std::min({fxyz[c], fxyz[3 + c], fxyz[6 + c], fxyz[9 + c]});
+            doc.gltf["accessors"][size_t(fpos)]["max"][c] = std::max({fxyz[c], fxyz[3 + c], fxyz[6 + c], fxyz[9 + c]});
+        }
         doc.gltf["meshes"] = {
             {{"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", normal}}}, {"indices", tri}}}}},
             {{"primitives",
