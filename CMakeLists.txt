@@ -105,7 +105,7 @@ endfunction()
 add_library(vkphong_interface INTERFACE)
 target_include_directories(vkphong_interface INTERFACE shaders_glsl)
 
-# The input-error type that image, scene and app throw and catch.
+# The input-error type that image, scene and app throw and catch; output files and stop signals.
 vkphong_layer(base)
 
 vkphong_layer(image)
@@ -182,13 +182,14 @@ foreach(dir ${VKPHONG_TARGET_DIRS})
 endforeach()
 
 # layers.NAME: a file compiled with layer NAME's include directories can include a header of each
-# layer it may use and of no other (cmake/check_layer_includes.cmake). base has no sources and
-# app may use everything, so neither has a test.
+# layer it may use and of no other (cmake/check_layer_includes.cmake). app may use everything, so
+# it has no test.
+set(VKPHONG_LAYER_USES_base)
 set(VKPHONG_LAYER_USES_image base)
 set(VKPHONG_LAYER_USES_scene base image)
 set(VKPHONG_LAYER_USES_vk)
 set(VKPHONG_LAYER_USES_render base scene vk)
-foreach(layer image scene vk render)
+foreach(layer base image scene vk render)
   set(hidden ${VKPHONG_LAYERS})
   list(REMOVE_ITEM hidden ${layer} ${VKPHONG_LAYER_USES_${layer}})
   add_test(NAME layers.${layer}

@@ -9,6 +9,7 @@
 #include "app/exit_codes.h"
 #include "app/scene_options.h"
 #include "base/input_error.h"
+#include "base/stop_signal.h"
 #include "vk/check.h"
 
 namespace app {
@@ -16,7 +17,7 @@ namespace app {
 int run(int argc, const char* const* argv) {
     CLI::App root{"vkphong: a Vulkan port of a LearnOpenGL-style Phong renderer for glTF 2.0 models.\n"
                   "Exit codes: 0 ok, 1 images differ (diff), 2 bad input, 3 validation errors, "
-                  "4 no usable Vulkan device or a Vulkan failure.",
+                  "4 no usable Vulkan device or a Vulkan failure, 130/143 stopped by SIGINT/SIGTERM.",
                   "vkphong"};
     root.set_version_flag("--version", "vkphong " VKPHONG_VERSION);
     root.require_subcommand(1);
@@ -35,9 +36,13 @@ int run(int argc, const char* const* argv) {
         std::cerr << "error: " << e.what() << " (see vkphong --help)\n";
         return EXIT_BAD_INPUT;
     }
+    base::install_signal_handlers();
     // Every failure becomes one "error:" line and a documented exit code (docs/command-line.md).
     try {
         return selected();
+    } catch (const base::Stopped& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return EXIT_STOPPED_BY_SIGNAL + e.signal();
     } catch (const base::InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
         return EXIT_BAD_INPUT;

@@ -4,12 +4,15 @@
 #include <memory>
 #include <regex>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "app/commands.h"
 #include "app/headless.h"
+#include "app/memory_report.h"
 #include "app/scene_options.h"
 #include "base/input_error.h"
+#include "base/stop_signal.h"
 
 namespace app {
 namespace {
@@ -27,6 +30,15 @@ std::string frame_path(const std::string& pattern, uint32_t frames, uint32_t ind
     return buffer.data();
 }
 
+// Whether `path` is the file our stdout is (-o /dev/stdout): then "wrote PATH" goes to stderr, so
+// the PNG stream stays clean.
+bool is_standard_output(const std::string& path) {
+    struct stat file {};
+    struct stat out {};
+    return ::stat(path.c_str(), &file) == 0 && ::fstat(STDOUT_FILENO, &out) == 0 && file.st_dev == out.st_dev &&
+           file.st_ino == out.st_ino;
+}
+
 int run_render(const SceneOptions& options) {
     std::string output = options.output.empty() ? "vkphong.png" : options.output;
     frame_path(output, options.frames, 0); // reject a bad pattern before any work
@@ -34,6 +46,7 @@ int run_render(const SceneOptions& options) {
 
     {
         HeadlessSession session(scene, context_options(options));
+        base::DeferStop defer; // SIGINT/SIGTERM: finish the frame being drawn and its file, then stop
         bool progress = options.frames > 1 && isatty(STDERR_FILENO);
         image::Rgba8Image frame;
         for (uint32_t i = 0; i < options.frames; ++i) {
@@ -44,7 +57,12 @@ int run_render(const SceneOptions& options) {
             if (progress)
                 std::cerr << "\rframe " << (i + 1) << "/" << options.frames << std::flush;
             else
-                std::cout << "wrote " << path << "\n";
+                (is_standard_output(path) ? std::cerr : std::cout) << "wrote " << path << "\n";
+            report_memory(i + 1);
+            if (progress && base::pending_stop_signal() != 0)
+                std::cerr << "\n"; // the error line goes below the counter
+            base::throw_if_stopped(" after " + std::to_string(i + 1) + " of " + std::to_string(options.frames) +
+                                   " frames");
         }
         if (progress)
             std::cerr << "\n";

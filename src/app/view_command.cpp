@@ -40,6 +40,10 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
                         "test hook: Ctrl+R after that frame");
     command->add_option("--iconify-at", options->iconify_at,
                         "test hook: minimise after that frame, restore 0.5 s later");
+    command
+        ->add_option("--cycle-every", options->cycle_every,
+                     "soak hook: every N frames the next of resize, minimise, R, Ctrl+R and P")
+        ->check(CLI::Range(1u, 100000000u));
     command->callback([&selected, options, command] {
         options->paused = command->count("--time") > 0; // --time freezes time; Space releases it
         selected = [options] { return run_viewer(*options); };

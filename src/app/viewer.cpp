@@ -1,6 +1,7 @@
 // The windowed viewer: a GLFW window, the swapchain and the shared renderer, one frame per step.
 #include "app/viewer.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -12,9 +13,11 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "app/memory_report.h"
 #include "app/shader_compiler.h"
 #include "app/viewer_input.h"
 #include "base/input_error.h"
+#include "base/stop_signal.h"
 #include "image/image_file.h"
 #include "render/gpu_model.h"
 #include "render/readback.h"
@@ -234,6 +237,7 @@ bool Viewer::step() {
     if (!draw_and_present())
         return true; // the next step recreates the swapchain
     apply_test_hooks();
+    report_memory(presented_);
     if (options_.frames && presented_ >= *options_.frames)
         return false;
     update_title(dt);
@@ -353,8 +357,31 @@ bool Viewer::draw_and_present() {
     return true;
 }
 
-// The automation hooks (--resize-at, --reload-shaders-at, --iconify-at) due after this present.
+// The automation hooks (--resize-at, --reload-shaders-at, --iconify-at, --cycle-every) due after
+// this present.
 void Viewer::apply_test_hooks() {
+    if (options_.cycle_every && presented_ % *options_.cycle_every == 0) {
+        switch (presented_ / *options_.cycle_every % 5) {
+        case 0: { // alternately three quarters of --size and --size again
+            uint32_t quarters = presented_ / *options_.cycle_every % 10 == 0 ? 3 : 4;
+            glfwSetWindowSize(window_.get(), int(std::max(1u, scene_.size.width * quarters / 4)),
+                              int(std::max(1u, scene_.size.height * quarters / 4)));
+            break;
+        }
+        case 1:
+            glfwIconifyWindow(window_.get());
+            restore_at_ = glfwGetTime() + 0.5;
+            break;
+        case 2:
+            state_.reload_requested = true;
+            break;
+        case 3:
+            state_.shader_reload_requested = true;
+            break;
+        default:
+            state_.screenshot_requested = true;
+        }
+    }
     for (const std::string& hook : options_.resize_at) {
         uint32_t at = 0, w = 0, h = 0;
         if (std::sscanf(hook.c_str(), "%u:%ux%u", &at, &w, &h) == 3 && at == presented_)
@@ -390,12 +417,14 @@ void Viewer::finish() {
 } // namespace
 
 int run_viewer(const ViewOptions& options, ViewerStats* stats) {
+    base::DeferStop defer; // SIGINT/SIGTERM close the viewer as Esc does, then exit 130/143
     {
         Viewer viewer(options, stats);
-        while (viewer.step()) {
+        while (base::pending_stop_signal() == 0 && viewer.step()) {
         }
         viewer.finish();
     }
+    base::throw_if_stopped();
     return exit_code_after_validation();
 }
 

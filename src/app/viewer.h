@@ -16,6 +16,8 @@ struct ViewOptions {
     std::vector<std::string> resize_at;        // test hook: FRAME:WxH, resize the window after that frame
     std::optional<uint32_t> iconify_at;        // test hook: minimise after that frame, restore 0.5 s later
     std::optional<uint32_t> reload_shaders_at; // test hook: Ctrl+R after that frame
+    std::optional<uint32_t> cycle_every;       // soak hook: every N frames the next of resize, minimise,
+                                               // R, Ctrl+R and P
     bool paused = false;                       // start with time frozen at --time (Space releases it)
     std::string shader_dir;                    // GLSL sources for Ctrl+R (e.g. the checkout's shaders_glsl)
 };

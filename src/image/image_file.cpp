@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <climits>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -15,10 +13,10 @@
 #include <vector>
 
 #include <stb_image.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include "base/input_error.h"
+#include "base/output_file.h"
 #include "image/png_chunks.h"
 
 namespace image {
@@ -32,11 +30,6 @@ constexpr size_t IDAT_BUFFER_SIZE = 256 * 1024;
 
 constexpr uint8_t PNG_FILTER_UP = 2;
 
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-using File = std::unique_ptr<std::FILE, FileCloser>;
-
 void put_u32_be(uint8_t* out, uint32_t value) {
     out[0] = static_cast<uint8_t>(value >> 24);
     out[1] = static_cast<uint8_t>(value >> 16);
@@ -48,20 +41,18 @@ uint32_t get_u32_be(const uint8_t* in) {
     return uint32_t{in[0]} << 24 | uint32_t{in[1]} << 16 | uint32_t{in[2]} << 8 | uint32_t{in[3]};
 }
 
-// Write errors are sticky in the FILE and checked once at the end, which keeps the encoder linear.
-void write_chunk(std::FILE* file, const char (&type)[5], std::span<const uint8_t> data) {
+// Write errors are sticky in the OutputFile and reported by commit(), which keeps the encoder linear.
+void write_chunk(base::OutputFile& file, const char (&type)[5], std::span<const uint8_t> data) {
     std::array<uint8_t, 4> length{};
     put_u32_be(length.data(), static_cast<uint32_t>(data.size()));
-    std::fwrite(length.data(), 1, length.size(), file);
-    std::fwrite(type, 1, 4, file);
-    if (!data.empty()) {
-        std::fwrite(data.data(), 1, data.size(), file);
-    }
+    file.write(length);
+    file.write(std::span(reinterpret_cast<const uint8_t*>(type), 4));
+    file.write(data);
     uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(type), 4);
     crc = crc32(crc, data.data(), static_cast<uInt>(data.size()));
     std::array<uint8_t, 4> crc_bytes{};
     put_u32_be(crc_bytes.data(), static_cast<uint32_t>(crc));
-    std::fwrite(crc_bytes.data(), 1, crc_bytes.size(), file);
+    file.write(crc_bytes);
 }
 
 class Deflater {
@@ -78,7 +69,7 @@ public:
 
     // Feeds `input` (mutable only because zlib's next_in is not const) and writes each full
     // output buffer as an IDAT chunk; `last` finishes the stream.
-    void compress(std::FILE* file, std::span<uint8_t> input, bool last) {
+    void compress(base::OutputFile& file, std::span<uint8_t> input, bool last) {
         stream_.next_in = input.data();
         stream_.avail_in = static_cast<uInt>(input.size());
         const int flush = last ? Z_FINISH : Z_NO_FLUSH;
@@ -102,8 +93,8 @@ private:
 };
 
 // No ancillary chunks (no time, no gamma), so the same pixels always give the same bytes.
-void encode_png(std::FILE* file, const Rgba8Image& image) {
-    std::fwrite(PNG_SIGNATURE.data(), 1, PNG_SIGNATURE.size(), file);
+void encode_png(base::OutputFile& file, const Rgba8Image& image) {
+    file.write(PNG_SIGNATURE);
 
     std::array<uint8_t, 13> header{};
     put_u32_be(&header[0], image.width);
@@ -136,10 +127,6 @@ void encode_png(std::FILE* file, const Rgba8Image& image) {
     write_chunk(file, "IEND", {});
 }
 
-std::string io_reason() {
-    return errno != 0 ? std::strerror(errno) : "I/O error";
-}
-
 std::string stb_reason() {
     const char* reason = stbi_failure_reason();
     return reason != nullptr ? reason : "unknown reason";
@@ -152,32 +139,9 @@ void write_png(const std::filesystem::path& path, const Rgba8Image& image) {
         image.height > MAX_DIMENSION || image.pixels.size() != size_t{image.width} * image.height * 4) {
         throw std::invalid_argument("write_png: image size does not match its pixels or the PNG limits");
     }
-    // Same directory as the target, so the final rename is atomic (never across file systems).
-    std::filesystem::path temporary = path;
-    temporary += ".tmp-" + std::to_string(::getpid());
-    auto fail = [&](const std::string& reason) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw base::InputError(path.string() + ": cannot write file (" + reason + ")");
-    };
-
-    errno = 0;
-    File file(std::fopen(temporary.c_str(), "wb"));
-    if (!file) {
-        fail(io_reason());
-    }
-    encode_png(file.get(), image);
-    const bool write_failed = std::ferror(file.get()) != 0;
-    errno = 0;
-    const bool close_failed = std::fclose(file.release()) != 0;
-    if (write_failed || close_failed) {
-        fail(io_reason());
-    }
-    std::error_code error;
-    std::filesystem::rename(temporary, path, error);
-    if (error) {
-        fail(error.message());
-    }
+    base::OutputFile file(path);
+    encode_png(file, image);
+    file.commit();
 }
 
 Rgba8Image read_png(const std::filesystem::path& path) {

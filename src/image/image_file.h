@@ -12,9 +12,11 @@ struct Rgba8Image {
     std::vector<uint8_t> pixels; // width * height * 4, rows top to bottom
 };
 
-// Writes atomically (temporary file then rename), so a failed run never leaves a partial PNG.
-// Throws base::InputError "PATH: cannot write file (reason)"; std::invalid_argument for an
-// empty image, a side over 16384 or a pixel buffer that does not match the size.
+// Writes through base::OutputFile: a regular file atomically (temporary file then rename), so a
+// failed run never leaves a partial PNG; a device or FIFO in place (the rules: output_file.h).
+// Throws base::InputError "PATH: cannot write file (reason)", base::Stopped on SIGINT/SIGTERM
+// while waiting for a FIFO; std::invalid_argument for an empty image, a side over 16384 or a
+// pixel buffer that does not match the size.
 void write_png(const std::filesystem::path& path, const Rgba8Image& image);
 
 // Throws base::InputError "PATH: cannot read file", "PATH: not a PNG file",

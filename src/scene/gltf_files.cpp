@@ -1,6 +1,12 @@
 #include "scene/gltf_files.h"
 
-#include <fstream>
+#include <algorithm>
+#include <cerrno>
+#include <utility>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace scene::gltf {
 
@@ -75,29 +81,117 @@ std::optional<std::vector<uint8_t>> decode_base64(std::string_view text) {
     return out;
 }
 
+
+// Whether `file` lies in `folder`; both absolute with links resolved.
+bool lies_in(const std::filesystem::path& file, const std::filesystem::path& folder) {
+    std::filesystem::path inside = file.lexically_relative(folder);
+    return !inside.empty() && *inside.begin() != "..";
+}
+
+std::string outside_message(const std::string& name) {
+    return "'" + name + "' points outside the model's folder (allow with --allow-external-uris)";
+}
+
+class Descriptor {
+public:
+    explicit Descriptor(int fd) : fd_(fd) {}
+    ~Descriptor() {
+        if (fd_ >= 0) {
+            ::close(fd_);
+        }
+    }
+    Descriptor(const Descriptor&) = delete;
+    Descriptor& operator=(const Descriptor&) = delete;
+    int get() const { return fd_; }
+    int release() { return std::exchange(fd_, -1); }
+
+private:
+    int fd_;
+};
+
+// Where the open file is, links resolved: the kernel's answer (/proc/self/fd), or without /proc the
+// path's resolution now, taken only if it still names the descriptor's file.
+std::optional<std::filesystem::path> descriptor_path(int fd, const std::filesystem::path& opened) {
+    std::error_code ec;
+    std::filesystem::path path = std::filesystem::read_symlink("/proc/self/fd/" + std::to_string(fd), ec);
+    if (!ec) {
+        return path;
+    }
+    path = std::filesystem::canonical(opened, ec);
+    struct stat by_path {};
+    struct stat by_fd {};
+    if (ec || ::stat(path.c_str(), &by_path) != 0 || ::fstat(fd, &by_fd) != 0 || by_path.st_dev != by_fd.st_dev ||
+        by_path.st_ino != by_fd.st_ino) {
+        return std::nullopt;
+    }
+    return path;
+}
+
+enum class Opened { ok, cannot_open, outside };
+
+// Opens a regular file for reading; with a non-empty `folder`, the file the descriptor reached must
+// lie in it after resolving links. The check is made on the open descriptor, which is then read:
+// a link swapped after the check cannot change what is read.
+Opened open_inside(const std::filesystem::path& path, const std::filesystem::path& folder, int& fd,
+                   uint64_t& size) {
+    // O_NONBLOCK: a FIFO named as a texture must not block the open; it is refused below anyway.
+    Descriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
+    struct stat status {};
+    if (file.get() < 0 || ::fstat(file.get(), &status) != 0 || !S_ISREG(status.st_mode)) {
+        return Opened::cannot_open;
+    }
+    if (!folder.empty()) {
+        std::error_code ec;
+        std::filesystem::path resolved_folder = std::filesystem::canonical(folder, ec);
+        std::optional<std::filesystem::path> resolved = descriptor_path(file.get(), path);
+        if (ec || !resolved) {
+            return Opened::cannot_open;
+        }
+        if (!lies_in(*resolved, resolved_folder)) {
+            return Opened::outside;
+        }
+    }
+    size = uint64_t(status.st_size);
+    fd = file.release();
+    return Opened::ok;
+}
+
+bool read_exactly(int fd, uint8_t* data, uint64_t size) {
+    while (size > 0) {
+        ssize_t got = ::read(fd, data, size_t(std::min<uint64_t>(size, 1u << 30)));
+        if (got < 0 && errno == EINTR) {
+            continue;
+        }
+        if (got <= 0) {
+            return false;
+        }
+        data += got;
+        size -= uint64_t(got);
+    }
+    return true;
+}
+
 } // namespace
 
 std::optional<std::vector<uint8_t>> read_file(const Context& ctx, const std::string& json_path,
-                                              const std::filesystem::path& path, uint64_t max_bytes) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
+                                              const std::filesystem::path& path, uint64_t max_bytes,
+                                              const std::filesystem::path& folder) {
+    int fd = -1;
+    uint64_t size = 0;
+    Opened opened = open_inside(path, folder, fd, size);
+    if (opened == Opened::outside) {
+        ctx.fail(json_path, outside_message(path.filename().string()));
+    }
+    if (opened != Opened::ok) {
         return std::nullopt;
     }
-    uint64_t size = std::filesystem::file_size(path, ec);
-    if (ec) {
-        return std::nullopt;
-    }
+    Descriptor file(fd);
     if (size > max_bytes) {
         ctx.fail(json_path, "'" + path.filename().string() + "' is " + std::to_string(size) +
                                 " bytes, over the limit of " + std::to_string(max_bytes));
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return std::nullopt;
-    }
     std::vector<uint8_t> bytes(size);
-    in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size));
-    if (uint64_t(in.gcount()) != size) {
+    if (!read_exactly(file.get(), bytes.data(), size)) {
         return std::nullopt;
     }
     return bytes;
@@ -207,11 +301,21 @@ std::optional<std::filesystem::path> resolve_uri(const std::filesystem::path& mo
     // as a leading ".." in the relative form.
     std::filesystem::path inside = joined.lexically_relative(model_dir.lexically_normal());
     bool escapes = inside.empty() || *inside.begin() == "..";
-    if (escapes && !allow_external) {
+    if (allow_external) {
+        return joined;
+    }
+    // And after resolving links, so a link in the folder cannot lead out of it (read_file checks
+    // again on the open file). A path that does not exist resolves as far as it does.
+    std::error_code ec;
+    std::filesystem::path resolved = std::filesystem::weakly_canonical(joined, ec);
+    std::filesystem::path resolved_folder = std::filesystem::weakly_canonical(model_dir, ec);
+    if (escapes || (!ec && !lies_in(resolved, resolved_folder))) {
         return std::nullopt;
     }
     return joined;
 }
+
+VettedFiles::VettedFiles(std::filesystem::path folder) : folder_(std::move(folder)) {}
 
 void VettedFiles::add(const std::string& raw_uri, const std::filesystem::path& path, uint64_t size) {
     // tinygltf asks for its own decoding of the URI, which also turns '+' into a space.
@@ -246,16 +350,24 @@ std::string VettedFiles::expand_path(const std::string& key, void*) {
 
 bool VettedFiles::read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& key,
                                   void* self) {
-    auto& files = static_cast<VettedFiles*>(self)->files_;
-    auto it = files.find(key);
-    if (it == files.end()) {
+    const VettedFiles& vetted = *static_cast<VettedFiles*>(self);
+    auto it = vetted.files_.find(key);
+    if (it == vetted.files_.end()) {
         *err = "not a vetted file";
         return false;
     }
-    std::ifstream in(it->second.path, std::ios::binary);
-    out->assign(it->second.size, 0);
-    in.read(reinterpret_cast<char*>(out->data()), std::streamsize(out->size()));
-    if (!in || uint64_t(in.gcount()) != it->second.size) {
+    // The pre-pass vetted the path; the file is opened and checked once more, as it is read.
+    const Entry& entry = it->second;
+    int fd = -1;
+    uint64_t size = 0;
+    Opened opened = open_inside(entry.path, vetted.folder_, fd, size);
+    if (opened == Opened::outside) {
+        *err = outside_message(entry.path.filename().string());
+        return false;
+    }
+    Descriptor file(fd);
+    out->assign(entry.size, 0);
+    if (opened != Opened::ok || size < entry.size || !read_exactly(file.get(), out->data(), entry.size)) {
         *err = "read failed";
         return false;
     }

@@ -44,12 +44,14 @@ std::optional<Encoded> fetch(Context& ctx, const tinygltf::Model& model, size_t 
             ctx.warn(path + ".uri", "data: URI is not valid base64; using a neutral 1x1 image");
         }
     } else {
-        // The JSON pre-pass already refused bad encodings and URIs outside the folder.
+        // The JSON pre-pass already refused bad encodings and URIs outside the folder; read_file
+        // checks the file it opens once more.
         std::string decoded = percent_decode(image.uri).value_or(image.uri);
         std::optional<std::filesystem::path> file =
             resolve_uri(model_dir, decoded, options.allow_external_uris);
         if (file) {
-            bytes = read_file(ctx, path + ".uri", *file, options.limits.max_total_bytes);
+            bytes = read_file(ctx, path + ".uri", *file, options.limits.max_total_bytes,
+                              options.allow_external_uris ? std::filesystem::path() : model_dir);
         }
         if (!bytes) {
             ctx.warn(path + ".uri", "cannot read '" + decoded + "'; using a neutral 1x1 image");

@@ -74,7 +74,7 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     source.is_glb = glb;
     source.max_total_bytes = options.limits.max_total_bytes;
     source.max_nodes = options.limits.max_nodes;
-    gltf::VettedFiles files;
+    gltf::VettedFiles files(options.allow_external_uris ? std::filesystem::path() : source.model_dir);
     std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
 
     tinygltf::TinyGLTF loader;

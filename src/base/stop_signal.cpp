@@ -1,0 +1,62 @@
+#include "base/stop_signal.h"
+
+#include <atomic>
+#include <csignal>
+
+namespace base {
+namespace {
+
+volatile std::sig_atomic_t pending_signal = 0;
+std::atomic<int> defer_depth{0}; // lock-free, so the handler may read it
+static_assert(std::atomic<int>::is_always_lock_free);
+
+void take_default_action(int signal) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+}
+
+extern "C" void on_stop_signal(int signal) {
+    pending_signal = signal;
+    if (defer_depth.load() == 0)
+        take_default_action(signal);
+}
+
+} // namespace
+
+void install_signal_handlers() {
+    for (int signal : {SIGINT, SIGTERM}) {
+        struct sigaction old{};
+        sigaction(signal, nullptr, &old);
+        if (old.sa_handler == SIG_IGN)
+            continue;
+        struct sigaction action{};
+        action.sa_handler = on_stop_signal;
+        sigemptyset(&action.sa_mask);
+        action.sa_flags = SA_RESTART; // the driver's threads and their system calls never see EINTR
+        sigaction(signal, &action, nullptr);
+    }
+    std::signal(SIGPIPE, SIG_IGN);
+}
+
+DeferStop::DeferStop() {
+    ++defer_depth;
+}
+
+DeferStop::~DeferStop() {
+    if (--defer_depth == 0 && pending_signal != 0)
+        take_default_action(pending_signal);
+}
+
+int pending_stop_signal() {
+    return pending_signal;
+}
+
+void throw_if_stopped(const std::string& context) {
+    int signal = pending_signal;
+    if (signal == 0)
+        return;
+    pending_signal = 0;
+    throw Stopped(signal, std::string("stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") + context);
+}
+
+} // namespace base
