@@ -3,10 +3,13 @@
 #include <cmath>
 #include <fstream>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "scene/gltf_files.h"
 #include "scene/gltf_loader.h"
 #include "scene/gltf_material.h"
 
@@ -248,6 +251,76 @@ TEST_F(GltfLoader, PathTraversalNeedsTheOption) {
     doc.gltf["buffers"][0]["uri"] = (dir / "outside.bin").string();
     EXPECT_NE(error_of(write(doc, false)).find("outside the model's folder"), std::string::npos);
     EXPECT_EQ(scene::load_gltf(write(doc, false), allow).vertices.size(), 3u);
+}
+
+// Containment by resolved path (issue 18): a link in the folder is followed before the check, so
+// one that leads out is refused like "../", and a model folder reached through a link works.
+constexpr const char* OUTSIDE_PNG = VKPHONG_SOURCE_DIR "/assets/default_scene/crate_diffuse.png";
+
+TEST_F(GltfLoader, SymlinkOutOfTheFolderIsRefusedLikeDotDot) {
+    Doc doc;
+    doc.gltf["nodes"] = {{{"mesh", doc.triangle_mesh()}}};
+    write_bytes(dir / "outside.bin", doc.bin);
+    std::filesystem::create_symlink("../outside.bin", dir / "model" / "data.bin");
+    doc.gltf["buffers"] = {{{"byteLength", doc.bin.size()}, {"uri", "data.bin"}}};
+    std::filesystem::path file = write(doc, false);
+    EXPECT_EQ(error_of(file), "m.gltf: buffers[0].uri: 'data.bin' points outside the model's folder "
+                              "(allow with --allow-external-uris)");
+    scene::LoadOptions allow;
+    allow.allow_external_uris = true;
+    EXPECT_EQ(scene::load_gltf(file, allow).vertices.size(), 3u);
+
+    // An image: the same message, and with the option the file outside is read.
+    std::filesystem::create_symlink(OUTSIDE_PNG, dir / "model" / "tex.png");
+    std::filesystem::remove(dir / "model" / "data.bin"); // the buffer now inside, as a plain file
+    write_bytes(dir / "model" / "data.bin", doc.bin);
+    doc.gltf["images"] = {{{"uri", "tex.png"}}};
+    doc.gltf["textures"] = {{{"source", 0}}};
+    doc.gltf["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    doc.gltf["meshes"][0]["primitives"][0]["material"] = 0;
+    file = write(doc, false);
+    EXPECT_EQ(error_of(file), "m.gltf: images[0].uri: 'tex.png' points outside the model's folder "
+                              "(allow with --allow-external-uris)");
+    scene::Model m = scene::load_gltf(file, allow);
+    ASSERT_EQ(m.images.size(), 1u);
+    EXPECT_EQ(m.images[0].width, 512u);
+    EXPECT_EQ(m.images[0].rgba.size(), 512u * 512u * 4u); // decoded, not the 1x1 fallback
+}
+
+TEST_F(GltfLoader, SymlinkedModelFolderAndLinksInsideItLoad) {
+    Doc doc;
+    doc.gltf["nodes"] = {{{"mesh", doc.triangle_mesh()}}};
+    std::filesystem::create_directories(dir / "model" / "sub");
+    write_bytes(dir / "model" / "sub" / "data.bin", doc.bin);
+    std::filesystem::create_symlink("sub/data.bin", dir / "model" / "data.bin"); // stays inside
+    doc.gltf["buffers"] = {{{"byteLength", doc.bin.size()}, {"uri", "data.bin"}}};
+    write(doc, false);
+    std::filesystem::create_symlink(dir / "model", dir / "linked");
+    EXPECT_EQ(scene::load_gltf(dir / "linked" / "m.gltf", {}).vertices.size(), 3u);
+    // Relative to a working folder that is itself reached through the link.
+    std::filesystem::path previous = std::filesystem::current_path();
+    std::filesystem::current_path(dir / "linked");
+    EXPECT_EQ(scene::load_gltf("m.gltf", {}).vertices.size(), 3u);
+    std::filesystem::current_path(previous);
+}
+
+// read_file checks the file it opened, not the path: the guard against a link swapped in after
+// resolve_uri looked at it.
+TEST_F(GltfLoader, ReadFileChecksTheOpenFile) {
+    std::filesystem::create_symlink(OUTSIDE_PNG, dir / "model" / "swapped.png");
+    scene::gltf::Context ctx;
+    ctx.file_name = "m.gltf";
+    try {
+        scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30, dir / "model");
+        FAIL() << "read a file outside the folder";
+    } catch (const base::InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "m.gltf: images[0].uri: 'swapped.png' points outside the model's "
+                                         "folder (allow with --allow-external-uris)");
+    }
+    EXPECT_TRUE(scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30).has_value());
+    // A FIFO is not a file to read: refused at once, without blocking on the open.
+    ASSERT_EQ(::mkfifo((dir / "model" / "fifo.png").c_str(), 0600), 0);
+    EXPECT_FALSE(scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "fifo.png", 1u << 30).has_value());
 }
 
 TEST_F(GltfLoader, PercentEncodedAndRawSpaces) {
