@@ -67,7 +67,7 @@ function(vkphong_unit_tests layer)
   # flat list, so an ENVIRONMENT of more than one variable loses all but the first (which kept
   # leak checking off here until issue 12): the variables are set by running each test through
   # `cmake -E env` instead.
-  if(VKPHONG_SANITIZE AND layer MATCHES "^(scene|image|interface)$")
+  if(VKPHONG_SANITIZE AND layer MATCHES "^(base|scene|image|interface)$")
     set_target_properties(${layer}_tests PROPERTIES
       CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;ASAN_OPTIONS=detect_leaks=1")
   elseif(VKPHONG_SANITIZE AND layer MATCHES "^(vk|render)$")
@@ -87,6 +87,7 @@ vkphong_unit_tests(scene vkphong_scene)
 if(NOT VKPHONG_CORPUS_DIR)
   vkphong_left_out(scene.Tangents.AgreeWithSuppliedOnCorpusModels) # under #ifdef VKPHONG_CORPUS_DIR
 endif()
+vkphong_unit_tests(base vkphong_base)
 vkphong_unit_tests(image vkphong_image)
 vkphong_unit_tests(vk vkphong_vk)
 vkphong_unit_tests(render vkphong_render)
