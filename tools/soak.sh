@@ -22,10 +22,11 @@ mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
 work=$(mktemp -d /tmp/vkphong-soak.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
-check() { # NAME EXPECTED_CODE COMMAND...
-    name=$1 code=$2
-    shift 2
-    cmake -DNAME="$name" -DEXPECT_CODE="$code" -DWORK_DIR="$work" -P "$repo/tests/tools/memory_growth.cmake" -- "$@"
+check() { # NAME EXPECTED_CODE EXPECTED_OUTPUT COMMAND...
+    name=$1 code=$2 output=$3
+    shift 3
+    cmake -DNAME="$name" -DEXPECT_CODE="$code" -DEXPECT_OUTPUT="$output" -DWORK_DIR="$work" \
+        -P "$repo/tests/tools/memory_growth.cmake" -- "$@"
     rm -f "$work"/*.png
 }
 
@@ -33,16 +34,16 @@ for run in $runs; do
     start=$(date +%s)
     case $run in
     headless)
-        check "headless 64x64" 0 "$vkphong" render --validation --size 64x64 --frames "${SOAK_FRAMES:-10000}" \
+        check "headless 64x64" 0 "" "$vkphong" render --validation --size 64x64 --frames "${SOAK_FRAMES:-10000}" \
             -o "$work/f_%05d.png" ;;
     helmet)
-        check "helmet 640x360" 0 "$vkphong" render --validation --size 640x360 \
+        check "helmet 640x360" 0 "" "$vkphong" render --validation --size 640x360 \
             --frames "${SOAK_HELMET_FRAMES:-2000}" -o "$work/h_%05d.png" \
             "$corpus/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf" ;;
     viewer)
         # Until SIGTERM: every 10 frames the next of resize, minimise, R, Ctrl+R and a screenshot.
         # timeout runs inside xvfb-run, so the signal reaches vkphong, which exits 143.
-        check "viewer ${SOAK_VIEW_SECONDS:-300} s" 143 xvfb-run -a timeout --preserve-status -s TERM \
+        check "viewer ${SOAK_VIEW_SECONDS:-300} s" 143 "stopped by SIGTERM;shaders reloaded;wrote vkphong-screenshot" xvfb-run -a timeout --preserve-status -s TERM \
             "${SOAK_VIEW_SECONDS:-300}" "$vkphong" view --validation --size 320x180 --cycle-every 10 \
             --shader-dir "$repo/shaders_glsl" ;;
     *)

@@ -20,6 +20,7 @@ endif()
 # screenshot (P, into the working folder): six rounds of the cycle.
 add_test(NAME soak.viewer
   COMMAND ${CMAKE_COMMAND} -DNAME=soak.viewer -DEXPECT_CODE=0 -DWORK_DIR=${SOAK_OUT} -P ${SOAK_CHECK}
+          "-DEXPECT_OUTPUT=\nreloaded\n;\nshaders reloaded from;wrote vkphong-screenshot-290.png"
           -- xvfb-run -a ${VKPHONG_EXE} view --validation --size 320x180 --frames 300 --cycle-every 10
              --shader-dir ${CMAKE_SOURCE_DIR}/shaders_glsl)
 set_tests_properties(soak.viewer PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 300)

@@ -4,8 +4,9 @@
 # suite's short soaks (tests/cmake/soak.cmake) and by tools/soak.sh for the long ones.
 #
 #   cmake -DEXPECT_CODE=<n> [-DFROM=100] [-DLIMIT_KIB=5120] [-DWORK_DIR=<dir>] -DNAME=<label>
-#         -P memory_growth.cmake -- <command> [args...]
+#         [-DEXPECT_OUTPUT=<regex>[;<regex>]] -P memory_growth.cmake -- <command> [args...]
 #
+# Each EXPECT_OUTPUT regex must match somewhere in stdout or stderr (that the soak did its work).
 # EXPECT_CODE is 0, or 143 for a run that `timeout -s TERM` ends (the viewer closes cleanly on it).
 # A validation message anywhere in the output fails the check.
 cmake_minimum_required(VERSION 3.25)
@@ -31,6 +32,11 @@ if(NOT code STREQUAL "${EXPECT_CODE}")
   message(FATAL_ERROR "${NAME}: expected exit code ${EXPECT_CODE}\n${report}")
 endif()
 fail_on_validation_messages("${out}${err}" "${NAME}")
+foreach(regex IN LISTS EXPECT_OUTPUT)
+  if(NOT "${out}${err}" MATCHES "${regex}")
+    message(FATAL_ERROR "${NAME}: nothing in the output matches '${regex}'\n${report}")
+  endif()
+endforeach()
 
 string(REGEX MATCHALL "memory: frame [0-9]+ rss_kib [0-9]+ peak_kib [0-9]+" lines "${err}")
 set(from_line)
