@@ -26,12 +26,12 @@ check() { # NAME EXPECTED_CODE EXPECTED_OUTPUT COMMAND...
     name=$1 code=$2 output=$3
     shift 3
     cmake -DNAME="$name" -DEXPECT_CODE="$code" -DEXPECT_OUTPUT="$output" -DWORK_DIR="$work" \
-        -P "$repo/tests/tools/memory_growth.cmake" -- "$@"
+        -DLIMIT_KIB="$limit" -P "$repo/tests/tools/memory_growth.cmake" -- "$@"
     rm -f "$work"/*.png
 }
 
 for run in $runs; do
-    start=$(date +%s)
+    start=$(date +%s) limit=5120
     case $run in
     headless)
         check "headless 64x64" 0 "" "$vkphong" render --validation --size 64x64 --frames "${SOAK_FRAMES:-10000}" \
@@ -41,11 +41,17 @@ for run in $runs; do
             --frames "${SOAK_HELMET_FRAMES:-2000}" -o "$work/h_%05d.png" \
             "$corpus/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf" ;;
     viewer)
-        # Until SIGTERM: every 10 frames the next of resize, minimise, R, Ctrl+R and a screenshot.
-        # timeout runs inside xvfb-run, so the signal reaches vkphong, which exits 143.
-        check "viewer ${SOAK_VIEW_SECONDS:-300} s" 143 "stopped by SIGTERM;shaders reloaded;wrote vkphong-screenshot" xvfb-run -a timeout --preserve-status -s TERM \
-            "${SOAK_VIEW_SECONDS:-300}" "$vkphong" view --validation --size 320x180 --cycle-every 10 \
-            --shader-dir "$repo/shaders_glsl" ;;
+        # Until SIGTERM (timeout runs inside xvfb-run, so the signal reaches vkphong, which exits
+        # 143): every 10 frames the next of resize, minimise, R, Ctrl+R and a screenshot. Twice:
+        # without the validation layer for the memory limit, then with it for silence; the layer's
+        # own bookkeeping grows with every reload (BENCHMARKS.md), so that run reports its growth.
+        for validation in "" --validation; do
+            [ -n "$validation" ] && limit=none
+            check "viewer ${SOAK_VIEW_SECONDS:-300} s ${validation:-without validation}" 143 \
+                "stopped by SIGTERM;shaders reloaded;wrote vkphong-screenshot" \
+                xvfb-run -a timeout --preserve-status -s TERM "${SOAK_VIEW_SECONDS:-300}" "$vkphong" view \
+                $validation --size 320x180 --cycle-every 10 --shader-dir "$repo/shaders_glsl"
+        done ;;
     *)
         echo "soak.sh: unknown run '$run' (headless, helmet, viewer)" >&2
         exit 2 ;;

@@ -81,7 +81,6 @@ std::optional<std::vector<uint8_t>> decode_base64(std::string_view text) {
     return out;
 }
 
-
 // Whether `file` lies in `folder`; both absolute with links resolved.
 bool lies_in(const std::filesystem::path& file, const std::filesystem::path& folder) {
     std::filesystem::path inside = file.lexically_relative(folder);
@@ -92,6 +91,7 @@ std::string outside_message(const std::string& name) {
     return "'" + name + "' points outside the model's folder (allow with --allow-external-uris)";
 }
 
+// An open file descriptor, closed when it goes.
 class Descriptor {
 public:
     explicit Descriptor(int fd) : fd_(fd) {}
@@ -103,7 +103,7 @@ public:
     Descriptor(const Descriptor&) = delete;
     Descriptor& operator=(const Descriptor&) = delete;
     int get() const { return fd_; }
-    int release() { return std::exchange(fd_, -1); }
+    void take(Descriptor& other) { std::swap(fd_, other.fd_); } // other is left with ours (-1)
 
 private:
     int fd_;
@@ -132,7 +132,7 @@ enum class Opened { ok, cannot_open, outside };
 // Opens a regular file for reading; with a non-empty `folder`, the file the descriptor reached must
 // lie in it after resolving links. The check is made on the open descriptor, which is then read:
 // a link swapped after the check cannot change what is read.
-Opened open_inside(const std::filesystem::path& path, const std::filesystem::path& folder, int& fd,
+Opened open_inside(const std::filesystem::path& path, const std::filesystem::path& folder, Descriptor& out,
                    uint64_t& size) {
     // O_NONBLOCK: a FIFO named as a texture must not block the open; it is refused below anyway.
     Descriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
@@ -152,7 +152,7 @@ Opened open_inside(const std::filesystem::path& path, const std::filesystem::pat
         }
     }
     size = uint64_t(status.st_size);
-    fd = file.release();
+    out.take(file);
     return Opened::ok;
 }
 
@@ -176,16 +176,15 @@ bool read_exactly(int fd, uint8_t* data, uint64_t size) {
 std::optional<std::vector<uint8_t>> read_file(const Context& ctx, const std::string& json_path,
                                               const std::filesystem::path& path, uint64_t max_bytes,
                                               const std::filesystem::path& folder) {
-    int fd = -1;
+    Descriptor file(-1);
     uint64_t size = 0;
-    Opened opened = open_inside(path, folder, fd, size);
+    Opened opened = open_inside(path, folder, file, size);
     if (opened == Opened::outside) {
         ctx.fail(json_path, outside_message(path.filename().string()));
     }
     if (opened != Opened::ok) {
         return std::nullopt;
     }
-    Descriptor file(fd);
     if (size > max_bytes) {
         ctx.fail(json_path, "'" + path.filename().string() + "' is " + std::to_string(size) +
                                 " bytes, over the limit of " + std::to_string(max_bytes));
@@ -306,10 +305,11 @@ std::optional<std::filesystem::path> resolve_uri(const std::filesystem::path& mo
     }
     // And after resolving links, so a link in the folder cannot lead out of it (read_file checks
     // again on the open file). A path that does not exist resolves as far as it does.
-    std::error_code ec;
-    std::filesystem::path resolved = std::filesystem::weakly_canonical(joined, ec);
-    std::filesystem::path resolved_folder = std::filesystem::weakly_canonical(model_dir, ec);
-    if (escapes || (!ec && !lies_in(resolved, resolved_folder))) {
+    std::error_code file_error;
+    std::error_code folder_error;
+    std::filesystem::path resolved = std::filesystem::weakly_canonical(joined, file_error);
+    std::filesystem::path resolved_folder = std::filesystem::weakly_canonical(model_dir, folder_error);
+    if (escapes || (!file_error && !folder_error && !lies_in(resolved, resolved_folder))) {
         return std::nullopt;
     }
     return joined;
@@ -358,14 +358,13 @@ bool VettedFiles::read_whole_file(std::vector<unsigned char>* out, std::string* 
     }
     // The pre-pass vetted the path; the file is opened and checked once more, as it is read.
     const Entry& entry = it->second;
-    int fd = -1;
+    Descriptor file(-1);
     uint64_t size = 0;
-    Opened opened = open_inside(entry.path, vetted.folder_, fd, size);
+    Opened opened = open_inside(entry.path, vetted.folder_, file, size);
     if (opened == Opened::outside) {
         *err = outside_message(entry.path.filename().string());
         return false;
     }
-    Descriptor file(fd);
     out->assign(entry.size, 0);
     if (opened != Opened::ok || size < entry.size || !read_exactly(file.get(), out->data(), entry.size)) {
         *err = "read failed";
