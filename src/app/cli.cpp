@@ -42,6 +42,7 @@ int run(int argc, const char* const* argv) {
         return selected();
     } catch (const base::Stopped& e) {
         std::cerr << "error: " << e.what() << "\n";
+        report_validation_messages(); // as for exit code 4: the stop does not hide them
         return EXIT_STOPPED_BY_SIGNAL + e.signal();
     } catch (const base::InputError& e) {
         std::cerr << "error: " << e.what() << "\n";

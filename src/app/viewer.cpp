@@ -417,14 +417,14 @@ void Viewer::finish() {
 } // namespace
 
 int run_viewer(const ViewOptions& options, ViewerStats* stats) {
-    base::DeferStop defer; // SIGINT/SIGTERM close the viewer as Esc does, then exit 130/143
     {
         Viewer viewer(options, stats);
+        base::DeferStop defer; // from the first frame, SIGINT/SIGTERM close the viewer as Esc does
         while (base::pending_stop_signal() == 0 && viewer.step()) {
         }
         viewer.finish();
+        base::throw_if_stopped(); // exit 130/143, after the viewer is gone
     }
-    base::throw_if_stopped();
     return exit_code_after_validation();
 }
 
