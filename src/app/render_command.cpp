@@ -35,8 +35,8 @@ std::string frame_path(const std::string& pattern, uint32_t frames, uint32_t ind
 bool is_standard_output(const std::string& path) {
     struct stat file {};
     struct stat out {};
-    return ::stat(path.c_str(), &file) == 0 && ::fstat(STDOUT_FILENO, &out) == 0 && file.st_dev == out.st_dev &&
-           file.st_ino == out.st_ino;
+    return ::stat(path.c_str(), &file) == 0 && ::fstat(STDOUT_FILENO, &out) == 0 &&
+           file.st_dev == out.st_dev && file.st_ino == out.st_ino;
 }
 
 int run_render(const SceneOptions& options) {
@@ -61,8 +61,8 @@ int run_render(const SceneOptions& options) {
             report_memory(i + 1);
             if (progress && base::pending_stop_signal() != 0)
                 std::cerr << "\n"; // the error line goes below the counter
-            base::throw_if_stopped(" after " + std::to_string(i + 1) + " of " + std::to_string(options.frames) +
-                                   " frames");
+            base::throw_if_stopped(" after " + std::to_string(i + 1) + " of " +
+                                   std::to_string(options.frames) + " frames");
         }
         if (progress)
             std::cerr << "\n";

@@ -36,7 +36,7 @@ private:
     void open_in_place(bool fifo);
     void open_temporary(unsigned replaced_mode); // 0: a new file, default permissions
     void flush();
-        [[noreturn]] void fail(const std::string& reason) const;
+    [[noreturn]] void fail(const std::string& reason) const;
 
     std::filesystem::path path_;      // as the user named it, for messages
     std::filesystem::path target_;    // atomic: the real file the rename replaces

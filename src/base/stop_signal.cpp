@@ -25,11 +25,11 @@ extern "C" void on_stop_signal(int signal) {
 
 void install_signal_handlers() {
     for (int signal : {SIGINT, SIGTERM}) {
-        struct sigaction old{};
+        struct sigaction old {};
         sigaction(signal, nullptr, &old);
         if (old.sa_handler == SIG_IGN)
             continue;
-        struct sigaction action{};
+        struct sigaction action {};
         action.sa_handler = on_stop_signal;
         sigemptyset(&action.sa_mask);
         action.sa_flags = SA_RESTART; // the driver's threads and their system calls never see EINTR

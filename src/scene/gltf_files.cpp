@@ -120,8 +120,8 @@ std::optional<std::filesystem::path> descriptor_path(int fd, const std::filesyst
     path = std::filesystem::canonical(opened, ec);
     struct stat by_path {};
     struct stat by_fd {};
-    if (ec || ::stat(path.c_str(), &by_path) != 0 || ::fstat(fd, &by_fd) != 0 || by_path.st_dev != by_fd.st_dev ||
-        by_path.st_ino != by_fd.st_ino) {
+    if (ec || ::stat(path.c_str(), &by_path) != 0 || ::fstat(fd, &by_fd) != 0 ||
+        by_path.st_dev != by_fd.st_dev || by_path.st_ino != by_fd.st_ino) {
         return std::nullopt;
     }
     return path;

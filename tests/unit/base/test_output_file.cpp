@@ -57,8 +57,9 @@ std::string error_of(const fs::path& path) {
 
 class OutputFile : public testing::Test {
 protected:
-    fs::path dir = fs::temp_directory_path() /
-                   ("vkphong_output_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::path dir =
+        fs::temp_directory_path() /
+        ("vkphong_output_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     void SetUp() override {
         std::signal(SIGPIPE, SIG_IGN); // as vkphong does (base::install_signal_handlers)
         fs::remove_all(dir);
@@ -110,16 +111,17 @@ TEST_F(OutputFile, LinkToARegularFileReplacesTheTargetAndKeepsTheLink) {
 
 TEST_F(OutputFile, DanglingLinkIsRefused) {
     fs::create_symlink("missing/t.png", dir / "link.png");
-    EXPECT_EQ(error_of(dir / "link.png"), (dir / "link.png").string() +
-                                              ": cannot write file (it is a symbolic link to 'missing/t.png', "
-                                              "which does not exist)");
+    EXPECT_EQ(error_of(dir / "link.png"),
+              (dir / "link.png").string() + ": cannot write file (it is a symbolic link to 'missing/t.png', "
+                                            "which does not exist)");
     EXPECT_EQ(names(), std::vector<std::string>{"link.png"});
 }
 
 TEST_F(OutputFile, ReadOnlyFileIsRefusedEvenForRoot) {
     write_all(dir / "ro.png", {5});
     fs::permissions(dir / "ro.png", fs::perms(0444));
-    EXPECT_EQ(error_of(dir / "ro.png"), (dir / "ro.png").string() + ": cannot write file (the file is read-only)");
+    EXPECT_EQ(error_of(dir / "ro.png"),
+              (dir / "ro.png").string() + ": cannot write file (the file is read-only)");
     EXPECT_EQ(contents(dir / "ro.png"), std::vector<uint8_t>{5});
     EXPECT_EQ(names(), std::vector<std::string>{"ro.png"});
 }
@@ -194,7 +196,8 @@ TEST_F(OutputFile, FullFileSystemReportsNoSpaceAndLeavesNothing) {
     for (const fs::directory_entry& entry : fs::directory_iterator(dir / "small"))
         left.push_back(entry.path().filename().string());
     ::umount((dir / "small").c_str());
-    EXPECT_EQ(message, (dir / "small" / "big.png").string() + ": cannot write file (No space left on device)");
+    EXPECT_EQ(message,
+              (dir / "small" / "big.png").string() + ": cannot write file (No space left on device)");
     EXPECT_TRUE(left.empty());
 }
 

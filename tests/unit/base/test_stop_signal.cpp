@@ -19,8 +19,9 @@ TEST(StopSignal, DeferredSignalIsTakenByThrowIfStopped) {
             FAIL() << "no Stopped";
         } catch (const base::Stopped& e) {
             EXPECT_EQ(e.signal(), signal);
-            EXPECT_EQ(std::string(e.what()),
-                      std::string("stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") + " after 3 of 10 frames");
+            EXPECT_EQ(std::string(e.what()), std::string("stopped by ") +
+                                                 (signal == SIGINT ? "SIGINT" : "SIGTERM") +
+                                                 " after 3 of 10 frames");
         }
         EXPECT_EQ(base::pending_stop_signal(), 0);
     }
@@ -37,7 +38,10 @@ TEST(StopSignalDeathTest, UndeferredSignalEndsTheProcess) {
     EXPECT_EXIT(
         {
             base::install_signal_handlers();
-            { base::DeferStop defer; std::raise(SIGTERM); } // pending when the last DeferStop goes
+            {
+                base::DeferStop defer;
+                std::raise(SIGTERM);
+            } // pending when the last DeferStop goes
             std::_Exit(0);
         },
         testing::KilledBySignal(SIGTERM), "");

@@ -317,10 +317,12 @@ TEST_F(GltfLoader, ReadFileChecksTheOpenFile) {
         EXPECT_EQ(std::string(e.what()), "m.gltf: images[0].uri: 'swapped.png' points outside the model's "
                                          "folder (allow with --allow-external-uris)");
     }
-    EXPECT_TRUE(scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30).has_value());
+    EXPECT_TRUE(
+        scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30).has_value());
     // A FIFO is not a file to read: refused at once, without blocking on the open.
     ASSERT_EQ(::mkfifo((dir / "model" / "fifo.png").c_str(), 0600), 0);
-    EXPECT_FALSE(scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "fifo.png", 1u << 30).has_value());
+    EXPECT_FALSE(
+        scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "fifo.png", 1u << 30).has_value());
 }
 
 TEST_F(GltfLoader, PercentEncodedAndRawSpaces) {
