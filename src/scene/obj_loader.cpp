@@ -37,6 +37,12 @@ std::vector<std::string> message_lines(const std::string& text) {
     return out;
 }
 
+// The folder read_file keeps the model's files in (resolve_uri has checked the path already; this
+// check is on the opened file, so a link swapped in between is refused too); empty: anywhere.
+std::filesystem::path contained_in(const std::filesystem::path& model_dir, const LoadOptions& options) {
+    return options.allow_external_uris ? std::filesystem::path() : model_dir;
+}
+
 // tinyobjloader calls this for each `mtllib` file name; it appends the file's materials.
 class MtlReader : public tinyobj::MaterialReader {
 public:
@@ -54,7 +60,7 @@ public:
         gltf::Context ctx;
         ctx.file_name = path->filename().string();
         std::optional<std::vector<uint8_t>> bytes =
-            gltf::read_file(ctx, "file", *path, options_.limits.max_total_bytes);
+            gltf::read_file(ctx, "file", *path, options_.limits.max_total_bytes, contained_in(model_dir_, options_));
         if (!bytes) {
             *warn += "cannot read mtllib '" + written + "'\n";
             return false;
@@ -87,6 +93,7 @@ private:
 // Each map's bytes, or nullopt with a warning (the decoder then uses the neutral 1x1 image).
 std::vector<std::optional<gltf::EncodedImage>> fetch_images(gltf::Context& ctx,
                                                             const std::vector<obj::ImageSource>& sources,
+                                                            const std::filesystem::path& model_dir,
                                                             const LoadOptions& options) {
     std::vector<std::optional<gltf::EncodedImage>> encoded(sources.size());
     for (size_t i = 0; i < sources.size(); ++i) {
@@ -95,7 +102,8 @@ std::vector<std::optional<gltf::EncodedImage>> fetch_images(gltf::Context& ctx,
         mtl_ctx.file_name = source.mtl;
         std::optional<std::vector<uint8_t>> bytes;
         if (source.file) {
-            bytes = gltf::read_file(mtl_ctx, source.use, *source.file, options.limits.max_total_bytes);
+            bytes = gltf::read_file(mtl_ctx, source.use, *source.file, options.limits.max_total_bytes,
+                                    contained_in(model_dir, options));
         }
         if (!bytes) {
             mtl_ctx.warn(source.use, (source.file ? "cannot read '" + source.written + "'"
@@ -163,7 +171,7 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     t.validate_ms = ms_since(start) - t.tangents_ms;
 
     start = Clock::now();
-    std::vector<std::optional<gltf::EncodedImage>> encoded = fetch_images(ctx, sources, options);
+    std::vector<std::optional<gltf::EncodedImage>> encoded = fetch_images(ctx, sources, model_dir, options);
     uint64_t bytes_used = out.vertices.size() * sizeof(Vertex) + out.indices.size() * sizeof(uint32_t);
     gltf::decode_fetched_images(ctx, encoded, options, bytes_used, out);
     t.decode_ms = ms_since(start);
