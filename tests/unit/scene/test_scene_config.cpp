@@ -259,7 +259,10 @@ TEST(SceneFile, GivenObjectsStartFromTheirDefaults) {
 
 class SceneFileOnDisk : public testing::Test {
 protected:
-    std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "vkphong_scene_file_test";
+    // One folder per test: CTest runs the tests of this fixture in parallel processes.
+    std::filesystem::path dir =
+        std::filesystem::path(testing::TempDir()) /
+        ("vkphong_scene_file_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     void SetUp() override { std::filesystem::create_directories(dir / "scenes"); }
     void TearDown() override { std::filesystem::remove_all(dir); }
     std::filesystem::path write(const std::string& text) {
