@@ -5,7 +5,6 @@
 #include "scene/gltf_loader.h"
 
 #include <chrono>
-#include <iostream>
 
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
@@ -167,9 +166,6 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     t.decode_ms = ms_since(start);
 
     out.warnings = std::move(ctx.warnings);
-    for (const std::string& warning : out.warnings) {
-        std::cerr << "warning: " << warning << "\n";
-    }
     return out;
 }
 

@@ -169,7 +169,7 @@ struct Model {
     Bounds bounds; // world-space bounds of all draws
     uint32_t node_count = 0;
     uint32_t mesh_count = 0;
-    std::vector<std::string> warnings; // each also printed as "warning: ..." when loading
+    std::vector<std::string> warnings; // each also printed as "warning: ..." by load_model
 };
 
 } // namespace scene

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iostream>
 #include <string>
 
 #include "scene/obj_loader.h"
@@ -12,7 +13,11 @@ Model load_model(const std::filesystem::path& file, const LoadOptions& options, 
     std::string extension = file.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
-    return extension == ".obj" ? load_obj(file, options, timings) : load_gltf(file, options, timings);
+    Model model = extension == ".obj" ? load_obj(file, options, timings) : load_gltf(file, options, timings);
+    for (const std::string& warning : model.warnings) {
+        std::cerr << "warning: " << warning << "\n";
+    }
+    return model;
 }
 
 } // namespace scene

@@ -7,7 +7,8 @@
 
 namespace scene {
 
-// .obj (any case): load_obj; anything else: load_gltf (.gltf, .glb, or a GLB by its magic).
+// .obj (any case): load_obj; anything else: load_gltf (.gltf, .glb, or a GLB by its magic). Each
+// loader warning is printed to stderr as "warning: ..." here, once for both loaders.
 Model load_model(const std::filesystem::path& file, const LoadOptions& options, LoadTimings* timings = nullptr);
 
 } // namespace scene

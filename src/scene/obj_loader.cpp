@@ -4,7 +4,6 @@
 #include "scene/obj_loader.h"
 
 #include <chrono>
-#include <iostream>
 #include <sstream>
 
 #include <tiny_obj_loader.h>
@@ -177,9 +176,6 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     t.decode_ms = ms_since(start);
 
     out.warnings = std::move(ctx.warnings);
-    for (const std::string& warning : out.warnings) {
-        std::cerr << "warning: " << warning << "\n";
-    }
     return out;
 }
 
