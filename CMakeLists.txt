@@ -49,6 +49,9 @@ find_package(draco REQUIRED)
 find_package(meshoptimizer REQUIRED)
 find_package(tinyobjloader REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
+# Texture decoding (issue 19): JPEG through libjpeg-turbo, PNG through libspng.
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # --- Shaders: GLSL -> SPIR-V as C arrays in the build tree, embedded in the executable. ---
@@ -109,12 +112,13 @@ target_include_directories(vkphong_interface INTERFACE shaders_glsl)
 vkphong_layer(base)
 
 vkphong_layer(image)
-target_link_libraries(vkphong_image PUBLIC vkphong_base PRIVATE PkgConfig::STB PkgConfig::WEBP ZLIB::ZLIB)
+target_link_libraries(vkphong_image PUBLIC vkphong_base
+                      PRIVATE PkgConfig::STB PkgConfig::WEBP PkgConfig::TURBOJPEG PkgConfig::SPNG ZLIB::ZLIB)
 
-# Uses image only inside (the PNG chunk check before stb_image), so its users do not see image.
+# Uses image only inside (texture decoding), so its users do not see image.
 vkphong_layer(scene)
 target_link_libraries(vkphong_scene PUBLIC vkphong_base vkphong_interface glm::glm
-                      PRIVATE vkphong_image tinygltf nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads
+                      PRIVATE vkphong_image tinygltf nlohmann_json::nlohmann_json Threads::Threads
                               draco::draco meshoptimizer::meshoptimizer tinyobjloader::tinyobjloader)
 target_compile_definitions(vkphong_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 

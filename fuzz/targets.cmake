@@ -1,6 +1,6 @@
 # The fuzz targets, shared by the libFuzzer build (fuzz/CMakeLists.txt) and the replay tests of the
 # normal build (tests/cmake/fuzz.cmake), so both always compile the same target sources.
-set(VKPHONG_FUZZ_TARGETS gltf_glb gltf_json scene_file png obj)
+set(VKPHONG_FUZZ_TARGETS gltf_glb gltf_json scene_file png obj texture)
 set(VKPHONG_FUZZ_DIR ${CMAKE_SOURCE_DIR}/fuzz)
 
 # Helpers of all targets: writing the input to a file, loading bytes as a model. Defined once,

@@ -96,6 +96,8 @@ if(NOT VKPHONG_CORPUS_DIR)
 endif()
 vkphong_unit_tests(base vkphong_base)
 vkphong_unit_tests(image vkphong_image)
+# The texture-codec tests make their JPEGs with libjpeg-turbo's encoder.
+target_link_libraries(image_tests PRIVATE PkgConfig::TURBOJPEG)
 vkphong_unit_tests(vk vkphong_vk)
 vkphong_unit_tests(render vkphong_render)
 vkphong_unit_tests(app vkphong_app)

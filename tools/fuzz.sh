@@ -5,7 +5,7 @@
 #   tools/fuzz.sh minimize TARGET CRASH_FILE                   minimise a crasher into tests/fuzz-regressions/
 #   tools/fuzz.sh build                                        only build
 #
-# TARGET is one of gltf_glb, gltf_json, scene_file, png, obj. Seeds are read where they live (the test
+# TARGET is one of gltf_glb, gltf_json, scene_file, png, obj, texture. Seeds are read where they live (the test
 # corpus when there is one: VKPHONG_CORPUS_DIR, default ../shared/corpus; the project's test data and
 # assets). :SEEDS picks another seed set for the same target, for compressed glTF, whose decoders
 # plain seeds seldom reach: gltf_glb:draco, gltf_glb:meshopt and gltf_glb:webp start from the files
@@ -41,7 +41,7 @@ build_fuzzers() {
     cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
         -DVKPHONG_SANITIZE=ON -DVKPHONG_WERROR="${VKPHONG_WERROR:-OFF}" -DVKPHONG_FUZZ=ON >/dev/null
-    cmake --build "$build" --target fuzz_gltf_glb fuzz_gltf_json fuzz_scene_file fuzz_png fuzz_obj
+    cmake --build "$build" --target fuzz_gltf_glb fuzz_gltf_json fuzz_scene_file fuzz_png fuzz_obj fuzz_texture
 }
 
 # The corpus files named like $1, none when there is no corpus.
@@ -73,7 +73,8 @@ seeds() {
     scene_file) ls "$root"/tests/data/scenes_bad/*.json "$root/assets/default_scene/default_scene.json" ;;
     png) ls "$root"/tests/data/diff/*.png "$root"/assets/default_scene/*.png ;;
     obj) ls "$root"/tests/data/obj_models/*.fuzz ;;
-    *) echo "unknown target '$1' (gltf_glb[:draco|:meshopt|:webp], gltf_json, scene_file, png, obj)" >&2 && exit 2 ;;
+    texture) ls "$root"/assets/default_scene/*.png && corpus_files '*.jpg' ;;
+    *) echo "unknown target '$1' (gltf_glb[:draco|:meshopt|:webp], gltf_json, scene_file, png, obj, texture)" >&2 && exit 2 ;;
     esac
 }
 

@@ -20,14 +20,11 @@ std::optional<WebpSize> webp_size(std::span<const uint8_t> bytes) {
     return WebpSize{uint32_t(width), uint32_t(height)};
 }
 
-std::optional<std::vector<uint8_t>> decode_webp(std::span<const uint8_t> bytes, WebpSize size) {
+bool decode_webp(std::span<const uint8_t> bytes, WebpSize size, std::span<uint8_t> rgba) {
     // libwebp checks the bitstream's size against the output buffer's before writing.
     size_t stride = size_t(size.width) * 4;
-    std::vector<uint8_t> rgba(stride * size.height);
-    if (WebPDecodeRGBAInto(bytes.data(), bytes.size(), rgba.data(), rgba.size(), int(stride)) == nullptr) {
-        return std::nullopt;
-    }
-    return rgba;
+    return rgba.size() == stride * size.height &&
+           WebPDecodeRGBAInto(bytes.data(), bytes.size(), rgba.data(), rgba.size(), int(stride)) != nullptr;
 }
 
 } // namespace image

@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <optional>
 #include <span>
-#include <vector>
 
 namespace image {
 
@@ -19,8 +18,8 @@ struct WebpSize {
 // The size the WebP header gives, or nullopt when libwebp cannot read a header from `bytes`.
 std::optional<WebpSize> webp_size(std::span<const uint8_t> bytes);
 
-// The pixels as RGBA8, rows top to bottom, for an image whose header gave `size`; nullopt when
-// the data does not decode (truncated, corrupt, animated).
-std::optional<std::vector<uint8_t>> decode_webp(std::span<const uint8_t> bytes, WebpSize size);
+// Decodes into `rgba` (size.width * size.height * 4 bytes, rows top to bottom) for an image whose
+// header gave `size`; false when the data does not decode (truncated, corrupt, animated).
+bool decode_webp(std::span<const uint8_t> bytes, WebpSize size, std::span<uint8_t> rgba);
 
 } // namespace image

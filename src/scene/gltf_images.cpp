@@ -1,17 +1,13 @@
 #include "scene/gltf_images.h"
-#include "image/png_chunks.h"
-#include "image/webp.h"
+#include "image/texture_codec.h"
 #include "scene/mipmaps.h"
 
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <climits>
 #include <optional>
 #include <span>
 #include <thread>
-
-#include <stb_image.h>
 
 #include "scene/gltf_files.h"
 
@@ -64,31 +60,6 @@ std::optional<EncodedImage> fetch(Context& ctx, const tinygltf::Model& model, si
     return out;
 }
 
-enum class Codec { Stb, Webp };
-
-struct Header {
-    uint32_t width = 0;
-    uint32_t height = 0;
-    Codec codec = Codec::Stb;
-};
-
-// The size from the image's header, read by the library that is to decode it; nullopt when it
-// finds no header it can read.
-std::optional<Header> read_header(std::span<const uint8_t> bytes, const std::string& mime_type) {
-    if (image::is_webp(bytes) || mime_type == "image/webp") {
-        std::optional<image::WebpSize> size = image::webp_size(bytes);
-        return size ? std::optional<Header>(Header{size->width, size->height, Codec::Webp}) : std::nullopt;
-    }
-    int w = 0;
-    int h = 0;
-    int channels = 0;
-    if (bytes.size() > size_t(INT_MAX) || !image::png_chunks_fit(bytes) ||
-        !stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels) || w <= 0 || h <= 0) {
-        return std::nullopt;
-    }
-    return Header{uint32_t(w), uint32_t(h), Codec::Stb};
-}
-
 // KHR_texture_basisu's images are KTX2 files (Basis Universal payload), which no Debian
 // package decodes.
 bool is_ktx2(std::span<const uint8_t> bytes, const std::string& mime_type) {
@@ -120,26 +91,14 @@ void fill_fallback(Image& image, bool normal_map) {
         normal_map ? std::vector<uint8_t>{128, 128, 255, 255} : std::vector<uint8_t>{255, 255, 255, 255};
 }
 
-void decode_one(const EncodedImage& encoded, Codec codec, Image& image, bool& ok) {
-    if (codec == Codec::Webp) {
-        std::optional<std::vector<uint8_t>> rgba =
-            image::decode_webp(encoded.bytes, image::WebpSize{image.width, image.height});
-        ok = rgba.has_value();
-        if (ok) {
-            image.rgba = std::move(*rgba);
-        }
-        return;
+// Decodes into image.rgba at the size its header gave; false (and no pixels) when that fails.
+bool decode_one(const EncodedImage& encoded, const image::TextureHeader& header, Image& image) {
+    image.rgba.resize(size_t(header.width) * header.height * 4);
+    if (image::decode_texture(encoded.bytes, header, image.rgba)) {
+        return true;
     }
-    int w = 0;
-    int h = 0;
-    int channels = 0;
-    stbi_uc* pixels =
-        stbi_load_from_memory(encoded.bytes.data(), int(encoded.bytes.size()), &w, &h, &channels, 4);
-    ok = pixels != nullptr && w > 0 && h > 0 && uint32_t(w) == image.width && uint32_t(h) == image.height;
-    if (ok) {
-        image.rgba.assign(pixels, pixels + size_t(w) * size_t(h) * 4);
-    }
-    stbi_image_free(pixels);
+    std::vector<uint8_t>().swap(image.rgba);
+    return false;
 }
 
 } // namespace
@@ -184,7 +143,7 @@ void decode_fetched_images(Context& ctx, std::vector<std::optional<EncodedImage>
             normal_map[out.textures[size_t(m.normal.texture)].image] = true;
         }
     }
-    std::vector<Codec> codec(out.images.size(), Codec::Stb);
+    std::vector<image::TextureHeader> headers(out.images.size());
     for (size_t i = 0; i < out.images.size(); ++i) {
         if (!encoded[i]) {
             continue;
@@ -202,11 +161,10 @@ void decode_fetched_images(Context& ctx, std::vector<std::optional<EncodedImage>
             encoded[i].reset();
             continue;
         }
-        std::optional<Header> header = read_header(bytes, mime_type);
+        std::optional<image::TextureHeader> header = image::read_texture_header(bytes, mime_type);
         if (!header) {
-            bool webp = image::is_webp(bytes) || mime_type == "image/webp";
             ctx.warn(item("images", i), "'" + out.images[i].name + "' is not an image " +
-                                            (webp ? "libwebp" : "stb_image") +
+                                            image::codec_library(image::texture_codec(bytes, mime_type)) +
                                             " can read; using a neutral 1x1 image");
             encoded[i].reset();
             continue;
@@ -224,21 +182,30 @@ void decode_fetched_images(Context& ctx, std::vector<std::optional<EncodedImage>
         }
         out.images[i].width = header->width;
         out.images[i].height = header->height;
-        codec[i] = header->codec;
+        headers[i] = *header;
     }
 
+    // Largest files first: the threads then finish close together (the helmet's progressive
+    // metal-roughness JPEG alone takes longer than three of its other images).
+    std::vector<size_t> order(out.images.size());
+    for (size_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+    }
+    auto encoded_size = [&](size_t i) { return encoded[i] ? encoded[i]->bytes.size() : 0; };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return encoded_size(a) > encoded_size(b); });
     std::vector<char> ok(out.images.size(), 0);
     std::atomic<size_t> next{0};
     auto worker = [&] {
-        for (size_t i = next++; i < out.images.size(); i = next++) {
+        for (size_t n = next++; n < order.size(); n = next++) {
+            size_t i = order[n];
             // An image no material slot uses (e.g. an occlusion map) keeps the size from its
             // header but is not decoded: decode time and memory go only to what is drawn.
             if (!out.images[i].used_as_srgb && !out.images[i].used_as_linear) {
                 ok[i] = 1;
             } else if (encoded[i]) {
-                bool success = false;
                 Image& image = out.images[i];
-                decode_one(*encoded[i], codec[i], image, success);
+                bool success = decode_one(*encoded[i], headers[i], image);
                 ok[i] = success ? 1 : 0;
                 if (success && image.used_as_srgb)
                     image.srgb_mips = build_mip_chain(image.rgba, image.width, image.height, true);

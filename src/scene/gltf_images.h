@@ -1,5 +1,5 @@
-// Image pixels: each glTF image is fetched and decoded once (stb_image for PNG and JPEG, libwebp
-// for WebP; RGBA8), all of them in parallel. An image that cannot be read or decoded becomes a
+// Image pixels: each glTF image is fetched and decoded once (image/texture_codec.h: libjpeg-turbo,
+// libspng, libwebp; RGBA8), all of them in parallel. An image that cannot be read or decoded becomes a
 // 1x1 neutral with a warning.
 #pragma once
 #include <cstdint>

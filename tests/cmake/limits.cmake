@@ -44,14 +44,11 @@ vkphong_model_limit_test(json_depth ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions
 # The RGBA PNG whose header says 65536x65536: `vkphong diff` refuses it from the header.
 vkphong_limit_test(png_header.diff "error: ${LIMITS_DATA}/huge_image.png: image too large (65536x65536"
   diff ${LIMITS_DATA}/huge_image.png ${CMAKE_CURRENT_SOURCE_DIR}/data/diff/reference.png)
-# The same PNG as a model's texture: stb_image already refuses the header (over 2^30 bytes), so
-# the loader treats it as an undecodable image, the contract's load-warn (neutral fallback,
-# exit 0), rather than as a limit; what matters here is that it is quick and names the image.
-add_test(NAME limits.png_header.model
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
-          "-DEXPECT_STDERR_TEXT=warning: huge_image.gltf: images[0]: 'huge_image.png' is not an image"
-          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} info ${LIMITS_DATA}/huge_image.gltf)
-set_tests_properties(limits.png_header.model PROPERTIES TIMEOUT 30)
+# The same PNG as a model's texture: libspng reads the header, and the size is over the loader's
+# max_image_pixels, so the model is refused before any pixel memory exists. (stb_image, before
+# issue 19, refused this header itself and the image became a neutral fallback with a warning.)
+vkphong_model_limit_test(png_header.model ${LIMITS_DATA}/huge_image.gltf
+  "error: huge_image.gltf: images[0]: 65536x65536 pixels exceed the limit of 268435456")
 
 # Hostile arguments: each is refused by the command line, before a model or a device is touched.
 vkphong_limit_test(args.size_zero "error: --size: 0x0 is out of range" render --size 0x0
