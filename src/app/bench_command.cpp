@@ -13,6 +13,7 @@
 #include "app/exit_codes.h"
 #include "app/headless.h"
 #include "app/scene_options.h"
+#include "app/startup.h"
 #include "app/viewer.h"
 
 namespace app {
@@ -83,24 +84,27 @@ nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& 
             {"disk_cache_was_loaded", session.pipeline_cache().loaded_from_disk()}};
 }
 
-nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene, nlohmann::json& result) {
-    auto start = Clock::now();
-    HeadlessSession session(scene, context_options(options.scene));
-    double setup_ms = ms_since(start);
+nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started, StageLog& stages,
+                              nlohmann::json& result) {
+    LoadedScene& scene = started.scene;
+    StageLog::Mark session_start = stages.mark();
+    HeadlessSession session(scene, std::move(started.context));
+    stages.end("session", session_start);
     result["device"] = session.context().properties.deviceName;
     result["driver"] = session.context().driver_info;
     result["upload_ms"] = session.timings().upload.upload_ms;
-    result["device_setup_ms"] = setup_ms;
+    result["device_setup_ms"] = stages.find("device")->wall_ms();
     result["pipelines_ms"] = pipeline_json(session, scene);
 
-    start = Clock::now();
+    StageLog::Mark frame_start = stages.mark();
     render::DrawStats stats = session.draw(options.scene.time, false);
-    result["first_frame_ms"] = ms_since(start);
+    stages.end("first_frame", frame_start);
+    result["first_frame_ms"] = stages.stages().back().wall_ms();
     result["draw_calls"] = stats.draw_calls;
 
     std::vector<double> wall, gpu;
     for (uint32_t i = 0; i < options.warmup + options.frames; ++i) {
-        start = Clock::now();
+        auto start = Clock::now();
         session.draw(options.scene.time + i / options.scene.fps, false);
         if (i < options.warmup)
             continue;
@@ -119,7 +123,7 @@ nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene, n
     double median_frame = summarise(wall)["median"].get<double>();
     result["frame_ms"] = {{"wall", summarise(wall)}, {"gpu", summarise(gpu)}};
 
-    start = Clock::now();
+    auto start = Clock::now();
     session.draw(options.scene.time, true);
     image::Rgba8Image image;
     session.read_pixels(image);
@@ -134,9 +138,18 @@ nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene, n
 }
 
 int run_bench(const BenchOptions& options) {
-    auto process_start = Clock::now();
-    LoadedScene scene = load_scene(options.scene);
-    nlohmann::json result = load_json(scene, ms_since(process_start));
+    StageLog stages;
+    StartedScene started;
+    bool headless = !options.window && !options.load_only;
+    if (headless) {
+        started = start_scene(options.scene, stages); // the device is made while the model loads
+    } else {
+        StageLog::Mark start = stages.mark();
+        started.scene = load_scene(options.scene);
+        stages.end("load", start);
+    }
+    const LoadedScene& scene = started.scene;
+    nlohmann::json result = load_json(scene, stages.find("load")->wall_ms());
     result["size"] = std::to_string(scene.size.width) + "x" + std::to_string(scene.size.height);
     result["mode"] = options.load_only ? "load-only" : options.window ? "window" : "headless";
 
@@ -158,9 +171,10 @@ int run_bench(const BenchOptions& options) {
         result["device"] = stats.device;
         result["driver"] = stats.driver;
         result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(gpu)}};
-    } else if (!options.load_only) {
-        bench_headless(options, scene, result);
+    } else if (headless) {
+        bench_headless(options, started, stages, result);
     }
+    result["stages"] = stages.json();
     result["peak_rss_mib"] = peak_rss_mib();
     std::cout << result.dump(2) << "\n";
     return exit_code_after_validation();

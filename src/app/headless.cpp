@@ -7,7 +7,10 @@
 namespace app {
 
 HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& options)
-    : scene_(scene), context_(options), cache_(context_),
+    : HeadlessSession(scene, std::make_unique<vk::Context>(options)) {}
+
+HeadlessSession::HeadlessSession(LoadedScene& scene, std::unique_ptr<vk::Context> context)
+    : scene_(scene), owned_context_(std::move(context)), context_(*owned_context_), cache_(context_),
       renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT),
       gpu_model_(context_, scene.model, renderer_.material_layout(), scene.config.shininess,
                  &timings_.upload),

@@ -1,6 +1,7 @@
 // The headless path shared by `render` and `bench`: a device, the renderer, the uploaded model and
 // an offscreen target; each frame is drawn, optionally copied to the host, and waited for.
 #pragma once
+#include <memory>
 #include <optional>
 
 #include "app/scene_options.h"
@@ -24,6 +25,8 @@ class HeadlessSession {
 public:
     // Uploads the scene's model, releasing its CPU image pixels.
     HeadlessSession(LoadedScene& scene, const vk::ContextOptions& options);
+    // The same on a context made beforehand (app/startup.h makes it while the model loads).
+    HeadlessSession(LoadedScene& scene, std::unique_ptr<vk::Context> context);
     ~HeadlessSession(); // waits for the device
     HeadlessSession(const HeadlessSession&) = delete;
     HeadlessSession& operator=(const HeadlessSession&) = delete;
@@ -49,7 +52,8 @@ public:
 private:
     const LoadedScene& scene_;
     HeadlessTimings timings_;
-    vk::Context context_;
+    std::unique_ptr<vk::Context> owned_context_;
+    vk::Context& context_;
     vk::PipelineCache cache_;
     render::Renderer renderer_;
     render::GpuModel gpu_model_;

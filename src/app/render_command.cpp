@@ -11,6 +11,7 @@
 #include "app/headless.h"
 #include "app/memory_report.h"
 #include "app/scene_options.h"
+#include "app/startup.h"
 #include "base/input_error.h"
 #include "base/stop_signal.h"
 
@@ -42,10 +43,15 @@ bool is_standard_output(const std::string& path) {
 int run_render(const SceneOptions& options) {
     std::string output = options.output.empty() ? "vkphong.png" : options.output;
     frame_path(output, options.frames, 0); // reject a bad pattern before any work
-    LoadedScene scene = load_scene(options);
+    StageLog stages;
+    StartedScene started = start_scene(options, stages); // the device is made while the model loads
+    LoadedScene& scene = started.scene;
 
     {
-        HeadlessSession session(scene, context_options(options));
+        StageLog::Mark stage_start = stages.mark();
+        HeadlessSession session(scene, std::move(started.context));
+        stages.end("session", stage_start);
+        stage_start = stages.mark();
         base::DeferStop defer; // SIGINT/SIGTERM: finish the frame being drawn and its file, then stop
         bool progress = options.frames > 1 && isatty(STDERR_FILENO);
         image::Rgba8Image frame;
@@ -59,6 +65,10 @@ int run_render(const SceneOptions& options) {
             else
                 (is_standard_output(path) ? std::cerr : std::cout) << "wrote " << path << "\n";
             report_memory(i + 1);
+            if (i == 0 || i + 1 == options.frames) {
+                stages.end(i == 0 ? "first_frame" : "other_frames", stage_start);
+                stage_start = stages.mark();
+            }
             if (progress && base::pending_stop_signal() != 0)
                 std::cerr << "\n"; // the error line goes below the counter
             base::throw_if_stopped(" after " + std::to_string(i + 1) + " of " +
@@ -67,6 +77,8 @@ int run_render(const SceneOptions& options) {
         if (progress)
             std::cerr << "\n";
     }
+    if (options.verbose)
+        stages.print(std::cerr);
     return exit_code_after_validation();
 }
 

@@ -187,10 +187,10 @@ void Context::choose_physical_device(const ContextOptions& options) {
     vkGetPhysicalDeviceProperties2(physical_device_, &properties2);
     driver_info = std::string(driver.driverName) + " " + driver.driverInfo;
 
+    device_report = "Vulkan devices:\n" + choice.listing + "using " + properties.deviceName + " (" + driver_info +
+                    "): " + choice.why + "\n";
     if (options.verbose)
-        std::cerr << "Vulkan devices:\n"
-                  << choice.listing << "using " << properties.deviceName << " (" << driver_info
-                  << "): " << choice.why << "\n";
+        std::cerr << device_report;
 }
 
 void Context::create_device(const ContextOptions& options) {

@@ -55,6 +55,9 @@ public:
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory_properties{};
     std::string driver_info; // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
+    // The devices found, the one chosen and why (what options.verbose prints): kept for callers
+    // that make the context on another thread and print it in their own order.
+    std::string device_report;
     bool pipeline_statistics = false; // the pipelineStatisticsQuery feature is on (bench uses it)
 
     // Records commands with `record`, submits them and waits for completion.

@@ -43,6 +43,16 @@ vkphong_cli_failure(frames_without_pattern 2 "error: --output: with --frames 3 t
   ${VKPHONG_EXE} render --frames 3 -o ${CLI_OUT}/frames_without_pattern.png)
 vkphong_cli_failure(missing_model 2 "missing.gltf"
   ${VKPHONG_EXE} render ${CLI_OUT}/missing.gltf -o ${CLI_OUT}/missing_model.png)
+# The device is made while the model loads (issue 19); when both fail, the model's error is the one
+# reported, as when the load came first.
+vkphong_cli_failure(missing_model_and_device 2 "missing.gltf"
+  ${VKPHONG_EXE} render ${CLI_OUT}/missing.gltf --device no-such-gpu -o ${CLI_OUT}/missing_model_and_device.png)
+# -v: the device listing after the load, then each start-up stage with its wall and CPU time and
+# the overlap of load and device.
+add_test(NAME cli.verbose_stages
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDERR=^Vulkan devices:\n.*using .*\nstage load: 0[.][0-9] to [0-9.]+ ms [(]wall [0-9.]+ ms, CPU [0-9.]+ ms[)]\n.*stage device: .*stage session: .*stage first_frame: .*stages load and device overlapped [0-9.]+ ms\n$"
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 64x64 -v --validation -o ${CLI_OUT}/verbose_stages.png)
 
 add_test(NAME cli.version
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+\n$"

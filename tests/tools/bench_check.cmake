@@ -65,6 +65,13 @@ if(MODE STREQUAL "headless")
   foreach(field cold with_cache at_startup)
     expect_number(0 pipelines_ms ${field})
   endforeach()
+  # The start-up stages (issue 19): the device is made while the model loads.
+  foreach(stage load device session first_frame)
+    foreach(field start end wall cpu)
+      expect_number(0 stages ${stage} ${field})
+    endforeach()
+  endforeach()
+  expect_number(0 stages overlap_load_device)
   # lavapipe has pipeline statistics: the frame rasterises triangles and shades fragments.
   expect_number(1 pipeline_statistics rasterised_triangles)
   expect_number(1 pipeline_statistics fragment_invocations)
