@@ -98,13 +98,14 @@ nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene, n
     result["first_frame_ms"] = ms_since(start);
     result["draw_calls"] = stats.draw_calls;
 
-    std::vector<double> wall, gpu;
+    std::vector<double> wall, gpu, animation;
     for (uint32_t i = 0; i < options.warmup + options.frames; ++i) {
         start = Clock::now();
         session.draw(options.scene.time + i / options.scene.fps, false);
         if (i < options.warmup)
             continue;
         wall.push_back(ms_since(start));
+        animation.push_back(session.timings().animation_ms);
         if (auto gpu_ms = session.last_gpu_ms())
             gpu.push_back(*gpu_ms);
     }
@@ -118,6 +119,8 @@ nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene, n
     }
     double median_frame = summarise(wall)["median"].get<double>();
     result["frame_ms"] = {{"wall", summarise(wall)}, {"gpu", summarise(gpu)}};
+    // CPU time of each frame's pose (animation sampling and node matrices), inside the wall time.
+    result["animation_ms"] = summarise(animation);
 
     start = Clock::now();
     session.draw(options.scene.time, true);

@@ -11,7 +11,7 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
       renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT),
       gpu_model_(context_, scene.model, renderer_.material_layout(), scene.config.shininess,
                  &timings_.upload),
-      target_(context_, scene.size), timer_(context_, 1) {
+      target_(context_, scene.size), timer_(context_, 1), animator_(scene.model.rig, scene.animations) {
     auto start = std::chrono::steady_clock::now();
     renderer_.set_model(scene_.model, gpu_model_, scene_.expected_features());
     timings_.pipelines_ms =
@@ -37,6 +37,10 @@ render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
     VkExtent2D extent = target_.extent();
     scene::FrameState state = scene::evaluate_frame(scene_.config, static_cast<float>(seconds),
                                                     float(extent.width) / float(extent.height), scene_.debug);
+    auto start = std::chrono::steady_clock::now();
+    state.pose = animator_.at(seconds);
+    timings_.animation_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     VkCommandBuffer cmd = renderer_.begin_frame(0);
     timer_.begin(cmd, 0);
     if (statistics_) {

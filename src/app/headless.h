@@ -18,6 +18,7 @@ namespace app {
 struct HeadlessTimings {
     render::UploadTimings upload;
     double pipelines_ms = 0; // creating the pipelines the model needs (from the cache when warm)
+    double animation_ms = 0; // the last frame's CPU time evaluating its pose (animations, node matrices)
 };
 
 class HeadlessSession {
@@ -56,6 +57,7 @@ private:
     render::OffscreenTarget target_;
     vk::GpuTimer timer_;
     vk::OwnedQueryPool statistics_;
+    scene::Animator animator_;
 };
 
 } // namespace app

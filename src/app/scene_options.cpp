@@ -67,6 +67,9 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_option("--debug", options.debug,
                        "debug view: normals | tangents | uv | diffuse | specular | lighting");
     command.add_option("--camera", options.camera, "view through the model's glTF camera N");
+    command.add_option("--animation", options.animation,
+                       "which glTF animations play on the scene clock: an index, a name, all or none "
+                       "(default: the first, looping over its duration)");
     command.add_flag("--recompute-tangents", options.recompute_tangents,
                      "ignore TANGENT attributes in the file and generate tangents");
     command.add_flag("--allow-external-uris", options.allow_external_uris,
@@ -121,8 +124,11 @@ LoadedScene load_scene(const SceneOptions& options) {
     for (const std::string& warning : loaded.model.warnings)
         std::cerr << "warning: " << warning << "\n";
 
+    loaded.animations = scene::select_animations(loaded.model.rig, options.animation);
+
     // Command-line options win over the scene file.
-    scene::fit_to_model(loaded.config, loaded.model);
+    const scene::Bounds framed = scene::animated_bounds(loaded.model, loaded.animations);
+    scene::fit_to_model(loaded.config, loaded.model, &framed);
     if (options.camera)
         scene::use_model_camera(loaded.config, loaded.model, *options.camera);
     if (!options.lights.empty())

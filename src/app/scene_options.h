@@ -29,6 +29,7 @@ struct SceneOptions {
     std::string shading;
     std::string debug;
     std::optional<uint32_t> camera;
+    std::string animation; // --animation N|NAME|all|none; empty: the first animation
     bool recompute_tangents = false;
     bool allow_external_uris = false;
     std::string device;
@@ -46,6 +47,7 @@ struct LoadedScene {
     scene::DebugView debug = scene::DebugView::None;
     VkExtent2D size{1280, 720};
     scene::LoadTimings load_timings;
+    std::vector<uint32_t> animations; // the model's animations that play (--animation)
 
     // The features of this scene's frames as the options set it up (lights, shading, debug
     // view): what the renderer creates its pipelines for before the first frame.

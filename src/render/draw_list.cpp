@@ -22,7 +22,7 @@ DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
     const std::vector<GpuMaterial>& materials = gpu_model.materials();
     for (const scene::Draw& draw : model.draws) {
         const scene::Primitive& primitive = model.primitives[draw.primitive];
-        PreparedDraw prepared{draw_push(draw.world), draw.primitive, primitive.material, draw.mirrored,
+        PreparedDraw prepared{draw_push(draw.world), draw.primitive, primitive.material, draw.node, draw.mirrored,
                               glm::vec3(draw.world * glm::vec4(primitive.bounds.center(), 1.0f))};
         (materials[primitive.material].alpha_mode == scene::AlphaMode::Blend ? blended_ : opaque_)
             .push_back(prepared);
@@ -33,6 +33,17 @@ DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
         };
         return key(a) < key(b);
     });
+}
+
+void DrawList::place(const scene::Pose& pose, const scene::Model& model) {
+    for (std::vector<PreparedDraw>* list : {&opaque_, &blended_}) {
+        for (PreparedDraw& prepared : *list) {
+            const glm::mat4& world = pose.node_world[prepared.node];
+            prepared.push = draw_push(world);
+            prepared.mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
+            prepared.center = glm::vec3(world * glm::vec4(model.primitives[prepared.primitive].bounds.center(), 1.0f));
+        }
+    }
 }
 
 std::span<const PreparedDraw> DrawList::blended_back_to_front(const glm::vec3& eye) {

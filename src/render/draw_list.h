@@ -22,6 +22,7 @@ struct PreparedDraw {
     gpu::DrawPush push; // model and normal matrices
     uint32_t primitive;
     uint32_t material;
+    uint32_t node;      // the glTF node placing it (scene::Draw::node)
     bool mirrored;      // the world matrix flips the winding
     glm::vec3 center;   // world-space centre of the primitive's bounds, for sorting blended draws
 };
@@ -31,6 +32,9 @@ public:
     DrawList(const scene::Model& model, const GpuModel& gpu_model);
 
     const std::vector<PreparedDraw>& opaque() const { return opaque_; }
+    // Places every draw by its node's world matrix in `pose` (an animated frame). The rest pose
+    // is what the constructor prepared; a draw posed once stays posed until the next call.
+    void place(const scene::Pose& pose, const scene::Model& model);
     // The blended draws, farthest centre from `eye` first (sorted in place: no allocation).
     std::span<const PreparedDraw> blended_back_to_front(const glm::vec3& eye);
 

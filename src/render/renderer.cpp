@@ -168,6 +168,8 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
 }
 
 void Renderer::record_model(VkCommandBuffer cmd, const scene::FrameState& state, DrawStats& stats) {
+    if (state.pose)
+        draws_->place(*state.pose, *model_);
     VkDeviceSize zero = 0;
     VkBuffer vertex_buffer = gpu_model_->vertices().handle();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);

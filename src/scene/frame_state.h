@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "interface.h"
+#include "scene/animation.h"
 #include "scene/scene_config.h"
 
 namespace scene {
@@ -27,6 +28,8 @@ struct FrameState {
     gpu::SpotBlock spot{};
     FrameFeatures features;
     glm::vec3 background{0.1f};
+    // The model's animated state this frame (scene::Animator); null draws the rest pose.
+    const Pose* pose = nullptr;
 };
 
 // Evaluates camera and lights at time `seconds` for a viewport of the given aspect ratio

@@ -9,35 +9,51 @@ namespace scene::gltf {
 
 namespace {
 
-glm::mat4 local_matrix(const tinygltf::Node& node) {
+NodeRest rest_transform(const tinygltf::Node& node, int parent) {
+    NodeRest rest;
+    rest.parent = parent;
     if (node.matrix.size() == 16) {
-        glm::mat4 m(1.0f);
+        rest.has_matrix = true;
         for (int c = 0; c < 4; ++c) {
             for (int r = 0; r < 4; ++r) {
-                m[c][r] = float(node.matrix[size_t(c * 4 + r)]); // glTF stores column-major
+                rest.matrix[c][r] = float(node.matrix[size_t(c * 4 + r)]); // glTF stores column-major
             }
         }
-        return m;
+        return rest;
     }
-    glm::mat4 t(1.0f);
     if (node.translation.size() == 3) {
-        t = glm::translate(glm::mat4(1.0f), glm::vec3(float(node.translation[0]), float(node.translation[1]),
-                                                      float(node.translation[2])));
+        rest.translation = glm::vec3(float(node.translation[0]), float(node.translation[1]), float(node.translation[2]));
     }
-    glm::mat4 r(1.0f);
     if (node.rotation.size() == 4) {
         // glTF quaternions are (x, y, z, w); glm's constructor takes w first.
-        glm::quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
-                    float(node.rotation[2]));
-        float len = glm::length(q);
-        r = len > 0.0f ? glm::mat4_cast(q / len) : glm::mat4(1.0f);
+        rest.rotation = glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
+                                  float(node.rotation[2]));
     }
-    glm::mat4 s(1.0f);
     if (node.scale.size() == 3) {
-        s = glm::scale(glm::mat4(1.0f),
-                       glm::vec3(float(node.scale[0]), float(node.scale[1]), float(node.scale[2])));
+        rest.scale = glm::vec3(float(node.scale[0]), float(node.scale[1]), float(node.scale[2]));
     }
-    return t * r * s;
+    return rest;
+}
+
+// Every node (in the scene or not), each after its parent: the order animation evaluates them in.
+std::vector<uint32_t> parents_first(const tinygltf::Model& model, const std::vector<int>& parent) {
+    std::vector<uint32_t> order;
+    order.reserve(parent.size());
+    std::vector<size_t> stack;
+    for (size_t i = 0; i < parent.size(); ++i) {
+        if (parent[i] == -1) {
+            stack.push_back(i);
+        }
+    }
+    while (!stack.empty()) {
+        size_t node = stack.back();
+        stack.pop_back();
+        order.push_back(uint32_t(node));
+        for (int child : model.nodes[node].children) {
+            stack.push_back(size_t(child));
+        }
+    }
+    return order;
 }
 
 // parent[i] for every node, -1 for roots; rejects a second parent and cycles.
@@ -56,19 +72,8 @@ std::vector<int> node_parents(const Context& ctx, const tinygltf::Model& model) 
     }
     // With one parent each, a node unreachable from the parentless nodes lies on (or under) a cycle.
     std::vector<bool> reached(n, false);
-    std::vector<size_t> stack;
-    for (size_t i = 0; i < n; ++i) {
-        if (parent[i] == -1) {
-            stack.push_back(i);
-        }
-    }
-    while (!stack.empty()) {
-        size_t node = stack.back();
-        stack.pop_back();
+    for (uint32_t node : parents_first(model, parent)) {
         reached[node] = true;
-        for (int child : model.nodes[node].children) {
-            stack.push_back(size_t(child));
-        }
     }
     for (size_t i = 0; i < n; ++i) {
         if (!reached[i]) {
@@ -166,6 +171,11 @@ void compute_bounds(Model& out) {
 void build_scene(const Context& ctx, const tinygltf::Model& model,
                  const std::vector<std::vector<uint32_t>>& mesh_primitives, Model& out) {
     std::vector<int> parent = node_parents(ctx, model);
+    out.rig.nodes.reserve(model.nodes.size());
+    for (size_t i = 0; i < model.nodes.size(); ++i) {
+        out.rig.nodes.push_back(rest_transform(model.nodes[i], parent[i]));
+    }
+    out.rig.parents_first = parents_first(model, parent);
     std::vector<glm::mat4> world(model.nodes.size(), glm::mat4(1.0f));
     std::vector<size_t> stack = scene_roots(ctx, model, parent);
     while (!stack.empty()) {
@@ -174,7 +184,7 @@ void build_scene(const Context& ctx, const tinygltf::Model& model,
         const tinygltf::Node& node = model.nodes[index];
         // Scene roots are parentless, so a node's parent is always placed before it is popped.
         glm::mat4 parent_world = parent[index] >= 0 ? world[size_t(parent[index])] : glm::mat4(1.0f);
-        world[index] = parent_world * local_matrix(node);
+        world[index] = parent_world * local_matrix(out.rig.nodes[index]);
         if (node.mesh >= 0) {
             bool mirrored = glm::determinant(glm::mat3(world[index])) < 0.0f;
             for (uint32_t prim : mesh_primitives[size_t(node.mesh)]) {

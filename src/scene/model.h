@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/animation.h"
+
 namespace scene {
 
 // One interleaved vertex; attribute locations are gpu::ATTR_* in shaders_glsl/interface.h.
@@ -166,7 +168,8 @@ struct Model {
     std::vector<Image> images;
     std::vector<Light> lights;
     std::vector<Camera> cameras;
-    Bounds bounds; // world-space bounds of all draws
+    Bounds bounds; // world-space bounds of all draws (rest pose)
+    Rig rig;       // node rest transforms and animations (scene/animation.h)
     uint32_t node_count = 0;
     uint32_t mesh_count = 0;
     std::vector<std::string> warnings; // each also printed as "warning: ..." by load_model

@@ -2,6 +2,7 @@
 // model's bounds, the model's own lights and cameras, and the --lights filter.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "base/input_error.h"
@@ -91,9 +92,37 @@ SceneConfig default_scene_config() {
     return config;
 }
 
-void fit_to_model(SceneConfig& config, const Model& model) {
-    const glm::vec3 center = model.bounds.center();
-    const float radius = model.bounds.radius();
+Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animations) {
+    if (animations.empty() || model.draws.empty())
+        return model.bounds;
+    float longest = 0.0f;
+    for (uint32_t a : animations)
+        longest = std::max(longest, model.rig.animations[a].duration);
+    Pose pose;
+    glm::vec3 lo(std::numeric_limits<float>::max());
+    glm::vec3 hi(-std::numeric_limits<float>::max());
+    for (uint32_t i = 0; i < ANIMATION_FRAMING_SAMPLES; ++i) {
+        // The last sample sits just before the loop wraps, where the clip's end values hold.
+        const double t = double(longest) * i / (ANIMATION_FRAMING_SAMPLES - 1) * (1.0 - 1e-6);
+        evaluate_pose(model.rig, animations, t, pose);
+        for (const Draw& draw : model.draws) {
+            const Bounds& box = model.primitives[draw.primitive].bounds;
+            for (int corner = 0; corner < 8; ++corner) {
+                const glm::vec3 local(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y,
+                                      corner & 4 ? box.max.z : box.min.z);
+                const glm::vec3 p = glm::vec3(pose.node_world[draw.node] * glm::vec4(local, 1.0f));
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+        }
+    }
+    return {lo, hi};
+}
+
+void fit_to_model(SceneConfig& config, const Model& model, const Bounds* framed) {
+    const Bounds& bounds = framed ? *framed : model.bounds;
+    const glm::vec3 center = bounds.center();
+    const float radius = bounds.radius();
     // An empty or degenerate model has no size to frame: keep the reference scene around it.
     const bool sized = radius > 0.0f && std::isfinite(radius) && std::isfinite(center.x) &&
                        std::isfinite(center.y) && std::isfinite(center.z);

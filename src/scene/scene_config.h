@@ -105,8 +105,15 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name);
 SceneConfig default_scene_config();
 
 // Fills what the scene file left unset from the model: camera and point-light orbits framed to
-// the model's bounds, and the model's own lights (KHR_lights_punctual) when the file set none.
-void fit_to_model(SceneConfig& config, const Model& model);
+// the model's bounds (or `framed`, the extent over its animation), and the model's own lights
+// (KHR_lights_punctual) when the file set none.
+void fit_to_model(SceneConfig& config, const Model& model, const Bounds* framed = nullptr);
+
+// What the default camera frames for a model whose `animations` play: the rest pose's bounds
+// with nothing playing; else every draw's primitive box placed by the pose at ANIMATION_FRAMING_SAMPLES
+// times spread evenly over the longest clip, so a walking figure stays in the frame.
+constexpr uint32_t ANIMATION_FRAMING_SAMPLES = 64;
+Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animations);
 
 // Enables only the light kinds named in a comma-separated list of dir, point, spot (--lights).
 // Throws InputError on an unknown name.
