@@ -3,6 +3,7 @@
 #include "base/input_error.h"
 #include "fuzz_input_file.h"
 #include "scene/gltf_loader.h"
+#include "scene/scene_config.h"
 
 namespace fuzz {
 
@@ -21,7 +22,15 @@ void load_gltf_bytes(const char* name, const uint8_t* data, size_t size) {
     static const scene::LoadOptions options = fuzz_options();
     std::filesystem::path file = write_input_file(name, data, size);
     try {
-        scene::load_gltf(file, options);
+        scene::Model model = scene::load_gltf(file, options);
+        // What render does with an accepted model's animations: all of them evaluated at a few
+        // times (inside, before and past the clips) and framed over their clips.
+        const std::vector<uint32_t> all = scene::select_animations(model.rig, "all");
+        scene::Pose pose;
+        for (double t : {-1.0, 0.0, 0.37, 1e6}) {
+            scene::evaluate_pose(model.rig, all, t, pose);
+        }
+        scene::animated_bounds(model, all);
     } catch (const base::InputError&) {
         // The contract's answer to bad input (exit 2); anything else escaping is a finding.
     }

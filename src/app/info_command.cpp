@@ -48,6 +48,32 @@ nlohmann::json vec(glm::vec3 v) {
     return {v.x, v.y, v.z};
 }
 
+const char* interpolation_name(scene::Interpolation i) {
+    return i == scene::Interpolation::Step ? "STEP" : i == scene::Interpolation::CubicSpline ? "CUBICSPLINE" : "LINEAR";
+}
+
+nlohmann::json describe_animations(const scene::Rig& rig) {
+    nlohmann::json animations = nlohmann::json::array();
+    for (const scene::Animation& a : rig.animations) {
+        // The interpolations its channels use, in the order LINEAR, STEP, CUBICSPLINE.
+        nlohmann::json interpolations = nlohmann::json::array();
+        for (scene::Interpolation i :
+             {scene::Interpolation::Linear, scene::Interpolation::Step, scene::Interpolation::CubicSpline}) {
+            for (const scene::AnimationChannel& c : a.channels) {
+                if (a.samplers[c.sampler].interpolation == i) {
+                    interpolations.push_back(interpolation_name(i));
+                    break;
+                }
+            }
+        }
+        animations.push_back({{"name", a.name},
+                              {"channels", a.channels.size()},
+                              {"duration", a.duration},
+                              {"interpolations", interpolations}});
+    }
+    return animations;
+}
+
 // Everything `info` reports, in one structure; the text form is printed from it too.
 nlohmann::json describe(const scene::Model& m) {
     using nlohmann::json;
@@ -112,6 +138,12 @@ nlohmann::json describe(const scene::Model& m) {
             {{"name", c.name}, {"yfov_deg", c.yfov_deg}, {"position", vec(glm::vec3(c.world[3]))}});
     }
     out["cameras"] = cameras;
+    out["animations"] = describe_animations(m.rig);
+    json skins = json::array();
+    for (const scene::Skin& skin : m.rig.skins) {
+        skins.push_back({{"name", skin.name}, {"joints", skin.joints.size()}});
+    }
+    out["skins"] = skins;
     out["bounds"] = {{"min", vec(m.bounds.min)}, {"max", vec(m.bounds.max)}};
     out["warnings"] = m.warnings;
     return out;
@@ -170,6 +202,16 @@ void print_text(const nlohmann::json& d) {
         std::cout << "  \"" << cam["name"].get<std::string>() << "\" yfov " << cam["yfov_deg"] << " deg at "
                   << cam["position"].dump() << "\n";
     }
+    std::cout << "animations: " << d["animations"].size() << "\n";
+    for (size_t i = 0; i < d["animations"].size(); ++i) {
+        const auto& a = d["animations"][i];
+        std::cout << "  [" << i << "] \"" << a["name"].get<std::string>() << "\": " << a["channels"]
+                  << " channels, " << a["duration"].get<double>() << " s, " << join(a["interpolations"]) << "\n";
+    }
+    std::cout << "skins: " << d["skins"].size() << "\n";
+    for (const auto& skin : d["skins"]) {
+        std::cout << "  \"" << skin["name"].get<std::string>() << "\": " << skin["joints"] << " joints\n";
+    }
     std::cout << "bounds: " << d["bounds"]["min"].dump() << " .. " << d["bounds"]["max"].dump() << "\n";
 }
 
@@ -194,7 +236,7 @@ void register_info_command(CLI::App& root, CommandAction& selected) {
     auto opts = std::make_shared<InfoOptions>();
     CLI::App* command = root.add_subcommand(
         "info", "what was loaded: format, extensions, compression, nodes, meshes, primitives, triangles, "
-                "materials, textures, tangents");
+                "materials, textures, tangents, animations, skins");
     command->add_option("MODEL", opts->model,
                         "glTF 2.0 file (.gltf or .glb) or OBJ file (.obj); default: the built-in scene");
     command->add_flag("--json", opts->json, "print one JSON object instead of text");

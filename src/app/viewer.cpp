@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -177,6 +178,7 @@ private:
     double restore_at_ = -1.0; // --iconify-at: when to restore the window
     double title_clock_ = 0.0;
     uint32_t title_frames_ = 0;
+    scene::Animator animator_;
 };
 
 Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
@@ -187,7 +189,7 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
       renderer_(context_, cache_, swapchain_.format()),
       gpu_model_(std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                     scene_.config.shininess)),
-      gpu_times_(context_, stats) {
+      gpu_times_(context_, stats), animator_(scene_.model.rig, scene_.animations) {
     renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
     for (vk::OwnedSemaphore& semaphore : image_available_)
         semaphore = vk::create_semaphore(context_.device());
@@ -226,6 +228,11 @@ bool Viewer::step() {
         reload_scene();
     if (state_.shader_reload_requested)
         reload_shaders();
+    if (state_.animation_steps != 0) {
+        animator_.select(scene::step_selection(scene_.model.rig, animator_.selected(), state_.animation_steps));
+        state_.animation_steps = 0;
+        std::cerr << "animation: " << scene::selection_name(scene_.model.rig, animator_.selected()) << "\n";
+    }
 
     auto now = Clock::now();
     float dt = std::chrono::duration<float>(now - last_step_).count();
@@ -274,6 +281,7 @@ void Viewer::reload_scene() {
         gpu_model_ = std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                         scene_.config.shininess);
         renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
+        animator_.select(scene_.animations); // the rig it reads is scene_'s, now the reloaded model's
         bind_input(window_.get(), state_, scene_.config);
         std::cerr << "reloaded\n";
     } catch (const base::InputError& e) {
@@ -319,6 +327,7 @@ bool Viewer::draw_and_present() {
     state_.apply(scene_.config, frame_config_);
     scene::FrameState frame = scene::evaluate_frame(frame_config_, float(state_.time),
                                                     float(extent.width) / float(extent.height), state_.debug);
+    frame.pose = animator_.at(state_.time);
     render::Target target{swapchain_.image(index), swapchain_.view(index), depth_.handle(), depth_.view(), extent};
     renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes);
     VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -402,8 +411,17 @@ void Viewer::update_title(float dt) {
         return;
     std::ostringstream title;
     title.precision(1);
-    title << std::fixed << title_base_ << " - " << title_frames_ / title_clock_ << " fps, "
-          << 1000.0 * title_clock_ / title_frames_ << " ms";
+    title << std::fixed << title_base_ << " - ";
+    const scene::Rig& rig = scene_.model.rig;
+    if (!rig.animations.empty()) {
+        // The one animation playing shows its own clock; "all" and "none" the scene's.
+        const std::vector<uint32_t>& playing = animator_.selected();
+        const double t = playing.size() == 1 ? scene::clip_time(state_.time, rig.animations[playing[0]].duration)
+                                             : state_.time;
+        title << scene::selection_name(rig, playing) << " " << std::setprecision(2) << t << " s - "
+              << std::setprecision(1);
+    }
+    title << title_frames_ / title_clock_ << " fps, " << 1000.0 * title_clock_ / title_frames_ << " ms";
     glfwSetWindowTitle(window_.get(), title.str().c_str());
     title_clock_ = 0.0;
     title_frames_ = 0;

@@ -17,7 +17,8 @@ const char* const VIEWER_CONTROLS_HELP =
     "  F      flashlight on/off     1 / 2 / 3  directional / point / spot lights\n"
     "  Space  pause/resume time      B  Phong/Blinn     N  next debug view\n"
     "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n"
-    "  Ctrl+R recompile the shaders from --shader-dir (a failed compile keeps the running ones)\n";
+    "  Ctrl+R recompile the shaders from --shader-dir (a failed compile keeps the running ones)\n"
+    "  [ / ]  previous / next glTF animation (then all of them, then none)\n";
 
 namespace {
 
@@ -82,6 +83,12 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
         break;
     case GLFW_KEY_R:
         (mods & GLFW_MOD_CONTROL ? s.shader_reload_requested : s.reload_requested) = true;
+        break;
+    case GLFW_KEY_LEFT_BRACKET:
+        --s.animation_steps;
+        break;
+    case GLFW_KEY_RIGHT_BRACKET:
+        ++s.animation_steps;
         break;
     case GLFW_KEY_H:
         std::cerr << VIEWER_CONTROLS_HELP;

@@ -27,6 +27,7 @@ struct ViewerState {
     bool screenshot_requested = false;
     bool reload_requested = false;        // R: the scene file and model
     bool shader_reload_requested = false; // Ctrl+R: the GLSL sources of --shader-dir
+    int animation_steps = 0;              // ] adds one, [ takes one: the viewer moves its animation choice
 
     // Writes this frame's configuration, the scene's with the state applied, into `out`; copy
     // assignment into the same object each frame reuses its storage, so nothing is allocated.

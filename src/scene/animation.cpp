@@ -132,6 +132,25 @@ std::vector<uint32_t> select_animations(const Rig& rig, const std::string& choic
                            (count == 0 ? std::string("none") : names) + ")");
 }
 
+std::vector<uint32_t> step_selection(const Rig& rig, const std::vector<uint32_t>& current, int steps) {
+    const int count = int(rig.animations.size());
+    if (count == 0)
+        return {};
+    const int positions = count + (count > 1 ? 2 : 1); // the animations, "all" when it differs, "none"
+    const int none = positions - 1;
+    int position = current.empty() ? none : current.size() > 1 ? count : int(current[0]);
+    position = ((position + steps) % positions + positions) % positions;
+    if (position == none)
+        return {};
+    return position == count ? select_animations(rig, "all") : std::vector<uint32_t>{uint32_t(position)};
+}
+
+std::string selection_name(const Rig& rig, const std::vector<uint32_t>& selected) {
+    if (selected.empty())
+        return "no animation";
+    return selected.size() > 1 ? "all animations" : rig.animations[selected[0]].name;
+}
+
 float clip_time(double seconds, float duration) {
     if (!(duration > 0.0f))
         return 0.0f;

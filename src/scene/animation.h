@@ -47,12 +47,20 @@ struct NodeRest {
     int32_t parent = -1;
 };
 
+// A glTF skin as `info` reports it. Skinned meshes are not deformed yet: they draw in the pose
+// their node's transform gives, as before animation was supported.
+struct Skin {
+    std::string name;            // glTF name, else "skin N"
+    std::vector<uint32_t> joints; // node indices
+};
+
 // What animates a model: every node's rest transform in an order where parents come before their
 // children, and the animations. Empty for OBJ models and glTF files without animations.
 struct Rig {
     std::vector<NodeRest> nodes;
     std::vector<uint32_t> parents_first; // node indices, each after its parent
     std::vector<Animation> animations;
+    std::vector<Skin> skins;
 };
 
 // The animated state of one frame, consumed by the renderer in one place: the world matrix of
@@ -79,6 +87,12 @@ void evaluate_pose(const Rig& rig, const std::vector<uint32_t>& selected, double
 // Which animations `--animation` names: "" (the default) the first one if any, "none", "all",
 // an index or a name. Throws base::InputError naming the option and what the model has.
 std::vector<uint32_t> select_animations(const Rig& rig, const std::string& choice);
+
+// The viewer's `[` / `]`: the choice `steps` places on from `current` in the cycle
+// animation 0, 1, ..., N-1, all (when N > 1), none, and round again.
+std::vector<uint32_t> step_selection(const Rig& rig, const std::vector<uint32_t>& current, int steps);
+// A choice in words: the animation's name, "all animations" or "no animation".
+std::string selection_name(const Rig& rig, const std::vector<uint32_t>& selected);
 
 // The pose of the chosen animations at any time, for one model; reuses its allocation.
 class Animator {

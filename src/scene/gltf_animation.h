@@ -8,8 +8,8 @@
 
 namespace scene::gltf {
 
-// Fills out.rig.animations; channels without a target node are left out (the spec lets an
-// extension target something else).
+// Fills out.rig.animations and out.rig.skins; channels without a target node are left out (the
+// spec lets an extension target something else).
 void build_animations(const Context& ctx, const tinygltf::Model& model, Model& out);
 
 } // namespace scene::gltf

@@ -13,6 +13,9 @@
   key stored as the negated quaternion (the same rotation); its child quad sits at x = 0.8. The
   shortest path puts the quad at 85 degrees at t = 1, at (0.8 cos 85, 0.8 sin 85); the long way
   would put it at -95 degrees.
+- nodes_100.gltf: 100 quads in a 10 x 10 grid, each its own node with a LINEAR translation and
+  rotation channel (4 keys over 2 s) in one animation: the benchmark of pose evaluation
+  (BENCHMARKS.md, "Animation").
 - front.json: the scene file the render tests use: a fixed camera at (0, 0, 4) looking at the
   origin, black background, no point light cube.
 
@@ -116,6 +119,23 @@ def main():
     half = math.radians(170) / 2
     doc.animation("turn", 0, "rotation", "LINEAR", [0, 2],
                   [0, 0, 0, 1, 0, 0, -math.sin(half), -math.cos(half)], 4)
+    doc.write()
+
+    doc = Doc("nodes_100.gltf")
+    mesh = doc.quad_mesh()
+    doc.json["scenes"][0]["nodes"] = list(range(100))
+    times = doc.accessor(floats(0, 0.5, 1.5, 2), FLOAT, "SCALAR", 4, min=[0], max=[2])
+    samplers, channels = [], []
+    for i in range(100):
+        x, y = (i % 10 - 4.5) * 0.3, (i // 10 - 4.5) * 0.3
+        doc.json["nodes"].append({"mesh": mesh, "translation": [x, y, 0]})
+        moves = doc.accessor(floats(x, y, 0, x, y + 0.1, 0, x + 0.1, y, 0, x, y, 0), FLOAT, "VEC3", 4)
+        turn = [math.radians(i * 3.6 + k * 60) / 2 for k in range(4)]
+        turns = doc.accessor(floats(*[c for a in turn for c in (0, 0, math.sin(a), math.cos(a))]), FLOAT, "VEC4", 4)
+        for output, path in ((moves, "translation"), (turns, "rotation")):
+            channels.append({"sampler": len(samplers), "target": {"node": i, "path": path}})
+            samplers.append({"input": times, "output": output, "interpolation": "LINEAR"})
+    doc.json["animations"].append({"name": "wave", "samplers": samplers, "channels": channels})
     doc.write()
 
     scene = {

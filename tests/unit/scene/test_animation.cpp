@@ -145,6 +145,21 @@ TEST(Animation, SelectionByIndexNameAllNone) {
     EXPECT_EQ(error("-1"), "--animation: no animation named '-1' (the model has 'slide', 'rise')");
 }
 
+TEST(Animation, ViewerStepsThroughTheAnimationsAllAndNone) {
+    scene::Model m = scene::load_gltf(DATA + "translate_linear.gltf", {});
+    std::vector<uint32_t> choice{0};
+    std::vector<std::string> seen;
+    for (int i = 0; i < 4; ++i) {
+        choice = scene::step_selection(m.rig, choice, 1);
+        seen.push_back(scene::selection_name(m.rig, choice));
+    }
+    EXPECT_EQ(seen, (std::vector<std::string>{"rise", "all animations", "no animation", "slide"}));
+    EXPECT_EQ(scene::step_selection(m.rig, {0}, -1), std::vector<uint32_t>{}); // [ from the first: none
+    scene::Model one = scene::load_gltf(DATA + "rotate_170.gltf", {});
+    EXPECT_EQ(scene::step_selection(one.rig, {0}, 1), std::vector<uint32_t>{}); // one: no separate "all"
+    EXPECT_EQ(scene::step_selection(one.rig, {}, 1), std::vector<uint32_t>{0});
+}
+
 TEST(Animation, FramingCoversTheClip) {
     scene::Model m = scene::load_gltf(DATA + "translate_linear.gltf", {});
     scene::Bounds rest = scene::animated_bounds(m, {});
