@@ -19,6 +19,7 @@ namespace app {
 struct HeadlessTimings {
     render::UploadTimings upload;
     double pipelines_ms = 0; // creating the pipelines the model needs (from the cache when warm)
+    double animation_ms = 0; // the last frame's CPU time evaluating its pose (animations, node matrices)
 };
 
 class HeadlessSession {
@@ -60,6 +61,7 @@ private:
     render::OffscreenTarget target_;
     vk::GpuTimer timer_;
     vk::OwnedQueryPool statistics_;
+    scene::Animator animator_;
 };
 
 } // namespace app
