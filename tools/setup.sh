@@ -11,7 +11,7 @@ packages=(
   libglfw3-dev libglm-dev libtinygltf-dev libstb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev zlib1g-dev
   libdraco-dev libmeshoptimizer-dev libwebp-dev libtinyobjloader-dev
-  xvfb xauth
+  xvfb xauth chromium python3
   clang libclang-rt-14-dev
 )
 

@@ -14,8 +14,12 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/diff_reports.h"
+#include "app/diff_thresholds.h"
+#include "app/dir_diff.h"
 #include "app/exit_codes.h"
 #include "base/input_error.h"
+#include "base/output_file.h"
 #include "image/image_compare.h"
 #include "image/image_file.h"
 
@@ -26,13 +30,10 @@ struct DiffOptions {
     std::string a;
     std::string b;
     std::string heatmap;
-    uint32_t threshold = 3;
-    std::optional<uint32_t> max_channel;
-    std::optional<uint64_t> max_bad_pixels;
-    std::optional<double> max_bad_share;
-    std::optional<double> min_psnr;
-    std::optional<double> min_ssim;
+    DiffThresholds thresholds;
     bool json = false;
+    std::string junit;  // folder mode only
+    std::string report; // folder mode only
 };
 
 struct Verdict {
@@ -40,85 +41,14 @@ struct Verdict {
     bool pass() const { return failures.empty(); }
 };
 
-std::string format_number(double value) {
-    if (std::isinf(value)) {
-        return "inf";
-    }
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", value);
-    return text;
-}
-
-bool any_threshold_given(const DiffOptions& options) {
-    return options.max_channel || options.max_bad_pixels || options.max_bad_share || options.min_psnr ||
-           options.min_ssim;
-}
-
-// With no threshold flag the images must be identical.
-std::optional<uint32_t> effective_max_channel(const DiffOptions& options) {
-    return any_threshold_given(options) ? options.max_channel : std::optional<uint32_t>(0);
-}
-
-// Alpha counts under --max-channel too: a rendered frame's alpha is part of what it writes.
-Verdict judge(const image::CompareMetrics& m, const DiffOptions& options) {
-    Verdict verdict;
-    const auto check = [&](bool ok, const std::string& flag, double value, const char* relation,
-                           double limit) {
-        if (!ok) {
-            verdict.failures.push_back(flag + ": " + format_number(value) + " " + relation + " " +
-                                       format_number(limit));
-        }
-    };
-    if (const std::optional<uint32_t> max_channel = effective_max_channel(options)) {
-        const uint32_t largest = std::max(m.max_rgb_diff, m.max_alpha_diff);
-        check(largest <= *max_channel, "max-channel", largest, ">", *max_channel);
-    }
-    if (options.max_bad_pixels) {
-        check(m.bad_pixels <= *options.max_bad_pixels, "max-bad-pixels", static_cast<double>(m.bad_pixels),
-              ">", static_cast<double>(*options.max_bad_pixels));
-    }
-    if (options.max_bad_share) {
-        check(m.bad_share <= *options.max_bad_share, "max-bad-share", m.bad_share, ">",
-              *options.max_bad_share);
-    }
-    if (options.min_psnr) {
-        check(m.psnr_db >= *options.min_psnr, "min-psnr", m.psnr_db, "<", *options.min_psnr);
-    }
-    if (options.min_ssim) {
-        check(m.ssim >= *options.min_ssim, "min-ssim", m.ssim, "<", *options.min_ssim);
-    }
-    return verdict;
-}
-
-// Unset thresholds are null, so the schema is the same whichever flags were given.
-template <typename T> nlohmann::json optional_json(const std::optional<T>& value) {
-    return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
-}
-
 void print_json(const image::CompareMetrics& m, const image::Rgba8Image& a, const DiffOptions& options,
                 const Verdict& verdict) {
-    nlohmann::json out = {
-        {"a", options.a},
-        {"b", options.b},
-        {"width", a.width},
-        {"height", a.height},
-        {"max_channel_diff", m.max_rgb_diff},
-        {"max_alpha_diff", m.max_alpha_diff},
-        {"bad_pixel_threshold", options.threshold},
-        {"bad_pixels", m.bad_pixels},
-        {"bad_share", m.bad_share},
-        {"rmse", m.rmse},
-        {"psnr_db", std::isinf(m.psnr_db) ? nlohmann::json(nullptr) : nlohmann::json(m.psnr_db)},
-        {"ssim", m.ssim},
-        {"thresholds",
-         {{"max_channel", optional_json(effective_max_channel(options))},
-          {"max_bad_pixels", optional_json(options.max_bad_pixels)},
-          {"max_bad_share", optional_json(options.max_bad_share)},
-          {"min_psnr", optional_json(options.min_psnr)},
-          {"min_ssim", optional_json(options.min_ssim)}}},
-        {"failed", verdict.failures},
-        {"pass", verdict.pass()},
-    };
+    nlohmann::json out = metrics_json(m, a.width, a.height, options.thresholds);
+    out["a"] = options.a;
+    out["b"] = options.b;
+    out["thresholds"] = thresholds_json(options.thresholds);
+    out["failed"] = verdict.failures;
+    out["pass"] = verdict.pass();
     std::cout << out.dump(2) << '\n';
 }
 
@@ -127,7 +57,7 @@ void print_text(const image::CompareMetrics& m, const image::Rgba8Image& a, cons
     std::cout << "size: " << a.width << "x" << a.height << '\n'
               << "max channel diff (RGB): " << m.max_rgb_diff << '\n'
               << "max alpha diff: " << m.max_alpha_diff << '\n'
-              << "bad pixels (diff > " << options.threshold << "): " << m.bad_pixels << " ("
+              << "bad pixels (diff > " << options.thresholds.threshold << "): " << m.bad_pixels << " ("
               << format_number(100.0 * m.bad_share) << "%)\n"
               << "RMSE: " << format_number(m.rmse) << '\n'
               << "PSNR: " << format_number(m.psnr_db) << " dB\n"
@@ -143,7 +73,44 @@ void print_text(const image::CompareMetrics& m, const image::Rgba8Image& a, cons
     std::cout << '\n';
 }
 
+void write_text_file(const std::string& path, const std::string& text) {
+    base::OutputFile file(path);
+    file.write({reinterpret_cast<const uint8_t*>(text.data()), text.size()});
+    file.commit();
+}
+
+int run_directory_diff(const DiffOptions& options) {
+    if (!options.heatmap.empty())
+        throw base::InputError("--heatmap: only for a pair of images; with folders, --report shows the heatmaps");
+    std::optional<ReportImages> report_images;
+    if (!options.report.empty())
+        report_images = ReportImages{report_images_folder(options.report)};
+    DirectoryDiff diff{options.a, options.b, options.thresholds,
+                       compare_directories(options.a, options.b, options.thresholds, report_images)};
+    if (!options.junit.empty())
+        write_text_file(options.junit, junit_xml(diff));
+    if (report_images)
+        write_text_file(options.report, html_report(diff, report_images->folder.filename().string()));
+    std::cout << (options.json ? json_summary(diff) : text_summary(diff));
+    // As in pair mode, an image that cannot be read is bad input: one error line, exit 2.
+    const auto unreadable = std::count_if(diff.results.begin(), diff.results.end(), [](const PairResult& r) {
+        return r.status == PairResult::Status::Error;
+    });
+    if (unreadable > 0) {
+        const auto first = std::find_if(diff.results.begin(), diff.results.end(), [](const PairResult& r) {
+            return r.status == PairResult::Status::Error;
+        });
+        std::cerr << "error: " << first->failures.front() << " (1 of " << unreadable << " unreadable images)\n";
+    }
+    return directory_exit_code(diff.results);
+}
+
 int run_diff(const DiffOptions& options) {
+    if (std::filesystem::is_directory(options.a) && std::filesystem::is_directory(options.b))
+        return run_directory_diff(options);
+    if (!options.junit.empty() || !options.report.empty())
+        throw base::InputError(std::string(options.junit.empty() ? "--report" : "--junit") +
+                               ": only for two folders (EXPECTED_DIR ACTUAL_DIR)");
     const image::Rgba8Image a = image::read_png(options.a);
     const image::Rgba8Image b = image::read_png(options.b);
     if (a.width != b.width || a.height != b.height) {
@@ -151,11 +118,11 @@ int run_diff(const DiffOptions& options) {
             options.a + " and " + options.b + " differ in size: " + std::to_string(a.width) + "x" +
             std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
     }
-    const image::CompareMetrics metrics = image::compare_images(a, b, options.threshold);
+    const image::CompareMetrics metrics = image::compare_images(a, b, options.thresholds.threshold);
     if (!options.heatmap.empty()) {
         image::write_png(options.heatmap, image::difference_heatmap(a, b));
     }
-    const Verdict verdict = judge(metrics, options);
+    const Verdict verdict{judge(metrics, options.thresholds)};
     if (options.json) {
         print_json(metrics, a, options, verdict);
     } else {
@@ -169,27 +136,21 @@ int run_diff(const DiffOptions& options) {
 void register_diff_command(CLI::App& root, CommandAction& selected) {
     auto options = std::make_shared<DiffOptions>();
     CLI::App* command = root.add_subcommand(
-        "diff", "Compare two PNG images: exit 0 within the thresholds, 1 if they differ, 2 on bad input. "
+        "diff", "Compare two PNG images, or two folders of them paired by relative path: exit 0 within the "
+                "thresholds, 1 if they differ (or an image is on one side only), 2 on bad input. "
                 "With no threshold flags the images must be identical.");
-    command->add_option("A", options->a, "First image (PNG)")->required();
-    command->add_option("B", options->b, "Second image (PNG), same size")->required();
+    command->add_option("A", options->a, "First image (PNG), or the folder of expected images")->required();
+    command->add_option("B", options->b, "Second image (PNG), same size, or the folder of actual images")
+        ->required();
     command->add_option("--heatmap", options->heatmap,
                         "Write a false-colour PNG of the per-pixel difference (black: equal; blue to red: "
                         "1 to 255, log scale)");
-    command
-        ->add_option("--threshold", options->threshold,
-                     "Channel difference above which a pixel counts as bad (default 3)")
-        ->check(CLI::Range(0, 255));
-    command->add_option("--max-channel", options->max_channel, "Largest allowed difference in any channel")
-        ->check(CLI::Range(0, 255));
-    command->add_option("--max-bad-pixels", options->max_bad_pixels, "Most bad pixels allowed");
-    command
-        ->add_option("--max-bad-share", options->max_bad_share, "Largest allowed share of bad pixels, 0..1")
-        ->check(CLI::Range(0.0, 1.0));
-    command->add_option("--min-psnr", options->min_psnr, "Lowest allowed PSNR in dB (identical: infinite)");
-    command->add_option("--min-ssim", options->min_ssim, "Lowest allowed mean SSIM, up to 1")
-        ->check(CLI::Range(-1.0, 1.0));
+    add_threshold_options(*command, options->thresholds);
     command->add_flag("--json", options->json, "Print one JSON object instead of text");
+    command->add_option("--junit", options->junit, "Folders: write JUnit XML, one testcase per image");
+    command->add_option("--report", options->report,
+                        "Folders: write an HTML report (failures first, with heatmaps); its images go in "
+                        "the folder NAME_files beside it");
     command->callback([options, &selected] { selected = [options] { return run_diff(*options); }; });
 }
 

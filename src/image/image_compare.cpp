@@ -157,7 +157,9 @@ CompareMetrics compare_images(const Rgba8Image& a, const Rgba8Image& b, uint32_t
     }
     metrics.psnr_db = metrics.rmse == 0.0 ? std::numeric_limits<double>::infinity()
                                           : 20.0 * std::log10(255.0 / metrics.rmse);
-    metrics.ssim = mean_ssim(a, b);
+    // Identical pixels have an SSIM of exactly 1; skipping the windows makes comparing a folder of
+    // passing goldens several times faster.
+    metrics.ssim = a.pixels == b.pixels ? 1.0 : mean_ssim(a, b);
     return metrics;
 }
 

@@ -1,0 +1,213 @@
+#include "app/dir_diff.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "app/exit_codes.h"
+#include "base/input_error.h"
+#include "image/image_file.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr uint32_t THUMBNAIL_WIDTH = 160;
+
+bool is_png_name(const fs::path& path) {
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return extension == ".png";
+}
+
+// Relative path (with '/') of every PNG under `root`, following links to folders.
+std::vector<std::string> list_pngs(const fs::path& root) {
+    std::error_code error;
+    if (!fs::is_directory(root, error))
+        throw base::InputError(root.string() + ": not a folder");
+    std::vector<std::string> paths;
+    fs::recursive_directory_iterator it(root, fs::directory_options::follow_directory_symlink, error);
+    for (; !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+        if (it->is_regular_file(error) && is_png_name(it->path()))
+            paths.push_back(fs::relative(it->path(), root).generic_string());
+    }
+    if (error)
+        throw base::InputError(root.string() + ": cannot list folder (" + error.message() + ")");
+    return paths;
+}
+
+// A box-filtered copy at most THUMBNAIL_WIDTH wide, for the report's list of passes.
+image::Rgba8Image thumbnail(const image::Rgba8Image& source) {
+    const uint32_t step = std::max(1u, (source.width + THUMBNAIL_WIDTH - 1) / THUMBNAIL_WIDTH);
+    image::Rgba8Image out;
+    out.width = std::max(1u, source.width / step);
+    out.height = std::max(1u, source.height / step);
+    out.pixels.resize(size_t{out.width} * out.height * 4);
+    for (uint32_t y = 0; y < out.height; ++y)
+        for (uint32_t x = 0; x < out.width; ++x)
+            for (uint32_t c = 0; c < 4; ++c) {
+                uint32_t sum = 0;
+                uint32_t count = 0;
+                for (uint32_t sy = y * step; sy < std::min(source.height, (y + 1) * step); ++sy)
+                    for (uint32_t sx = x * step; sx < std::min(source.width, (x + 1) * step); ++sx, ++count)
+                        sum += source.pixels[(size_t{sy} * source.width + sx) * 4 + c];
+                out.pixels[(size_t{y} * out.width + x) * 4 + c] = static_cast<uint8_t>(sum / count);
+            }
+    return out;
+}
+
+struct Pair {
+    std::string path;
+    bool in_expected = false;
+    bool in_actual = false;
+};
+
+class PairComparer {
+public:
+    PairComparer(const fs::path& expected, const fs::path& actual, const DiffThresholds& thresholds,
+                 const std::optional<ReportImages>& report_images)
+        : expected_(expected), actual_(actual), thresholds_(thresholds), report_images_(report_images) {}
+
+    PairResult compare(const Pair& pair, size_t index) const {
+        auto start = std::chrono::steady_clock::now();
+        PairResult result;
+        result.path = pair.path;
+        const fs::path folder = report_images_ ? report_images_->folder / std::to_string(index) : fs::path();
+        if (report_images_)
+            fs::create_directories(folder);
+        if (!pair.in_actual || !pair.in_expected) {
+            result.status = pair.in_actual ? PairResult::Status::Extra : PairResult::Status::Missing;
+            result.failures.push_back(pair.in_actual ? "not in the expected folder" : "not in the actual folder");
+            if (report_images_)
+                copy_sources(pair, folder);
+        } else {
+            judge_pair(result, folder);
+        }
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return result;
+    }
+
+private:
+    void judge_pair(PairResult& result, const fs::path& folder) const {
+        image::Rgba8Image a;
+        image::Rgba8Image b;
+        try {
+            a = image::read_png(expected_ / result.path);
+            b = image::read_png(actual_ / result.path);
+            if (a.width != b.width || a.height != b.height)
+                throw base::InputError("sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                                       " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
+        } catch (const base::InputError& e) {
+            result.status = PairResult::Status::Error;
+            result.failures.push_back(e.what());
+            if (report_images_)
+                copy_sources({result.path, true, true}, folder);
+            return;
+        }
+        result.width = a.width;
+        result.height = a.height;
+        result.metrics = image::compare_images(a, b, thresholds_.threshold);
+        result.failures = judge(*result.metrics, thresholds_);
+        result.status = result.failures.empty() ? PairResult::Status::Pass : PairResult::Status::Fail;
+        if (!report_images_)
+            return;
+        if (result.status == PairResult::Status::Pass) {
+            image::write_png(folder / "thumbnail.png", thumbnail(b));
+        } else {
+            copy_sources({result.path, true, true}, folder);
+            image::write_png(folder / "heatmap.png", image::difference_heatmap(a, b));
+        }
+    }
+
+    void copy_sources(const Pair& pair, const fs::path& folder) const {
+        const auto copy = [&](const fs::path& from, const char* name) {
+            std::error_code ignored; // an unreadable source is already this pair's failure
+            fs::copy_file(from, folder / name, fs::copy_options::overwrite_existing, ignored);
+        };
+        if (pair.in_expected)
+            copy(expected_ / pair.path, "expected.png");
+        if (pair.in_actual)
+            copy(actual_ / pair.path, "actual.png");
+    }
+
+    fs::path expected_;
+    fs::path actual_;
+    const DiffThresholds& thresholds_;
+    const std::optional<ReportImages>& report_images_;
+};
+
+} // namespace
+
+const char* status_name(PairResult::Status status) {
+    switch (status) {
+    case PairResult::Status::Pass: return "pass";
+    case PairResult::Status::Fail: return "fail";
+    case PairResult::Status::Missing: return "missing";
+    case PairResult::Status::Extra: return "extra";
+    case PairResult::Status::Error: return "error";
+    }
+    return "error";
+}
+
+std::vector<PairResult> compare_directories(const fs::path& expected, const fs::path& actual,
+                                            const DiffThresholds& thresholds,
+                                            const std::optional<ReportImages>& report_images) {
+    std::map<std::string, Pair> by_path; // sorted, so results and report folders are stable
+    for (const std::string& path : list_pngs(expected))
+        by_path[path] = {path, true, false};
+    for (const std::string& path : list_pngs(actual)) {
+        Pair& pair = by_path[path];
+        pair.path = path;
+        pair.in_actual = true;
+    }
+    std::vector<Pair> pairs;
+    for (auto& [path, pair] : by_path)
+        pairs.push_back(pair);
+
+    const PairComparer comparer(expected, actual, thresholds, report_images);
+    std::vector<PairResult> results(pairs.size());
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure; // the first error that is not one pair's (a report file not written)
+    std::mutex failure_mutex;
+    const auto work = [&] {
+        for (size_t i = next++; i < pairs.size(); i = next++) {
+            try {
+                results[i] = comparer.compare(pairs[i], i);
+            } catch (...) {
+                std::lock_guard lock(failure_mutex);
+                if (!failure)
+                    failure = std::current_exception();
+                next = pairs.size(); // stop the other workers early
+            }
+        }
+    };
+    const size_t workers = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, std::max<size_t>(1, pairs.size()));
+    std::vector<std::thread> threads;
+    for (size_t i = 1; i < workers; ++i)
+        threads.emplace_back(work);
+    work();
+    for (std::thread& thread : threads)
+        thread.join();
+    if (failure)
+        std::rethrow_exception(failure);
+    return results;
+}
+
+int directory_exit_code(const std::vector<PairResult>& results) {
+    int code = EXIT_OK;
+    for (const PairResult& result : results) {
+        if (result.status == PairResult::Status::Error)
+            return EXIT_BAD_INPUT;
+        if (result.status != PairResult::Status::Pass)
+            code = EXIT_IMAGES_DIFFER;
+    }
+    return code;
+}
+
+} // namespace app
