@@ -27,6 +27,7 @@ int run(int argc, const char* const* argv) {
     register_bench_command(root, selected);
     register_info_command(root, selected);
     register_diff_command(root, selected);
+    register_batch_command(root, selected);
 
     try {
         root.parse(argc, argv);

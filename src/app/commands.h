@@ -14,5 +14,6 @@ void register_view_command(CLI::App& root, CommandAction& selected);
 void register_bench_command(CLI::App& root, CommandAction& selected);
 void register_info_command(CLI::App& root, CommandAction& selected);
 void register_diff_command(CLI::App& root, CommandAction& selected);
+void register_batch_command(CLI::App& root, CommandAction& selected);
 
 } // namespace app

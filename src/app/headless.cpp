@@ -7,15 +7,12 @@
 namespace app {
 
 HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& options)
-    : scene_(scene), context_(options), cache_(context_),
+    : scene_(&scene), context_(options), cache_(context_),
       renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT),
-      gpu_model_(context_, scene.model, renderer_.material_layout(), scene.config.shininess,
+      gpu_model_(std::in_place, context_, scene.model, renderer_.material_layout(), scene.config.shininess,
                  &timings_.upload),
-      target_(context_, scene.size), timer_(context_, 1) {
-    auto start = std::chrono::steady_clock::now();
-    renderer_.set_model(scene_.model, gpu_model_, scene_.expected_features());
-    timings_.pipelines_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      target_(std::in_place, context_, scene.size), timer_(context_, 1) {
+    set_model_pipelines();
 
     if (context_.pipeline_statistics) {
         VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -29,25 +26,47 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
     }
 }
 
+void HeadlessSession::set_model_pipelines() {
+    auto start = std::chrono::steady_clock::now();
+    renderer_.set_model(scene_->model, *gpu_model_, scene_->expected_features());
+    timings_.pipelines_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void HeadlessSession::set_scene(LoadedScene& scene, bool keep_model) {
+    scene_ = &scene;
+    if (!keep_model) {
+        gpu_model_.reset(); // before the upload: memory stays bounded by the larger model
+        timings_.upload = {};
+        gpu_model_.emplace(context_, scene.model, renderer_.material_layout(), scene.config.shininess,
+                           &timings_.upload);
+    }
+    if (target_->extent().width != scene.size.width || target_->extent().height != scene.size.height) {
+        target_.reset();
+        target_.emplace(context_, scene.size);
+    }
+    set_model_pipelines();
+}
+
 HeadlessSession::~HeadlessSession() {
     vkDeviceWaitIdle(context_.device()); // a failed frame may still be in flight
 }
 
 render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
-    VkExtent2D extent = target_.extent();
-    scene::FrameState state = scene::evaluate_frame(scene_.config, static_cast<float>(seconds),
-                                                    float(extent.width) / float(extent.height), scene_.debug);
+    VkExtent2D extent = target_->extent();
+    scene::FrameState state = scene::evaluate_frame(scene_->config, static_cast<float>(seconds),
+                                                    float(extent.width) / float(extent.height), scene_->debug);
     VkCommandBuffer cmd = renderer_.begin_frame(0);
     timer_.begin(cmd, 0);
     if (statistics_) {
         vkCmdResetQueryPool(cmd, statistics_.get(), 0, 1);
         vkCmdBeginQuery(cmd, statistics_.get(), 0, 0);
     }
-    render::DrawStats stats = renderer_.record(cmd, 0, target_.target(), state, scene_.config.light_cubes);
+    render::DrawStats stats = renderer_.record(cmd, 0, target_->target(), state, scene_->config.light_cubes);
     if (statistics_)
         vkCmdEndQuery(cmd, statistics_.get(), 0);
     if (read_back)
-        target_.record_readback(cmd);
+        target_->record_readback(cmd);
     timer_.end(cmd, 0);
     renderer_.submit(0);
     renderer_.wait_idle();
@@ -55,9 +74,9 @@ render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
 }
 
 void HeadlessSession::read_pixels(image::Rgba8Image& image) const {
-    image.width = target_.extent().width;
-    image.height = target_.extent().height;
-    target_.read_pixels(image.pixels);
+    image.width = target_->extent().width;
+    image.height = target_->extent().height;
+    target_->read_pixels(image.pixels);
 }
 
 std::optional<double> HeadlessSession::last_gpu_ms() const {

@@ -28,6 +28,12 @@ public:
     HeadlessSession(const HeadlessSession&) = delete;
     HeadlessSession& operator=(const HeadlessSession&) = delete;
 
+    // Batch: the next job's scene on the same device, renderer and pipeline cache. With
+    // `keep_model`, scene.model is the model already uploaded (moved over from the last scene, with
+    // the same shininess override), whose GPU resources stay; else those are freed first and
+    // scene.model is uploaded. A new size gets a new target.
+    void set_scene(LoadedScene& scene, bool keep_model);
+
     // Draws the scene at `seconds`, copies it to the host when `read_back`, and waits for the GPU.
     render::DrawStats draw(double seconds, bool read_back);
     // The pixels of the last frame drawn with read_back.
@@ -43,17 +49,19 @@ public:
 
     const vk::Context& context() const { return context_; }
     const vk::PipelineCache& pipeline_cache() const { return cache_; }
-    const render::GpuModel& gpu_model() const { return gpu_model_; }
+    const render::GpuModel& gpu_model() const { return *gpu_model_; }
     const HeadlessTimings& timings() const { return timings_; }
 
 private:
-    const LoadedScene& scene_;
+    void set_model_pipelines(); // the renderer's draw list and pipelines for scene_'s model
+
+    const LoadedScene* scene_;
     HeadlessTimings timings_;
     vk::Context context_;
     vk::PipelineCache cache_;
     render::Renderer renderer_;
-    render::GpuModel gpu_model_;
-    render::OffscreenTarget target_;
+    std::optional<render::GpuModel> gpu_model_;
+    std::optional<render::OffscreenTarget> target_;
     vk::GpuTimer timer_;
     vk::OwnedQueryPool statistics_;
 };

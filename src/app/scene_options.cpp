@@ -15,22 +15,6 @@ namespace {
 constexpr uint32_t MAX_TARGET_SIZE =
     16384; // Vulkan's guaranteed maxImageDimension2D is 4096; 16384 is common
 
-scene::DebugView parse_debug_view(const std::string& name) {
-    static const std::pair<const char*, scene::DebugView> views[] = {
-        {"normals", scene::DebugView::Normals},
-        {"tangents", scene::DebugView::Tangents},
-        {"uv", scene::DebugView::Uv},
-        {"diffuse", scene::DebugView::Diffuse},
-        {"specular", scene::DebugView::Specular},
-        {"lighting", scene::DebugView::Lighting}};
-    for (const auto& [view_name, view] : views) {
-        if (name == view_name)
-            return view;
-    }
-    throw base::InputError("--debug: unknown view '" + name +
-                           "' (expected normals, tangents, uv, diffuse, specular or lighting)");
-}
-
 // CLI::Range lets NaN through (every comparison with it is false), so finiteness is checked first.
 const CLI::Validator finite_number(
     [](std::string& text) {
@@ -47,7 +31,7 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_option("model", options.model, "glTF 2.0 model (.gltf or .glb) or OBJ model (.obj); default: the built-in scene");
     if (with_output) {
         command.add_option("-o,--output", options.output,
-                           "PNG to write; with --frames N a pattern such as out_%04d.png");
+                           "PNG to write; with --frames N a pattern such as out_%04d.png; - for raw RGBA frames on stdout");
         command.add_option("--frames", options.frames, "render a sequence of N frames starting at --time")
             ->check(CLI::Range(1u, 1000000u));
         command.add_option("--fps", options.fps, "frames per second of the sequence")
@@ -71,6 +55,10 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
                      "ignore TANGENT attributes in the file and generate tangents");
     command.add_flag("--allow-external-uris", options.allow_external_uris,
                      "let the model reference files outside its own folder");
+    add_device_options(command, options);
+}
+
+void add_device_options(CLI::App& command, SceneOptions& options) {
     command.add_option("--device", options.device, "physical device: index, or a substring of its name");
     command.add_flag("--validation", options.validation,
                      "enable the Khronos validation layer (also VKPHONG_VALIDATION=1); any message makes the "
@@ -82,6 +70,22 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
         ->check(CLI::Range(1u, 1u << 20));
     command.add_flag("-v,--verbose", options.verbose,
                      "say which device was chosen and why, and time the stages");
+}
+
+scene::DebugView parse_debug_view(const std::string& name) {
+    static const std::pair<const char*, scene::DebugView> views[] = {
+        {"normals", scene::DebugView::Normals},
+        {"tangents", scene::DebugView::Tangents},
+        {"uv", scene::DebugView::Uv},
+        {"diffuse", scene::DebugView::Diffuse},
+        {"specular", scene::DebugView::Specular},
+        {"lighting", scene::DebugView::Lighting}};
+    for (const auto& [view_name, view] : views) {
+        if (name == view_name)
+            return view;
+    }
+    throw base::InputError("--debug: unknown view '" + name +
+                           "' (expected normals, tangents, uv, diffuse, specular or lighting)");
 }
 
 VkExtent2D parse_size(const std::string& text) {
@@ -97,7 +101,19 @@ VkExtent2D parse_size(const std::string& text) {
     return {width, height};
 }
 
+scene::Model load_model_with_warnings(const std::filesystem::path& path, const scene::LoadOptions& options,
+                                      scene::LoadTimings* timings) {
+    scene::Model model = scene::load_model(path, options, timings);
+    for (const std::string& warning : model.warnings)
+        std::cerr << "warning: " << warning << "\n";
+    return model;
+}
+
 LoadedScene load_scene(const SceneOptions& options) {
+    return load_scene(options, load_model_with_warnings);
+}
+
+LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {
     LoadedScene loaded;
     loaded.size = parse_size(options.size);
     // With neither a model nor a scene file, the built-in scene comes with its own scene file.
@@ -117,9 +133,7 @@ LoadedScene load_scene(const SceneOptions& options) {
     scene::LoadOptions load_options;
     load_options.recompute_tangents = options.recompute_tangents;
     load_options.allow_external_uris = options.allow_external_uris;
-    loaded.model = scene::load_model(model_path, load_options, &loaded.load_timings);
-    for (const std::string& warning : loaded.model.warnings)
-        std::cerr << "warning: " << warning << "\n";
+    loaded.model = source(model_path, load_options, &loaded.load_timings);
 
     // Command-line options win over the scene file.
     scene::fit_to_model(loaded.config, loaded.model);

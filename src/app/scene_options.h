@@ -3,6 +3,8 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -39,6 +41,8 @@ struct SceneOptions {
 
 // Adds the shared options to a subcommand; `with_output` adds -o/--output and --frames/--fps.
 void add_scene_options(CLI::App& command, SceneOptions& options, bool with_output);
+// The device options among them (--device, --validation, --memory-budget, -v): batch's own.
+void add_device_options(CLI::App& command, SceneOptions& options);
 
 struct LoadedScene {
     scene::Model model;
@@ -57,6 +61,19 @@ struct LoadedScene {
 // Parses the scene file and options, loads the model and fits the scene to it. Warnings go to
 // stderr; throws base::InputError on bad input.
 LoadedScene load_scene(const SceneOptions& options);
+
+// Where load_scene gets the model from: load_model_with_warnings, or (batch) the model a job before
+// already loaded.
+using ModelSource =
+    std::function<scene::Model(const std::filesystem::path&, const scene::LoadOptions&, scene::LoadTimings*)>;
+LoadedScene load_scene(const SceneOptions& options, const ModelSource& source);
+
+// scene::load_model, then its warnings on stderr.
+scene::Model load_model_with_warnings(const std::filesystem::path& path, const scene::LoadOptions& options,
+                                      scene::LoadTimings* timings);
+
+// A --debug view's name; throws base::InputError naming the option.
+scene::DebugView parse_debug_view(const std::string& name);
 
 // WxH with both in 1..16384; throws base::InputError naming the option.
 VkExtent2D parse_size(const std::string& text);

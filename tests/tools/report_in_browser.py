@@ -16,6 +16,8 @@ import zlib
 from html.parser import HTMLParser
 from pathlib import Path
 
+import png_pixels
+
 WIDTH, HEIGHT = 64, 48
 FAILURE_BORDER = (204, 51, 51)  # .failure's border colour in the report's style
 PASS_BORDER = (102, 170, 102)  # .pass img's border colour
@@ -40,45 +42,11 @@ def write_png(path, pixels):
 
 
 def read_png(path):
-    """Rows of (r, g, b) tuples from an 8-bit RGB or RGBA PNG (what Chromium's screenshots are)."""
-    data = path.read_bytes()
-    if data[:8] != b"\x89PNG\r\n\x1a\n":
-        fail(f"{path} is not a PNG")
-    pos, idat = 8, b""
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    if depth != 8 or colour not in (2, 6):
-        fail(f"{path}: unexpected PNG format (depth {depth}, colour type {colour})")
-    channels = 4 if colour == 6 else 3
-    raw = zlib.decompress(idat)
+    """Rows of (r, g, b) tuples: what the screenshot checks look at."""
+    width, height, channels, pixels = png_pixels.decode(path)
     stride = width * channels
-    rows, previous = [], bytearray(stride)
-    for y in range(height):
-        kind = raw[y * (stride + 1)]
-        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            left = line[i - channels] if i >= channels else 0
-            up = previous[i]
-            upper_left = previous[i - channels] if i >= channels else 0
-            if kind == 1:
-                line[i] = (line[i] + left) & 255
-            elif kind == 2:
-                line[i] = (line[i] + up) & 255
-            elif kind == 3:
-                line[i] = (line[i] + (left + up) // 2) & 255
-            elif kind == 4:
-                p = left + up - upper_left
-                pa, pb, pc = abs(p - left), abs(p - up), abs(p - upper_left)
-                line[i] = (line[i] + (left if pa <= pb and pa <= pc else up if pb <= pc else upper_left)) & 255
-        rows.append([tuple(line[x * channels:x * channels + 3]) for x in range(width)])
-        previous = line
-    return rows
+    return [[tuple(pixels[y * stride + x * channels:y * stride + x * channels + 3]) for x in range(width)]
+            for y in range(height)]
 
 
 class ReportDom(HTMLParser):

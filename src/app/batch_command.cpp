@@ -1,0 +1,239 @@
+// `vkphong batch JOBS.json`: many renders in one process. One Vulkan instance and device, one
+// renderer and pipeline cache for all jobs; a model (CPU and GPU) is kept while consecutive jobs
+// use it and freed when the batch moves on, so memory stays bounded by the largest model.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "app/batch_jobs.h"
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/frame_output.h"
+#include "app/frame_sequence.h"
+#include "app/headless.h"
+#include "app/progress.h"
+#include "app/scene_options.h"
+#include "app/shard.h"
+#include "base/input_error.h"
+#include "base/stop_signal.h"
+#include "vk/check.h"
+
+namespace app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BatchOptions {
+    std::string jobs_file;
+    std::string output_dir;
+    SceneOptions shared; // --device, --validation, --memory-budget, --verbose
+    ShardOptions shard;
+    bool fail_fast = false;
+    bool json = false;
+    bool quiet = false;
+};
+
+struct JobOutcome {
+    size_t index = 0; // in the job file
+    enum class Status { Ok, Failed, Skipped } status = Status::Skipped;
+    std::string error;
+    double seconds = 0;
+    bool model_reused = false;
+};
+
+const char* status_name(JobOutcome::Status status) {
+    switch (status) {
+    case JobOutcome::Status::Ok: return "ok";
+    case JobOutcome::Status::Failed: return "failed";
+    case JobOutcome::Status::Skipped: return "skipped";
+    }
+    return "failed";
+}
+
+// What identifies a loaded model: the same file, load options and shininess override give the same
+// CPU and GPU model, so the next job may keep it.
+struct ModelKey {
+    fs::path path;
+    bool recompute_tangents = false;
+    bool allow_external_uris = false;
+    std::optional<float> shininess;
+    bool operator==(const ModelKey&) const = default;
+};
+
+// The jobs of one shard, in order, on one device.
+class BatchRunner {
+public:
+    // Renders one job, as `render` would; throws what render would throw. Returns whether the job
+    // kept the model the job before it had loaded.
+    bool run(const BatchJob& job, Progress& progress) {
+        FrameOutput output(job.options.output, job.options.frames, "output");
+        std::optional<ModelKey> key;
+        bool reused = false;
+        const ModelSource source = [&](const fs::path& path, const scene::LoadOptions& load,
+                                       scene::LoadTimings* timings) {
+            key = ModelKey{path.lexically_normal(), load.recompute_tangents, load.allow_external_uris, {}};
+            const bool same_file = held_ && key->path == held_->path &&
+                                   key->recompute_tangents == held_->recompute_tangents &&
+                                   key->allow_external_uris == held_->allow_external_uris;
+            if (scene_) {
+                held_.reset(); // the held model moves into this job or goes, whether or not the job succeeds
+                if (same_file) {
+                    reused = true;
+                    return std::move(scene_->model);
+                }
+                scene_->model = {}; // the last model's CPU side goes before the next one loads
+            }
+            return load_model_with_warnings(path, load, timings);
+        };
+        auto next = std::make_unique<LoadedScene>(load_scene(job.options, source));
+        key->shininess = next->config.shininess;
+        if (reused && key->shininess != last_shininess_) {
+            // Another material.shininess override needs another GPU model, and the held CPU model
+            // gave its pixels to the GPU: load the file again.
+            reused = false;
+            next->model = load_model_with_warnings(key->path, {key->recompute_tangents, key->allow_external_uris},
+                                                   &next->load_timings);
+        }
+        const fs::path folder = fs::path(output.path(0)).parent_path();
+        if (!folder.empty())
+            fs::create_directories(folder);
+        if (!session_)
+            session_.emplace(*next, context_options(job.options));
+        else
+            session_->set_scene(*next, reused);
+        scene_ = std::move(next);
+        held_ = key;
+        last_shininess_ = key->shininess;
+        render_frames(*session_, job.options, {0, job.options.frames}, output, progress, false); // the summary lists the outputs
+        output.finish();
+        return reused;
+    }
+
+private:
+    std::unique_ptr<LoadedScene> scene_; // the last job's scene; the session draws it
+    std::optional<ModelKey> held_;       // the model scene_ holds, while it can be reused
+    std::optional<float> last_shininess_;
+    std::optional<HeadlessSession> session_;
+};
+
+size_t count(const std::vector<JobOutcome>& outcomes, JobOutcome::Status status) {
+    return static_cast<size_t>(std::count_if(outcomes.begin(), outcomes.end(),
+                                             [status](const JobOutcome& o) { return o.status == status; }));
+}
+
+nlohmann::json summary_json(const std::vector<BatchJob>& jobs, const std::vector<JobOutcome>& outcomes,
+                            const Shard& shard, double seconds) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const JobOutcome& o : outcomes) {
+        const SceneOptions& job = jobs[o.index].options;
+        list.push_back({{"index", o.index},
+                        {"model", job.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(job.model)},
+                        {"output", job.output},
+                        {"frames", job.frames},
+                        {"status", status_name(o.status)},
+                        {"error", o.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.error)},
+                        {"model_reused", o.model_reused},
+                        {"seconds", o.seconds}});
+    }
+    return {{"jobs", list},
+            {"shard", {{"index", shard.index}, {"count", shard.count}}},
+            {"total_jobs", jobs.size()},
+            {"ok", count(outcomes, JobOutcome::Status::Ok)},
+            {"failed", count(outcomes, JobOutcome::Status::Failed)},
+            {"skipped", count(outcomes, JobOutcome::Status::Skipped)},
+            {"seconds", seconds},
+            {"pass", count(outcomes, JobOutcome::Status::Ok) == outcomes.size()}};
+}
+
+void print_text_summary(const std::vector<BatchJob>& jobs, const std::vector<JobOutcome>& outcomes, double seconds) {
+    for (const JobOutcome& o : outcomes) {
+        char time[32];
+        std::snprintf(time, sizeof time, "%.2f s", o.seconds);
+        std::cout << "job " << o.index << ": " << status_name(o.status) << " " << time << " "
+                  << jobs[o.index].options.output;
+        if (!o.error.empty())
+            std::cout << " (" << o.error << ")";
+        std::cout << "\n";
+    }
+    char total[32];
+    std::snprintf(total, sizeof total, "%.2f s", seconds);
+    std::cout << outcomes.size() << " jobs: " << count(outcomes, JobOutcome::Status::Ok) << " ok, "
+              << count(outcomes, JobOutcome::Status::Failed) << " failed, "
+              << count(outcomes, JobOutcome::Status::Skipped) << " skipped, " << total << "\n";
+}
+
+int run_batch(const BatchOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<BatchJob> jobs = parse_batch_file(options.jobs_file, options.shared, options.output_dir);
+    const Shard shard = resolve_shard(options.shard, std::getenv);
+    const ItemRange range = shard_range(jobs.size(), shard);
+
+    std::vector<JobOutcome> outcomes;
+    uint64_t frames = 0;
+    for (uint64_t i = range.begin; i < range.end; ++i) {
+        outcomes.push_back({static_cast<size_t>(i)});
+        frames += jobs[i].options.frames;
+    }
+    int code = EXIT_OK;
+    {
+        BatchRunner runner;
+        base::DeferStop defer; // SIGINT/SIGTERM: finish the frame being drawn and its file, then stop
+        Progress progress(frames, !options.quiet);
+        bool stop = false;
+        for (JobOutcome& outcome : outcomes) {
+            if (stop)
+                break; // --fail-fast: the rest stay "skipped"
+            const auto job_start = std::chrono::steady_clock::now();
+            try {
+                outcome.model_reused = runner.run(jobs[outcome.index], progress);
+                outcome.status = JobOutcome::Status::Ok;
+            } catch (const base::InputError& e) {
+                outcome.error = e.what();
+            } catch (const fs::filesystem_error& e) {
+                outcome.error = e.what();
+            }
+            outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - job_start).count();
+            if (outcome.status != JobOutcome::Status::Ok) {
+                outcome.status = JobOutcome::Status::Failed;
+                progress.clear();
+                std::cerr << "error: job " << outcome.index << ": " << outcome.error << "\n";
+                code = EXIT_BAD_INPUT;
+                stop = options.fail_fast;
+            }
+        }
+        progress.finish();
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options.json)
+        std::cout << summary_json(jobs, outcomes, shard, seconds).dump(2) << "\n";
+    else
+        print_text_summary(jobs, outcomes, seconds);
+    const int validation = exit_code_after_validation();
+    return code != EXIT_OK ? code : validation;
+}
+
+} // namespace
+
+void register_batch_command(CLI::App& root, CommandAction& selected) {
+    auto options = std::make_shared<BatchOptions>();
+    CLI::App* command = root.add_subcommand(
+        "batch", "headless: render the jobs of a job file (docs/batch-file.md) in one process, each output as "
+                 "`vkphong render` writes it");
+    command->add_option("JOBS", options->jobs_file, "job file (JSON, version 1)")->required();
+    command->add_option("--output-dir", options->output_dir,
+                        "folder the jobs' relative output paths are in (default: the working folder)");
+    add_shard_options(*command, options->shard);
+    command->add_flag("--fail-fast", options->fail_fast, "stop at the first job that fails");
+    command->add_flag("--json", options->json, "print the summary as one JSON object");
+    command->add_flag("-q,--quiet", options->quiet, "no progress line on the terminal");
+    add_device_options(*command, options->shared);
+    command->callback([&selected, options] { selected = [options] { return run_batch(*options); }; });
+}
+
+} // namespace app

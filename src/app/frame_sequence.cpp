@@ -1,0 +1,28 @@
+#include "app/frame_sequence.h"
+
+#include <string>
+
+#include "app/memory_report.h"
+#include "base/stop_signal.h"
+
+namespace app {
+
+void render_frames(HeadlessSession& session, const SceneOptions& options, ItemRange range, FrameOutput& output,
+                   Progress& progress, bool announce) {
+    image::Rgba8Image frame;
+    for (uint64_t i = range.begin; i < range.end; ++i) {
+        const auto index = static_cast<uint32_t>(i);
+        session.draw(options.time + index / options.fps, true);
+        session.read_pixels(frame);
+        output.write(index, frame, announce);
+        progress.frame_done();
+        const auto done = static_cast<uint32_t>(i + 1 - range.begin);
+        report_memory(done);
+        if (base::pending_stop_signal() != 0)
+            progress.finish(); // the error line goes below the progress line
+        base::throw_if_stopped(" after " + std::to_string(done) + " of " +
+                               std::to_string(range.end - range.begin) + " frames");
+    }
+}
+
+} // namespace app

@@ -1,0 +1,61 @@
+# `vkphong batch`, sharding and `render -o -` (issue 15). Job files are in tests/data/batch/.
+find_package(Python3 COMPONENTS Interpreter)
+set(BATCH_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/batch)
+set(BATCH_OUT ${CMAKE_CURRENT_BINARY_DIR}/batch)
+file(MAKE_DIRECTORY ${BATCH_OUT})
+
+add_test(NAME batch.matches_render
+         COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK_DIR=${BATCH_OUT}/matches -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/batch_matches_render.cmake)
+add_test(NAME batch.shards_union
+         COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DMODE=batch -DJOBS=${BATCH_DATA}/jobs.json
+                 -DWORK_DIR=${BATCH_OUT}/shards -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shard_union.cmake)
+add_test(NAME render.frame_shards_union
+         COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DMODE=frames
+                 -DWORK_DIR=${BATCH_OUT}/frame_shards -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shard_union.cmake)
+set_tests_properties(batch.matches_render batch.shards_union render.frame_shards_union PROPERTIES
+                     PASS_REGULAR_EXPRESSION "PASS: ")
+
+# A job that fails is reported and the others still run; --fail-fast skips the rest.
+add_test(NAME batch.failed_job_others_run
+         COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2
+                 "-DEXPECT_STDERR_LINE=error: job 1: missing.gltf: cannot open the file"
+                 "-DEXPECT_STDOUT=^job 0: ok [0-9.]+ s ${BATCH_OUT}/first.png\njob 1: failed [0-9.]+ s ${BATCH_OUT}/missing.png \\([^\n]*missing.gltf: cannot open the file\\)\njob 2: ok [0-9.]+ s ${BATCH_OUT}/last.png\n3 jobs: 2 ok, 1 failed, 0 skipped, [0-9.]+ s\n$"
+                 -DEXPECT_FILES=${BATCH_OUT}/first.png\;${BATCH_OUT}/last.png -P ${VKPHONG_EXPECT}
+                 -- ${VKPHONG_EXE} batch ${BATCH_DATA}/one_bad_model.json --output-dir ${BATCH_OUT} --validation)
+add_test(NAME batch.fail_fast
+         COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2
+                 "-DEXPECT_STDOUT=^{\n  \"failed\": 1,\n  \"jobs\": \\[.*\"index\": 1,.*\"status\": \"failed\".*\"error\": null,\n      \"frames\": 1,\n      \"index\": 2,.*\"status\": \"skipped\".*\"ok\": 1,\n  \"pass\": false,.*\"skipped\": 1,"
+                 -DEXPECT_NO_FILE=${BATCH_OUT}/fast/last.png -P ${VKPHONG_EXPECT}
+                 -- ${VKPHONG_EXE} batch ${BATCH_DATA}/one_bad_model.json --output-dir ${BATCH_OUT}/fast --fail-fast --json)
+
+# Bad job files: one error line naming the file and the place in it, exit 2, nothing rendered.
+function(vkphong_bad_batch_test name line)
+  add_test(NAME batch.${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_LINE=error: ${BATCH_DATA}/${line}"
+                   -DEXPECT_NO_FILE=${BATCH_OUT}/bad/a.png -P ${VKPHONG_EXPECT}
+                   -- ${VKPHONG_EXE} batch ${BATCH_DATA}/${name}.json --output-dir ${BATCH_OUT}/bad)
+endfunction()
+vkphong_bad_batch_test(bad_version "bad_version.json: version: must be 1")
+vkphong_bad_batch_test(unknown_key "unknown_key.json: jobs[0].colour: unknown key")
+vkphong_bad_batch_test(bad_size "bad_size.json: defaults.size: 0x0 is out of range (1x1 to 16384x16384)")
+vkphong_bad_batch_test(samples "samples.json: jobs[0].samples: only 1 is supported (this build has no multisampling)")
+vkphong_bad_batch_test(same_output "same_output.json: jobs[1].output: the same as jobs[0]'s")
+vkphong_bad_batch_test(no_pattern
+  "no_pattern.json: jobs[0].output: with --frames 2 the path needs one %d-style frame number, e.g. out_%04d.png")
+add_test(NAME batch.bad_shard
+         COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_LINE=error: --shard: shard index 3 is not below the shard count 3"
+                 -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} batch ${BATCH_DATA}/jobs.json --shard 3/3)
+add_test(NAME batch.k8s_needs_count
+         COMMAND ${CMAKE_COMMAND} -E env JOB_COMPLETION_INDEX=0
+                 ${CMAKE_COMMAND} -DEXPECT_CODE=2
+                 "-DEXPECT_STDERR_LINE=error: JOB_COMPLETION_INDEX is set but not the shard count: give --shard-count N or VKPHONG_SHARD_COUNT=N (the Job's completions)"
+                 -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --frames 2 -o ${BATCH_OUT}/k8s_%d.png)
+
+# -o -: the raw RGBA stream equals the PNG frames' pixels.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME render.raw_stream_matches_png
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/raw_stream_check.py ${VKPHONG_EXE}
+                   ${BATCH_OUT}/raw -- --size 40x30 --frames 3 --fps 2 --validation)
+  set_tests_properties(render.raw_stream_matches_png PROPERTIES PASS_REGULAR_EXPRESSION "PASS: 3 frames")
+endif()
