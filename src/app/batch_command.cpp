@@ -56,13 +56,12 @@ const char* status_name(JobOutcome::Status status) {
     return "failed";
 }
 
-// What identifies a loaded model: the same file, load options and shininess override give the same
-// CPU and GPU model, so the next job may keep it.
+// What identifies a loaded model: the same file and load options give the same CPU model (and,
+// with the same shininess override, the same GPU model), so the next job may keep it.
 struct ModelKey {
     fs::path path;
     bool recompute_tangents = false;
     bool allow_external_uris = false;
-    std::optional<float> shininess;
     bool operator==(const ModelKey&) const = default;
 };
 
@@ -74,13 +73,13 @@ public:
     bool run(const BatchJob& job, Progress& progress) {
         FrameOutput output(job.options.output, job.options.frames, "output");
         std::optional<ModelKey> key;
+        scene::LoadOptions load_options;
         bool reused = false;
         const ModelSource source = [&](const fs::path& path, const scene::LoadOptions& load,
                                        scene::LoadTimings* timings) {
-            key = ModelKey{path.lexically_normal(), load.recompute_tangents, load.allow_external_uris, {}};
-            const bool same_file = held_ && key->path == held_->path &&
-                                   key->recompute_tangents == held_->recompute_tangents &&
-                                   key->allow_external_uris == held_->allow_external_uris;
+            key = ModelKey{path.lexically_normal(), load.recompute_tangents, load.allow_external_uris};
+            load_options = load;
+            const bool same_file = held_ && *key == *held_;
             if (scene_) {
                 held_.reset(); // the held model moves into this job or goes, whether or not the job succeeds
                 if (same_file) {
@@ -92,13 +91,11 @@ public:
             return load_model_with_warnings(path, load, timings);
         };
         auto next = std::make_unique<LoadedScene>(load_scene(job.options, source));
-        key->shininess = next->config.shininess;
-        if (reused && key->shininess != last_shininess_) {
+        if (reused && next->config.shininess != last_shininess_) {
             // Another material.shininess override needs another GPU model, and the held CPU model
             // gave its pixels to the GPU: load the file again.
             reused = false;
-            next->model = load_model_with_warnings(key->path, {key->recompute_tangents, key->allow_external_uris},
-                                                   &next->load_timings);
+            next->model = load_model_with_warnings(key->path, load_options, &next->load_timings);
         }
         const fs::path folder = fs::path(output.path(0)).parent_path();
         if (!folder.empty())
@@ -107,10 +104,12 @@ public:
             session_.emplace(*next, context_options(job.options));
         else
             session_->set_scene(*next, reused);
+        const std::optional<float> next_shininess = next->config.shininess;
         scene_ = std::move(next);
         held_ = key;
-        last_shininess_ = key->shininess;
-        render_frames(*session_, job.options, {0, job.options.frames}, output, progress, false); // the summary lists the outputs
+        last_shininess_ = next_shininess;
+        // No "wrote" lines: the summary lists the outputs.
+        render_frames(*session_, job.options, {0, job.options.frames}, output, progress, false);
         output.finish();
         return reused;
     }
