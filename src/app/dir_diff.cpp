@@ -4,6 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -62,6 +64,21 @@ image::Rgba8Image thumbnail(const image::Rgba8Image& source) {
     return out;
 }
 
+std::optional<std::string> file_bytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return std::nullopt;
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+bool same_bytes(const fs::path& a, const fs::path& b) {
+    std::error_code error;
+    if (fs::file_size(a, error) != fs::file_size(b, error) || error)
+        return false;
+    const std::optional<std::string> first = file_bytes(a);
+    return first && first == file_bytes(b);
+}
+
 struct Pair {
     std::string path;
     bool in_expected = false;
@@ -99,7 +116,8 @@ private:
         image::Rgba8Image b;
         try {
             a = image::read_png(expected_ / result.path);
-            b = image::read_png(actual_ / result.path);
+            // Most pairs in CI are the same file byte for byte: decode it once.
+            b = same_bytes(expected_ / result.path, actual_ / result.path) ? a : image::read_png(actual_ / result.path);
             if (a.width != b.width || a.height != b.height)
                 throw base::InputError("sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                                        " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
