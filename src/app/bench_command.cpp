@@ -73,7 +73,7 @@ nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& 
     double cold = 0, warm = 0;
     for (double* ms : {&cold, &warm}) {
         auto start = Clock::now();
-        render::Renderer renderer(session.context(), cache, render::OffscreenTarget::COLOR_FORMAT);
+        render::Renderer renderer(session.context(), cache, render::OffscreenTarget::COLOR_FORMAT, session.samples());
         renderer.set_model(scene.model, session.gpu_model(), scene.expected_features());
         *ms = ms_since(start);
     }
@@ -89,6 +89,7 @@ nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene, n
     double setup_ms = ms_since(start);
     result["device"] = session.context().properties.deviceName;
     result["driver"] = session.context().driver_info;
+    result["samples"] = session.samples();
     result["upload_ms"] = session.timings().upload.upload_ms;
     result["device_setup_ms"] = setup_ms;
     result["pipelines_ms"] = pipeline_json(session, scene);
@@ -157,6 +158,7 @@ int run_bench(const BenchOptions& options) {
         gpu.erase(gpu.begin(), gpu.begin() + std::min<size_t>(options.warmup + 1, gpu.size()));
         result["device"] = stats.device;
         result["driver"] = stats.driver;
+        result["samples"] = stats.samples;
         result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(gpu)}};
     } else if (!options.load_only) {
         bench_headless(options, scene, result);

@@ -8,10 +8,10 @@ namespace app {
 
 HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& options)
     : scene_(scene), context_(options), cache_(context_),
-      renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT),
+      renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT, sample_count(context_, scene.samples, 1)),
       gpu_model_(context_, scene.model, renderer_.material_layout(), scene.config.shininess,
                  &timings_.upload),
-      target_(context_, scene.size), timer_(context_, 1) {
+      target_(context_, scene.size, renderer_.samples()), timer_(context_, 1) {
     auto start = std::chrono::steady_clock::now();
     renderer_.set_model(scene_.model, gpu_model_, scene_.expected_features());
     timings_.pipelines_ms =

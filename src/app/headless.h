@@ -44,6 +44,7 @@ public:
     const vk::Context& context() const { return context_; }
     const vk::PipelineCache& pipeline_cache() const { return cache_; }
     const render::GpuModel& gpu_model() const { return gpu_model_; }
+    VkSampleCountFlagBits samples() const { return renderer_.samples(); }
     const HeadlessTimings& timings() const { return timings_; }
 
 private:

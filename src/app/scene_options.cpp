@@ -8,6 +8,7 @@
 #include "app/assets.h"
 #include "app/exit_codes.h"
 #include "base/input_error.h"
+#include "render/attachments.h"
 
 namespace app {
 namespace {
@@ -80,6 +81,10 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
             "--memory-budget", options.memory_budget_mib,
             "MiB of device memory vkphong may use; beyond it a Vulkan failure, exit 4 (default: no limit)")
         ->check(CLI::Range(1u, 1u << 20));
+    command.add_option("--samples", options.samples,
+                       "MSAA samples per pixel: 1, 2, 4 or 8 (default 1 headless, 4 in the viewer where "
+                       "the device supports it)")
+        ->check(CLI::IsMember({1u, 2u, 4u, 8u}));
     command.add_flag("-v,--verbose", options.verbose,
                      "say which device was chosen and why, and time the stages");
 }
@@ -100,6 +105,7 @@ VkExtent2D parse_size(const std::string& text) {
 LoadedScene load_scene(const SceneOptions& options) {
     LoadedScene loaded;
     loaded.size = parse_size(options.size);
+    loaded.samples = options.samples;
     // With neither a model nor a scene file, the built-in scene comes with its own scene file.
     std::filesystem::path scene_file = options.scene_file;
     if (scene_file.empty() && options.model.empty())
@@ -130,6 +136,25 @@ LoadedScene load_scene(const SceneOptions& options) {
     if (!options.shading.empty())
         loaded.config.shading = options.shading == "blinn" ? scene::Shading::Blinn : scene::Shading::Phong;
     return loaded;
+}
+
+VkSampleCountFlagBits sample_count(const vk::Context& context, uint32_t requested, uint32_t preferred) {
+    VkSampleCountFlags supported = render::supported_sample_counts(context);
+    if (requested == 0) {
+        uint32_t count = preferred;
+        while (count > 1 && !(supported & count))
+            count /= 2;
+        return static_cast<VkSampleCountFlagBits>(count);
+    }
+    if (supported & requested)
+        return static_cast<VkSampleCountFlagBits>(requested);
+    std::string counts;
+    for (uint32_t count = 1; count <= 64; count *= 2) {
+        if (supported & count)
+            counts += (counts.empty() ? "" : ", ") + std::to_string(count);
+    }
+    throw base::InputError("--samples " + std::to_string(requested) + ": " + context.properties.deviceName +
+                           " supports " + counts);
 }
 
 std::atomic<uint32_t>& validation_message_count() {

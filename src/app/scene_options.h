@@ -35,6 +35,7 @@ struct SceneOptions {
     bool validation = false;
     bool verbose = false;
     uint32_t memory_budget_mib = 0; // 0: no limit
+    uint32_t samples = 0;           // MSAA samples per pixel; 0: the command's default
 };
 
 // Adds the shared options to a subcommand; `with_output` adds -o/--output and --frames/--fps.
@@ -45,6 +46,7 @@ struct LoadedScene {
     scene::SceneConfig config;
     scene::DebugView debug = scene::DebugView::None;
     VkExtent2D size{1280, 720};
+    uint32_t samples = 0; // --samples; 0: the command's default (sample_count)
     scene::LoadTimings load_timings;
 
     // The features of this scene's frames as the options set it up (lights, shading, debug
@@ -60,6 +62,11 @@ LoadedScene load_scene(const SceneOptions& options);
 
 // WxH with both in 1..16384; throws base::InputError naming the option.
 VkExtent2D parse_size(const std::string& text);
+
+// The MSAA sample count to render with: `requested` (--samples) when the device supports it, else
+// base::InputError naming the counts it does support; with none requested, the largest supported
+// count up to `preferred` (1 headless, so the goldens stay single-sampled; 4 in the viewer).
+VkSampleCountFlagBits sample_count(const vk::Context& context, uint32_t requested, uint32_t preferred);
 
 // Context options for the shared flags (--device, --validation or VKPHONG_VALIDATION=1, --verbose);
 // validation messages are counted in validation_message_count().

@@ -19,6 +19,7 @@
 #include "base/input_error.h"
 #include "base/stop_signal.h"
 #include "image/image_file.h"
+#include "render/attachments.h"
 #include "render/gpu_model.h"
 #include "render/readback.h"
 #include "render/renderer.h"
@@ -163,7 +164,7 @@ private:
     render::Renderer renderer_;
     std::unique_ptr<render::GpuModel> gpu_model_;
     std::array<vk::OwnedSemaphore, gpu::FRAMES_IN_FLIGHT> image_available_;
-    vk::Image depth_;
+    render::FrameAttachments attachments_; // depth and the MSAA colour image, per swapchain size
     render::Readback screenshot_; // the copy of a captured frame
     FrameGpuTimes gpu_times_;
 
@@ -184,7 +185,7 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
       title_base_("vkphong - " + scene_.model.path), window_(scene_.size, title_base_),
       context_(windowed_context_options(options.scene, window_.get())), cache_(context_),
       swapchain_(context_, parse_present_mode(options.present_mode)),
-      renderer_(context_, cache_, swapchain_.format()),
+      renderer_(context_, cache_, swapchain_.format(), sample_count(context_, scene_.samples, 4)),
       gpu_model_(std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                     scene_.config.shininess)),
       gpu_times_(context_, stats) {
@@ -194,6 +195,7 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
     if (stats) {
         stats->device = context_.properties.deviceName;
         stats->driver = context_.driver_info;
+        stats->samples = renderer_.samples();
     }
     state_.time = options.scene.time;
     state_.paused = options.paused;
@@ -254,8 +256,7 @@ bool Viewer::ensure_swapchain() {
         return true;
     if (!swapchain_.recreate(size))
         return false;
-    depth_ = vk::Image(context_, {swapchain_.extent(), render::Renderer::DEPTH_FORMAT,
-                                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT, 1});
+    attachments_ = render::FrameAttachments(context_, swapchain_.extent(), swapchain_.format(), renderer_.samples());
     screenshot_ = render::Readback(context_, swapchain_.extent(), swapchain_.format());
     swapchain_ok_ = true;
     if (options_.scene.verbose)
@@ -319,7 +320,7 @@ bool Viewer::draw_and_present() {
     state_.apply(scene_.config, frame_config_);
     scene::FrameState frame = scene::evaluate_frame(frame_config_, float(state_.time),
                                                     float(extent.width) / float(extent.height), state_.debug);
-    render::Target target{swapchain_.image(index), swapchain_.view(index), depth_.handle(), depth_.view(), extent};
+    render::Target target = attachments_.target(swapchain_.image(index), swapchain_.view(index));
     renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes);
     VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     if (capture) {

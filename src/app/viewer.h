@@ -26,6 +26,7 @@ struct ViewOptions {
 struct ViewerStats {
     std::string device;
     std::string driver;
+    uint32_t samples = 1;
     // Time from each present to the next, as the viewer runs (frames in flight, no draining): the
     // frame period a user sees, which an fps counter inverts.
     std::vector<double> frame_ms;

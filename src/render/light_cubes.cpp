@@ -33,7 +33,7 @@ std::vector<float> cube_positions() {
 } // namespace
 
 LightCubes::LightCubes(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,
-                       VkFormat color_format, VkFormat depth_format)
+                       VkFormat color_format, VkFormat depth_format, VkSampleCountFlagBits samples)
     : layout_(layout) {
     std::vector<float> positions = cube_positions();
     vertices_ = vk::Buffer(context, positions.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
@@ -48,6 +48,7 @@ LightCubes::LightCubes(const vk::Context& context, vk::PipelineCache& cache, VkP
     desc.layout = layout;
     desc.color_format = color_format;
     desc.depth_format = depth_format;
+    desc.samples = samples;
     pipeline_ = vk::create_graphics_pipeline(context, cache.handle(), desc);
 }
 

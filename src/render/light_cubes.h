@@ -15,7 +15,7 @@ class LightCubes {
 public:
     // `layout` is the renderer's pipeline layout (the cube's push constants fit the lit ones').
     LightCubes(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,
-               VkFormat color_format, VkFormat depth_format);
+               VkFormat color_format, VkFormat depth_format, VkSampleCountFlagBits samples);
 
     // Draws a cube at each of the first `count` lights, inside the frame's rendering.
     void record(VkCommandBuffer cmd, const gpu::PointLightsBlock& points, uint32_t count, DrawStats& stats) const;

@@ -49,9 +49,9 @@ LitVariant::LitVariant(const GpuMaterial& gpu_material, const scene::FrameFeatur
       debug_view(debug_view_code(frame.debug)) {}
 
 LitPipelines::LitPipelines(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,
-                           VkFormat color_format, VkFormat depth_format)
+                           VkFormat color_format, VkFormat depth_format, VkSampleCountFlagBits samples)
     : context_(context), cache_(cache), layout_(layout), color_format_(color_format),
-      depth_format_(depth_format) {}
+      depth_format_(depth_format), samples_(samples) {}
 
 VkPipeline LitPipelines::get(const LitVariant& variant) {
     auto it = pipelines_.find(variant);
@@ -80,6 +80,7 @@ vk::OwnedPipeline LitPipelines::create(const LitVariant& variant) const {
     desc.layout = layout_;
     desc.color_format = color_format_;
     desc.depth_format = depth_format_;
+    desc.samples = samples_;
     desc.alpha_blend = alpha_mode == scene::AlphaMode::Blend;
     desc.depth_write = alpha_mode != scene::AlphaMode::Blend; // blended surfaces must not hide what lies behind
     return vk::create_graphics_pipeline(context_, cache_.handle(), desc);

@@ -33,7 +33,7 @@ class LitPipelines {
 public:
     // `layout` is the renderer's pipeline layout; pipelines render to `color_format` + `depth_format`.
     LitPipelines(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,
-                 VkFormat color_format, VkFormat depth_format);
+                 VkFormat color_format, VkFormat depth_format, VkSampleCountFlagBits samples);
 
     // The variant's pipeline, created on first use. The alpha mode also sets the fixed-function
     // state: blending and no depth writes for Blend.
@@ -52,6 +52,7 @@ private:
     VkPipelineLayout layout_;
     VkFormat color_format_;
     VkFormat depth_format_;
+    VkSampleCountFlagBits samples_;
     std::vector<uint32_t> vertex_spirv_; // empty: the shaders embedded at build time
     std::vector<uint32_t> fragment_spirv_;
     std::map<LitVariant, vk::OwnedPipeline> pipelines_;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "render/attachments.h"
 #include "render/readback.h"
 #include "render/renderer.h"
 #include "vk/context.h"
@@ -15,9 +16,10 @@ class OffscreenTarget {
 public:
     static constexpr VkFormat COLOR_FORMAT = VK_FORMAT_R8G8B8A8_SRGB;
 
-    OffscreenTarget(const vk::Context& context, VkExtent2D extent);
+    OffscreenTarget(const vk::Context& context, VkExtent2D extent,
+                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
-    Target target() const { return {color_.handle(), color_.view(), depth_.handle(), depth_.view(), extent_}; }
+    Target target() const { return attachments_.target(color_.handle(), color_.view()); }
     VkExtent2D extent() const { return extent_; }
     // Records the copy of the rendered colour image to the host.
     void record_readback(VkCommandBuffer cmd) const { readback_.record(cmd, color_.handle()); }
@@ -27,7 +29,7 @@ public:
 private:
     VkExtent2D extent_;
     vk::Image color_;
-    vk::Image depth_;
+    FrameAttachments attachments_;
     Readback readback_;
 };
 

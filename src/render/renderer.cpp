@@ -44,8 +44,9 @@ const VkDeviceSize BLOCK_SIZES[4] = {sizeof(gpu::CameraBlock), sizeof(gpu::Direc
 
 } // namespace
 
-Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format)
-    : context_(context),
+Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
+                   VkSampleCountFlagBits samples)
+    : context_(context), samples_(samples),
       frame_layout_(vk::create_set_layout(context.device(),
                                           {
                                               {gpu::BINDING_CAMERA, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, BOTH_STAGES},
@@ -66,8 +67,8 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
       layout_(create_pipeline_layout(context.device(), {frame_layout_.get(), material_layout_.get()},
                                      sizeof(gpu::DrawPush))),
       pool_(create_uniform_pool(context.device())),
-      lit_pipelines_(context, cache, layout_.get(), color_format, DEPTH_FORMAT),
-      light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT), frames_(context) {
+      lit_pipelines_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
+      light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples), frames_(context) {
     static_assert(sizeof(gpu::DrawPush) >= sizeof(gpu::CubePush));
     VkDeviceSize alignment = context.properties.limits.minUniformBufferOffsetAlignment;
     VkDeviceSize total = 0;
@@ -137,6 +138,18 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    if (samples_ != VK_SAMPLE_COUNT_1_BIT) {
+        // The samples live only for the frame: resolved (averaged) into the target, then dropped.
+        vk::transition(cmd, target.msaa_image, VK_IMAGE_ASPECT_COLOR_BIT,
+                       {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+        color.imageView = target.msaa_view;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = target.color_view;
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
     color.clearValue.color = {{state.background.r, state.background.g, state.background.b, 1.0f}};
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = target.depth_view;

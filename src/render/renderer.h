@@ -25,25 +25,31 @@ namespace render {
 
 // Where a frame is drawn. Its colour image's contents are not kept between frames: each frame
 // starts it from UNDEFINED and clears it. The renderer leaves it in COLOR_ATTACHMENT_OPTIMAL; the
-// caller transitions it for present or copy.
+// caller transitions it for present or copy. With MSAA the frame is drawn into `msaa_image` (and a
+// depth image of the same sample count) and resolved into the colour image at the end.
 struct Target {
     VkImage color_image = VK_NULL_HANDLE;
     VkImageView color_view = VK_NULL_HANDLE;
     VkImage depth_image = VK_NULL_HANDLE;
     VkImageView depth_view = VK_NULL_HANDLE;
     VkExtent2D extent{};
+    VkImage msaa_image = VK_NULL_HANDLE; // only when the renderer has more than one sample
+    VkImageView msaa_view = VK_NULL_HANDLE;
 };
 
 class Renderer {
 public:
     static constexpr VkFormat DEPTH_FORMAT = VK_FORMAT_D32_SFLOAT;
 
-    Renderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format);
+    // `samples` above 1: targets carry a multisampled colour image and depth of that count.
+    Renderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
+             VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     ~Renderer(); // waits for the device
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
     VkDescriptorSetLayout material_layout() const { return material_layout_.get(); }
+    VkSampleCountFlagBits samples() const { return samples_; }
 
     // Prepares the draw list of a model and creates the pipelines its materials need for frames
     // with the features of `expected`. Other features (a light toggled, another debug view)
@@ -75,6 +81,7 @@ private:
     void record_model(VkCommandBuffer cmd, const scene::FrameState& frame, DrawStats& stats);
 
     const vk::Context& context_;
+    VkSampleCountFlagBits samples_;
     vk::OwnedDescriptorSetLayout frame_layout_;
     vk::OwnedDescriptorSetLayout material_layout_;
     vk::OwnedPipelineLayout layout_; // lit and light-cube pipelines

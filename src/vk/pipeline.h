@@ -48,6 +48,7 @@ struct GraphicsPipelineDesc {
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
     bool depth_write = true;
     bool alpha_blend = false; // premultiplied-free "over": src alpha, one minus src alpha
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // the target's (MSAA)
     // Cull mode and front face are dynamic state (per draw: double-sided and mirrored nodes);
     // viewport and scissor are dynamic so one pipeline serves every target size.
 };

@@ -86,7 +86,7 @@ void Image::create() {
     info.extent = {desc.extent.width, desc.extent.height, 1};
     info.mipLevels = desc.mip_levels;
     info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.samples = desc_.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;

@@ -46,6 +46,7 @@ struct ImageDesc {
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     uint32_t mip_levels = 1;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // above 1: a multisampled attachment
 };
 
 // A 2D device-local image and a view of all its mip levels.

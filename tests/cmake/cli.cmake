@@ -70,3 +70,10 @@ foreach(mode headless window)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench_check.cmake)
 endforeach()
 set_tests_properties(bench.report_window PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+
+# MSAA counts: one outside 1/2/4/8 is refused by the parser; one the device lacks (lavapipe offers
+# 1 and 4) names the counts it has.
+vkphong_cli_failure(samples_not_a_count 2 "--samples: 3 not in {1,2,4,8}"
+  ${VKPHONG_EXE} render --samples 3 --size 32x32 -o ${CLI_OUT}/samples_not_a_count.png)
+vkphong_cli_failure(samples_unsupported 2 "error: --samples 8: llvmpipe"
+  ${VKPHONG_EXE} render --samples 8 --size 32x32 -o ${CLI_OUT}/samples_unsupported.png)

@@ -349,10 +349,11 @@ ScratchDir::~ScratchDir() {
 }
 
 QuadSession::QuadSession(const std::filesystem::path& gltf, const scene::SceneConfig& config,
-                         std::atomic<uint32_t>& validation_messages, uint32_t size) {
+                         std::atomic<uint32_t>& validation_messages, uint32_t size, uint32_t samples) {
     scene_.model = scene::load_gltf(gltf, scene::LoadOptions{});
     scene_.config = config;
     scene_.size = {size, size};
+    scene_.samples = samples;
     app::SceneOptions options;
     options.validation = true; // these tests exist to run clean under the layer, whatever the environment
     vk::ContextOptions context = app::context_options(options);

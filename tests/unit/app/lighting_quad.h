@@ -106,7 +106,7 @@ private:
 class QuadSession {
 public:
     QuadSession(const std::filesystem::path& gltf, const scene::SceneConfig& config,
-                std::atomic<uint32_t>& validation_messages, uint32_t size = 64);
+                std::atomic<uint32_t>& validation_messages, uint32_t size = 64, uint32_t samples = 1);
     ~QuadSession();
     QuadSession(const QuadSession&) = delete;
     QuadSession& operator=(const QuadSession&) = delete;
