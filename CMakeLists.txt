@@ -49,6 +49,8 @@ find_package(draco REQUIRED)
 find_package(meshoptimizer REQUIRED)
 find_package(tinyobjloader REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
+# The viewer's panel: Dear ImGui 1.86 and its GLFW backend, as Debian's libimgui-dev builds them.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # --- Shaders: GLSL -> SPIR-V as C arrays in the build tree, embedded in the executable. ---
@@ -136,6 +138,10 @@ else()
 endif()
 target_link_libraries(vkphong_app PUBLIC vkphong_render vkphong_image vkphong_base glfw CLI11::CLI11
                       nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+# The panel's renderer (app/panel_renderer.cpp) embeds its own shaders.
+add_dependencies(vkphong_app vkphong_shaders)
+target_include_directories(vkphong_app PRIVATE ${SHADER_OUT})
+target_link_libraries(vkphong_app PRIVATE PkgConfig::IMGUI)
 target_compile_definitions(vkphong_app PUBLIC VKPHONG_SHADER_RELOAD=$<BOOL:${VKPHONG_SHADER_RELOAD}>)
 
 include(GNUInstallDirs)

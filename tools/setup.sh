@@ -10,7 +10,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev
   libglfw3-dev libglm-dev libtinygltf-dev libstb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev zlib1g-dev
-  libdraco-dev libmeshoptimizer-dev libwebp-dev libtinyobjloader-dev
+  libdraco-dev libmeshoptimizer-dev libwebp-dev libtinyobjloader-dev libimgui-dev
   xvfb xauth
   clang libclang-rt-14-dev
 )

@@ -29,6 +29,7 @@ struct BenchOptions {
     uint32_t frames = 100;
     uint32_t warmup = 10;
     bool window = false;
+    bool panel = false; // --window: with the viewer's panel shown
     bool load_only = false;
 };
 
@@ -147,6 +148,7 @@ int run_bench(const BenchOptions& options) {
         view.present_mode = "immediate";                   // measure the renderer, not the display's refresh
         view.frames = options.warmup + options.frames + 1; // N frame periods lie between N + 1 presents
         view.paused = true;
+        view.panel = options.panel;
         ViewerStats stats;
         int code = run_viewer(view, &stats);
         if (code != EXIT_OK)
@@ -159,6 +161,7 @@ int run_bench(const BenchOptions& options) {
         result["device"] = stats.device;
         result["driver"] = stats.driver;
         result["samples"] = stats.samples;
+        result["panel"] = options.panel;
         result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(gpu)}};
     } else if (!options.load_only) {
         bench_headless(options, scene, result);
@@ -180,6 +183,7 @@ void register_bench_command(CLI::App& root, CommandAction& selected) {
         ->check(CLI::Range(0u, 100000u));
     command->add_flag("--window", options->window,
                       "measure through the viewer's swapchain, present to present (needs a display)");
+    command->add_flag("--panel", options->panel, "with --window: show the viewer's panel (its cost per frame)");
     command->add_flag("--load-only", options->load_only, "only load the model and time the load stages");
     command->callback([&selected, options] { selected = [options] { return run_bench(*options); }; });
 }

@@ -19,19 +19,25 @@ bool memory_report_enabled() {
 
 } // namespace
 
+ProcessMemory process_memory() {
+    ProcessMemory memory;
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    for (std::string value; status >> key >> value;) {
+        if (key == "VmRSS:")
+            memory.rss_kib = std::stoull(value); // the kernel reports both in kB (KiB)
+        else if (key == "VmHWM:")
+            memory.peak_kib = std::stoull(value);
+        status.ignore(256, '\n');
+    }
+    return memory;
+}
+
 void report_memory(uint32_t frame) {
     if (!memory_report_enabled())
         return;
-    std::ifstream status("/proc/self/status");
-    std::string key, rss = "?", peak = "?";
-    for (std::string value; status >> key >> value;) {
-        if (key == "VmRSS:")
-            rss = value; // the kernel reports both in kB (KiB)
-        else if (key == "VmHWM:")
-            peak = value;
-        status.ignore(256, '\n');
-    }
-    std::cerr << "memory: frame " << frame << " rss_kib " << rss << " peak_kib " << peak << "\n";
+    ProcessMemory memory = process_memory();
+    std::cerr << "memory: frame " << frame << " rss_kib " << memory.rss_kib << " peak_kib " << memory.peak_kib << "\n";
 }
 
 } // namespace app

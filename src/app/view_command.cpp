@@ -1,5 +1,6 @@
 // `vkphong view`: the windowed viewer's command line (the viewer itself is app/viewer.cpp).
 #include <cstdio>
+#include <map>
 #include <memory>
 
 #include "app/commands.h"
@@ -36,6 +37,14 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
                            : std::string("expected FRAME:WxH, e.g. 3:800x600");
             },
             "FRAME:WxH"));
+    command->add_option("--panel", options->panel, "show the panel at start: on (default) or off (G toggles it)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}));
+    command->add_option("--drop-at", options->drop_at,
+                        "test hook FRAME:PATH: open PATH after that frame as if it were dropped on the window");
+    command->add_option("--panel-edits-at", options->panel_edits_at,
+                        "test hook: after that frame, change lights and material through the panel's state");
+    command->add_option("--save-scene-at", options->save_scene_at,
+                        "test hook FRAME:PATH: the panel's Save scene to PATH after that frame");
     command->add_option("--reload-shaders-at", options->reload_shaders_at,
                         "test hook: Ctrl+R after that frame");
     command->add_option("--iconify-at", options->iconify_at,

@@ -14,9 +14,11 @@
 #include <GLFW/glfw3.h>
 
 #include "app/memory_report.h"
+#include "app/panel.h"
 #include "app/shader_compiler.h"
 #include "app/viewer_input.h"
 #include "base/input_error.h"
+#include "base/output_file.h"
 #include "base/stop_signal.h"
 #include "image/image_file.h"
 #include "render/attachments.h"
@@ -90,14 +92,16 @@ vk::ContextOptions windowed_context_options(const SceneOptions& options, GLFWwin
     return context;
 }
 
-// The windowed bench's GPU time per frame: a timestamp pair per frame slot, read when the slot
-// comes round again (its fence has signalled), and for the frames still in flight at the end.
+// GPU time per frame (the panel's graph, the windowed bench): a timestamp pair per frame slot, read
+// when the slot comes round again (its fence has signalled), and for the frames still in flight at
+// the end.
 class FrameGpuTimes {
 public:
     FrameGpuTimes(const vk::Context& context, ViewerStats* stats) : stats_(stats) {
-        if (stats)
-            timer_.emplace(context, gpu::FRAMES_IN_FLIGHT);
+        timer_.emplace(context, gpu::FRAMES_IN_FLIGHT);
     }
+    // The most recent frame's GPU time collected; taken once.
+    std::optional<double> take_latest() { return std::exchange(latest_, std::nullopt); }
     // After the slot's fence: collects its previous frame, then starts timing this one.
     void begin(VkCommandBuffer cmd, uint32_t slot) {
         if (!timer_)
@@ -122,14 +126,24 @@ private:
         if (!timed_[slot])
             return;
         timed_[slot] = false;
-        if (std::optional<double> ms = timer_->ms(slot))
-            stats_->gpu_ms.push_back(*ms);
+        latest_ = timer_->ms(slot);
+        if (latest_ && stats_)
+            stats_->gpu_ms.push_back(*latest_);
     }
 
     ViewerStats* stats_;
+    std::optional<double> latest_;
     std::optional<vk::GpuTimer> timer_;
     std::array<bool, gpu::FRAMES_IN_FLIGHT> timed_{};
 };
+
+// A FRAME:PATH test hook's path when FRAME is `presented`.
+std::optional<std::string> hook_path(const std::string& hook, uint32_t presented) {
+    size_t colon = hook.find(':');
+    if (colon == std::string::npos || std::to_string(presented) != hook.substr(0, colon))
+        return std::nullopt;
+    return hook.substr(colon + 1);
+}
 
 class Viewer {
 public:
@@ -147,14 +161,20 @@ public:
 private:
     bool ensure_swapchain(); // false while the window has no size (minimised)
     void reload_scene();
+    void open_dropped();
     void reload_shaders();
+    void build_panel(float dt);
+    void save_scene(const std::string& path);
+    void update_materials();
     bool draw_and_present(); // false when the swapchain was out of date: nothing was drawn
     void apply_test_hooks();
     void update_title(float dt);
 
     const ViewOptions& options_;
     ViewerStats* stats_;
+    SceneOptions scene_options_; // --model replaced by a dropped file once one opens
     LoadedScene scene_;
+    scene::SceneConfig loaded_config_; // as loaded, before the panel's edits: what Reset returns to
     std::string title_base_;
     // Declared in the order they are made; the destructor waits for the device before any goes.
     Window window_;
@@ -167,6 +187,8 @@ private:
     render::FrameAttachments attachments_; // depth and the MSAA colour image, per swapchain size
     render::Readback screenshot_; // the copy of a captured frame
     FrameGpuTimes gpu_times_;
+    Panel panel_;
+    PanelStats panel_stats_;
 
     ViewerState state_;
     scene::SceneConfig frame_config_; // reused every frame: assigning into it does not allocate
@@ -181,29 +203,33 @@ private:
 };
 
 Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
-    : options_(options), stats_(stats), scene_(load_scene(options.scene)),
-      title_base_("vkphong - " + scene_.model.path), window_(scene_.size, title_base_),
+    : options_(options), stats_(stats), scene_options_(options.scene), scene_(load_scene(scene_options_)),
+      loaded_config_(scene_.config), title_base_("vkphong - " + scene_.model.path), window_(scene_.size, title_base_),
       context_(windowed_context_options(options.scene, window_.get())), cache_(context_),
       swapchain_(context_, parse_present_mode(options.present_mode)),
       renderer_(context_, cache_, swapchain_.format(), sample_count(context_, scene_.samples, 4)),
       gpu_model_(std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                     scene_.config.shininess)),
-      gpu_times_(context_, stats) {
+      gpu_times_(context_, stats), panel_(window_.get(), context_, cache_, swapchain_.format()) {
     renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
     for (vk::OwnedSemaphore& semaphore : image_available_)
         semaphore = vk::create_semaphore(context_.device());
+    panel_stats_.device = context_.properties.deviceName;
+    panel_stats_.driver = context_.driver_info;
+    panel_stats_.samples = renderer_.samples();
     if (stats) {
-        stats->device = context_.properties.deviceName;
-        stats->driver = context_.driver_info;
-        stats->samples = renderer_.samples();
+        stats->device = panel_stats_.device;
+        stats->driver = panel_stats_.driver;
+        stats->samples = panel_stats_.samples;
     }
     state_.time = options.scene.time;
     state_.paused = options.paused;
+    state_.panel = options.panel;
     state_.shading = scene_.config.shading;
     state_.debug = scene_.debug;
     if (scene_.config.spot)
         state_.flashlight = scene_.config.spot->on;
-    bind_input(window_.get(), state_, scene_.config);
+    bind_input(window_.get(), state_, scene_.config, &panel_);
     std::cerr << VIEWER_CONTROLS_HELP;
 }
 
@@ -226,6 +252,8 @@ bool Viewer::step() {
     }
     if (state_.reload_requested)
         reload_scene();
+    if (!state_.dropped.empty())
+        open_dropped();
     if (state_.shader_reload_requested)
         reload_shaders();
 
@@ -233,8 +261,9 @@ bool Viewer::step() {
     float dt = std::chrono::duration<float>(now - last_step_).count();
     last_step_ = now;
     if (!state_.paused)
-        state_.time += dt;
+        state_.time += dt * state_.time_speed;
     poll_movement(window, state_, dt);
+    build_panel(dt);
 
     if (!draw_and_present())
         return true; // the next step recreates the swapchain
@@ -268,17 +297,73 @@ bool Viewer::ensure_swapchain() {
 void Viewer::reload_scene() {
     state_.reload_requested = false;
     try {
-        LoadedScene reloaded = load_scene(options_.scene);
+        LoadedScene reloaded = load_scene(scene_options_);
         renderer_.wait_idle();
         gpu_model_.reset();
         scene_ = std::move(reloaded);
         gpu_model_ = std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                         scene_.config.shininess);
         renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
-        bind_input(window_.get(), state_, scene_.config);
+        loaded_config_ = scene_.config;
+        bind_input(window_.get(), state_, scene_.config, &panel_);
+        panel_stats_.error.clear();
         std::cerr << "reloaded\n";
     } catch (const base::InputError& e) {
         std::cerr << "error: " << e.what() << " (keeping the previous scene)\n";
+        panel_stats_.error = std::string("error: ") + e.what();
+    }
+}
+
+// A file dropped onto the window becomes the model (with the scene file, if any, still applied);
+// one that fails to load leaves the current model, its error on stderr and in the panel.
+void Viewer::open_dropped() {
+    SceneOptions previous = scene_options_;
+    scene_options_.model = std::exchange(state_.dropped, std::string());
+    std::cerr << "opening " << scene_options_.model << "\n";
+    reload_scene();
+    if (!panel_stats_.error.empty())
+        scene_options_ = previous; // R reloads what is shown, not the file that failed
+    else
+        glfwSetWindowTitle(window_.get(), (title_base_ = "vkphong - " + scene_.model.path).c_str());
+}
+
+// This frame's panel and what it asked for; built only while shown, so a hidden panel costs no
+// time per frame.
+void Viewer::build_panel(float dt) {
+    panel_stats_.add_frame(dt * 1000.0f, gpu_times_.take_latest());
+    PanelRequests requests;
+    PanelContext context{state_, scene_.config, loaded_config_, scene_.model, panel_stats_, requests};
+    if (options_.panel_edits_at && *options_.panel_edits_at == presented_)
+        apply_panel_test_edits(context);
+    if (state_.panel)
+        panel_.build(context);
+    if (requests.update_materials)
+        update_materials();
+    if (requests.save)
+        save_scene(*requests.save);
+}
+
+// The shininess override lives in the materials' uniform blocks, which frames in flight read.
+void Viewer::update_materials() {
+    renderer_.wait_idle();
+    gpu_model_->set_shininess_override(scene_.config.shininess);
+}
+
+// "Save scene": the configuration of the frames drawn now (the panel's edits and the viewer's
+// toggles applied, the camera as the user left it), which `render --scene PATH --time T` draws again.
+void Viewer::save_scene(const std::string& path) {
+    try {
+        state_.apply(scene_.config, frame_config_);
+        frame_config_.model = scene_.model.path;
+        std::string text = scene::write_scene_json(frame_config_, path);
+        base::OutputFile file(path);
+        file.write({reinterpret_cast<const uint8_t*>(text.data()), text.size()});
+        file.commit();
+        std::cout << "saved " << path << " (render it with --time " << state_.time << ")\n";
+        panel_stats_.error.clear();
+    } catch (const base::InputError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        panel_stats_.error = std::string("error: ") + e.what();
     }
 }
 
@@ -322,6 +407,8 @@ bool Viewer::draw_and_present() {
                                                     float(extent.width) / float(extent.height), state_.debug);
     render::Target target = attachments_.target(swapchain_.image(index), swapchain_.view(index));
     renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes);
+    if (state_.panel)
+        panel_.record(cmd, slot_, target.color_image, target.color_view, extent);
     VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     if (capture) {
         screenshot_.record(cmd, target.color_image);
@@ -343,6 +430,11 @@ bool Viewer::draw_and_present() {
         screenshot_.read(picture.pixels);
         image::write_png(path, picture);
         std::cout << "wrote " << path << "\n";
+        if (state_.panel) {
+            VkRect2D panel = panel_.rectangle();
+            std::cout << "panel rectangle " << panel.offset.x << "," << panel.offset.y << " " << panel.extent.width
+                      << "x" << panel.extent.height << "\n";
+        }
         state_.screenshot_requested = false;
     }
     if (stats_) {
@@ -388,6 +480,14 @@ void Viewer::apply_test_hooks() {
         if (std::sscanf(hook.c_str(), "%u:%ux%u", &at, &w, &h) == 3 && at == presented_)
             glfwSetWindowSize(window_.get(), int(w), int(h));
     }
+    for (const std::string& hook : options_.drop_at) {
+        if (std::optional<std::string> path = hook_path(hook, presented_))
+            state_.dropped = *path;
+    }
+    for (const std::string& hook : options_.save_scene_at) {
+        if (std::optional<std::string> path = hook_path(hook, presented_))
+            save_scene(*path);
+    }
     if (options_.reload_shaders_at && *options_.reload_shaders_at == presented_)
         state_.shader_reload_requested = true;
     if (options_.iconify_at && *options_.iconify_at == presented_) {
@@ -404,7 +504,7 @@ void Viewer::update_title(float dt) {
     std::ostringstream title;
     title.precision(1);
     title << std::fixed << title_base_ << " - " << title_frames_ / title_clock_ << " fps, "
-          << 1000.0 * title_clock_ / title_frames_ << " ms";
+          << 1000.0 * title_clock_ / title_frames_ << " ms - G: panel";
     glfwSetWindowTitle(window_.get(), title.str().c_str());
     title_clock_ = 0.0;
     title_frames_ = 0;

@@ -18,6 +18,10 @@ struct ViewOptions {
     std::optional<uint32_t> reload_shaders_at; // test hook: Ctrl+R after that frame
     std::optional<uint32_t> cycle_every;       // soak hook: every N frames the next of resize, minimise,
                                                // R, Ctrl+R and P
+    bool panel = true;                         // start with the panel shown (G toggles it)
+    std::vector<std::string> drop_at;          // test hook FRAME:PATH: as if PATH were dropped after that frame
+    std::optional<uint32_t> panel_edits_at;    // test hook: the panel's test edits after that frame
+    std::vector<std::string> save_scene_at;    // test hook FRAME:PATH: "Save scene" to PATH after that frame
     bool paused = false;                       // start with time frozen at --time (Space releases it)
     std::string shader_dir;                    // GLSL sources for Ctrl+R (e.g. the checkout's shaders_glsl)
 };

@@ -17,6 +17,8 @@ const char* const VIEWER_CONTROLS_HELP =
     "  F      flashlight on/off     1 / 2 / 3  directional / point / spot lights\n"
     "  Space  pause/resume time      B  Phong/Blinn     N  next debug view\n"
     "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n"
+    "  G      the panel: stats, lights, camera, time, material, Save scene\n"
+    "  drop a .gltf, .glb or .obj file onto the window to open it\n"
     "  Ctrl+R recompile the shaders from --shader-dir (a failed compile keeps the running ones)\n";
 
 namespace {
@@ -24,6 +26,7 @@ namespace {
 struct Binding {
     ViewerState* state;
     const scene::SceneConfig* config;
+    InputSink* sink = nullptr;
     bool rotating = false, panning = false;
     double last_x = 0, last_y = 0;
 };
@@ -37,10 +40,10 @@ glm::vec3 fly_forward(const ViewerState& s) {
     return -glm::normalize(orbit_offset(s.yaw, s.pitch, 1.0f));
 }
 
-void on_key(GLFWwindow* window, int key, int, int action, int mods) {
-    if (action != GLFW_PRESS)
-        return;
+void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
     auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    if ((b->sink && b->sink->key(window, key, scancode, action, mods)) || action != GLFW_PRESS)
+        return;
     ViewerState& s = *b->state;
     switch (key) {
     case GLFW_KEY_ESCAPE:
@@ -86,13 +89,31 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     case GLFW_KEY_H:
         std::cerr << VIEWER_CONTROLS_HELP;
         break;
+    case GLFW_KEY_G:
+        s.panel = !s.panel;
+        break;
     default:
         break;
     }
 }
 
-void on_button(GLFWwindow* window, int button, int action, int) {
+void on_char(GLFWwindow* window, unsigned int codepoint) {
     auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    if (b->sink)
+        b->sink->character(window, codepoint);
+}
+
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    if (count > 0)
+        b->state->dropped = paths[0]; // one model at a time: the first file
+}
+
+void on_button(GLFWwindow* window, int button, int action, int mods) {
+    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    // A release always reaches the viewer, so that a drag started over the scene ends.
+    if (b->sink && b->sink->button(window, button, action, mods) && action == GLFW_PRESS)
+        return;
     bool pressed = action == GLFW_PRESS;
     if (button == GLFW_MOUSE_BUTTON_LEFT)
         b->rotating = pressed;
@@ -120,8 +141,10 @@ void on_cursor(GLFWwindow* window, double x, double y) {
     }
 }
 
-void on_scroll(GLFWwindow* window, double, double dy) {
+void on_scroll(GLFWwindow* window, double dx, double dy) {
     auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    if (b->sink && b->sink->scroll(window, dx, dy))
+        return;
     if (b->state->auto_orbit)
         b->state->take_camera(*b->config);
     b->state->distance = std::clamp(b->state->distance * std::pow(0.9f, float(dy)), 0.01f, 1.0e5f);
@@ -156,14 +179,16 @@ void ViewerState::apply(const scene::SceneConfig& config, scene::SceneConfig& c)
     c.shading = shading;
 }
 
-void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config) {
+void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config, InputSink* sink) {
     static Binding binding; // one window per process
-    binding = Binding{&state, &config};
+    binding = Binding{&state, &config, sink};
     glfwSetWindowUserPointer(window, &binding);
     glfwSetKeyCallback(window, on_key);
     glfwSetMouseButtonCallback(window, on_button);
     glfwSetCursorPosCallback(window, on_cursor);
     glfwSetScrollCallback(window, on_scroll);
+    glfwSetCharCallback(window, on_char);
+    glfwSetDropCallback(window, on_drop);
 }
 
 void poll_movement(GLFWwindow* window, ViewerState& s, float dt) {

@@ -24,6 +24,9 @@ struct ViewerState {
     double time = 0.0;
     scene::Shading shading = scene::Shading::Phong;
     scene::DebugView debug = scene::DebugView::None;
+    bool panel = true;       // G: the panel (app/panel.h)
+    float time_speed = 1.0f; // scene seconds per second while time runs
+    std::string dropped;     // a file dropped onto the window, to open as the model
     bool screenshot_requested = false;
     bool reload_requested = false;        // R: the scene file and model
     bool shader_reload_requested = false; // Ctrl+R: the GLSL sources of --shader-dir
@@ -35,8 +38,21 @@ struct ViewerState {
     void take_camera(const scene::SceneConfig& config);
 };
 
-// Installs GLFW callbacks that update `state` (kept as the window's user pointer).
-void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config);
+// What sees input before the viewer's own controls (the panel): each call returns true when it
+// used the event, which the viewer then ignores.
+class InputSink {
+public:
+    virtual ~InputSink() = default;
+    virtual bool key(GLFWwindow* window, int key, int scancode, int action, int mods) = 0;
+    virtual bool character(GLFWwindow* window, unsigned int codepoint) = 0;
+    virtual bool button(GLFWwindow* window, int button, int action, int mods) = 0;
+    virtual bool scroll(GLFWwindow* window, double dx, double dy) = 0;
+};
+
+// Installs GLFW callbacks that update `state` (kept as the window's user pointer), after `sink`
+// where there is one.
+void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config,
+                InputSink* sink = nullptr);
 // Per-frame continuous input (WASD in fly mode), `dt` seconds since the last frame.
 void poll_movement(GLFWwindow* window, ViewerState& state, float dt);
 

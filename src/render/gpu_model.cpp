@@ -240,6 +240,7 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
     uint32_t count = static_cast<uint32_t>(std::max<size_t>(model.materials.size(), 1));
     VkDeviceSize stride =
         align_up(sizeof(gpu::MaterialBlock), context_.properties.limits.minUniformBufferOffsetAlignment);
+    material_stride_ = stride;
     material_blocks_ = vk::Buffer(context_, stride * count, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
 
@@ -301,6 +302,14 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         writer.write(context_.device(), set);
         std::memcpy(static_cast<uint8_t*>(material_blocks_.mapped()) + stride * m, &block, sizeof(block));
         materials_.push_back({set, material.alpha_mode, features});
+    }
+}
+
+void GpuModel::set_shininess_override(std::optional<float> shininess_override) {
+    auto* blocks = static_cast<uint8_t*>(material_blocks_.mapped());
+    for (size_t m = 0; m < materials_.size(); ++m) {
+        auto* block = reinterpret_cast<gpu::MaterialBlock*>(blocks + material_stride_ * m);
+        block->shininess_override = shininess_override.value_or(0.0f);
     }
 }
 

@@ -39,6 +39,9 @@ public:
     const vk::Buffer& vertices() const { return vertices_; }
     const vk::Buffer& indices() const { return indices_; }
     const std::vector<GpuMaterial>& materials() const { return materials_; }
+    // Replaces the shininess override of every material (the viewer's panel). No frame that uses
+    // the materials may be in flight.
+    void set_shininess_override(std::optional<float> shininess_override);
 
 private:
     // One uploaded image: model image `image` in one colour space, or packed with image
@@ -71,6 +74,7 @@ private:
     vk::Buffer vertices_;
     vk::Buffer indices_;
     vk::Buffer material_blocks_;
+    VkDeviceSize material_stride_ = 0; // one gpu::MaterialBlock per material, at this stride
     std::map<ImageKey, vk::Image> images_;
     vk::Image white_;       // neutral diffuse / specular / emissive (1x1, value 1)
     vk::Image flat_normal_; // neutral normal map (0.5, 0.5, 1)

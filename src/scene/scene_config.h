@@ -54,7 +54,7 @@ struct PointConfig {
     glm::vec3 specular{1.0f};
     Attenuation attenuation;
     std::optional<Orbit> orbit;
-    // Not in the scene file, whose lights orbit the origin: fit_to_model moves the default
+    // The orbit's "center" in the scene file (default the origin): fit_to_model moves the default
     // lights' orbit to the model's centre so that a model away from the origin is still lit.
     glm::vec3 orbit_center{0.0f};
 };
@@ -103,6 +103,11 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name);
 // The original program's scene: directional light, one orbiting point light, flashlight on,
 // orbiting camera.
 SceneConfig default_scene_config();
+
+// The scene file (JSON v1) that parse_scene_file reads back as `config`, every key written out, with
+// the model path relative to `file`'s folder. Fitted values are kept as they are: the file sets
+// camera and lights, so nothing is fitted again when it is loaded.
+std::string write_scene_json(const SceneConfig& config, const std::filesystem::path& file);
 
 // Fills what the scene file left unset from the model: camera and point-light orbits framed to
 // the model's bounds, and the model's own lights (KHR_lights_punctual) when the file set none.

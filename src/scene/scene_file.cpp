@@ -137,13 +137,18 @@ private:
     Location at_;
 };
 
-// The "orbit" member of a camera or light; the keys it leaves out take `defaults`.
-std::optional<Orbit> read_orbit(const ObjectReader& owner, const Orbit& defaults) {
+// The "orbit" member of a camera or light; the keys it leaves out take `defaults`. A point light's
+// orbit may also name its "center" (the origin when left out; a camera orbits its target).
+std::optional<Orbit> read_orbit(const ObjectReader& owner, const Orbit& defaults, glm::vec3* center = nullptr) {
     const json* value = owner.find("orbit");
     if (value == nullptr) {
         return std::nullopt;
     }
-    const ObjectReader object(*value, owner.at("orbit"), {"radius", "height", "speed"});
+    const ObjectReader object = center ? ObjectReader(*value, owner.at("orbit"), {"radius", "height", "speed", "center"})
+                                       : ObjectReader(*value, owner.at("orbit"), {"radius", "height", "speed"});
+    if (center) {
+        object.read("center", *center);
+    }
     Orbit orbit = defaults;
     object.read("radius", orbit.radius, positive);
     object.read("height", orbit.height);
@@ -209,7 +214,7 @@ PointConfig parse_point(const json& value, const Location& at) {
     object.read("diffuse", light.diffuse, colour);
     object.read("specular", light.specular, colour);
     read_attenuation(object, light.attenuation);
-    light.orbit = read_orbit(object, DEFAULT_LIGHT_ORBIT);
+    light.orbit = read_orbit(object, DEFAULT_LIGHT_ORBIT, &light.orbit_center);
     return light;
 }
 

@@ -1,0 +1,186 @@
+#include "app/panel_renderer.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include <imgui.h>
+
+#include "render/image_upload.h"
+#include "vk/check.h"
+#include "vk/descriptors.h"
+
+// SPIR-V compiled at build time from shaders_glsl/ (glslangValidator --vn).
+#include "panel.frag.h"
+#include "panel.vert.h"
+
+namespace app {
+namespace {
+
+struct PanelPush {
+    float scale[2];
+    float translate[2];
+};
+
+vk::Image upload_font(const vk::Context& context) {
+    unsigned char* pixels = nullptr;
+    int width = 0, height = 0;
+    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+    const VkExtent2D extent{uint32_t(width), uint32_t(height)};
+    vk::Image font(context, {extent, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                             VK_IMAGE_ASPECT_COLOR_BIT, 1});
+    const size_t bytes = size_t(width) * size_t(height) * 4;
+    vk::Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    render::upload_levels(context, staging, font,
+                          [pixels](uint8_t* out, size_t offset, size_t size) { std::memcpy(out, pixels + offset, size); });
+    return font;
+}
+
+vk::OwnedSampler create_linear_sampler(VkDevice device) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = VK_FILTER_LINEAR;
+    info.minFilter = VK_FILTER_LINEAR;
+    info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
+    return {device, sampler};
+}
+
+vk::OwnedDescriptorPool create_pool(VkDevice device) {
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.maxSets = 1;
+    info.poolSizeCount = 1;
+    info.pPoolSizes = &size;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
+    return {device, pool};
+}
+
+vk::OwnedPipelineLayout create_layout(VkDevice device, VkDescriptorSetLayout set_layout) {
+    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(PanelPush)};
+    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    info.setLayoutCount = 1;
+    info.pSetLayouts = &set_layout;
+    info.pushConstantRangeCount = 1;
+    info.pPushConstantRanges = &range;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
+    return {device, layout};
+}
+
+// A host-visible buffer of at least `bytes`, replaced by one half as large again when too small.
+void ensure_size(const vk::Context& context, vk::Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
+    if (buffer.handle() != VK_NULL_HANDLE && buffer.size() >= bytes)
+        return;
+    buffer = vk::Buffer(context, std::max<VkDeviceSize>(bytes + bytes / 2, 64 * 1024), usage,
+                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+}
+
+} // namespace
+
+PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format)
+    : context_(context), font_(upload_font(context)), sampler_(create_linear_sampler(context.device())),
+      set_layout_(vk::create_set_layout(
+          context.device(), {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}})),
+      pool_(create_pool(context.device())), set_(vk::allocate_set(context.device(), pool_.get(), set_layout_.get())),
+      layout_(create_layout(context.device(), set_layout_.get())) {
+    vk::DescriptorWriter().sampled_image(0, font_.view(), sampler_.get()).write(context.device(), set_);
+    vk::GraphicsPipelineDesc desc;
+    desc.vertex_spirv = spv_panel_vert;
+    desc.fragment_spirv = spv_panel_frag;
+    desc.vertex_bindings = {{0, sizeof(ImDrawVert), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertex_attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, pos)},
+                              {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
+                              {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)}};
+    desc.layout = layout_.get();
+    desc.color_format = color_format; // no depth attachment: the panel lies over everything
+    desc.depth_write = false;
+    desc.alpha_blend = true;
+    pipeline_ = vk::create_graphics_pipeline(context, cache.handle(), desc);
+    ImGui::GetIO().Fonts->SetTexID(reinterpret_cast<ImTextureID>(set_));
+}
+
+void PanelRenderer::upload(Geometry& geometry, const ImDrawData& draw_data) {
+    ensure_size(context_, geometry.vertices, VkDeviceSize(draw_data.TotalVtxCount) * sizeof(ImDrawVert),
+                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    ensure_size(context_, geometry.indices, VkDeviceSize(draw_data.TotalIdxCount) * sizeof(ImDrawIdx),
+                VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    auto* vertices = static_cast<ImDrawVert*>(geometry.vertices.mapped());
+    auto* indices = static_cast<ImDrawIdx*>(geometry.indices.mapped());
+    for (int i = 0; i < draw_data.CmdListsCount; ++i) {
+        const ImDrawList& list = *draw_data.CmdLists[i];
+        std::memcpy(vertices, list.VtxBuffer.Data, size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+        std::memcpy(indices, list.IdxBuffer.Data, size_t(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+        vertices += list.VtxBuffer.Size;
+        indices += list.IdxBuffer.Size;
+    }
+}
+
+void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage color_image, VkImageView color_view,
+                           VkExtent2D extent, const ImDrawData& draw_data) {
+    if (draw_data.TotalVtxCount == 0)
+        return;
+    Geometry& geometry = geometry_[slot];
+    upload(geometry, draw_data);
+
+    // After the frame's own colour writes (or its resolve), blended over them.
+    vk::transition(cmd, color_image, VK_IMAGE_ASPECT_COLOR_BIT,
+                   {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = color_view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    vkCmdBeginRendering(cmd, &rendering);
+
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
+    VkBuffer vertex_buffer = geometry.vertices.handle();
+    VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);
+    vkCmdBindIndexBuffer(cmd, geometry.indices.handle(), 0,
+                         sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
+    vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    const ImVec2 origin = draw_data.DisplayPos;
+    PanelPush push{{2.0f / draw_data.DisplaySize.x, 2.0f / draw_data.DisplaySize.y}, {}};
+    push.translate[0] = -1.0f - origin.x * push.scale[0];
+    push.translate[1] = -1.0f - origin.y * push.scale[1];
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+
+    uint32_t first_vertex = 0, first_index = 0;
+    for (int i = 0; i < draw_data.CmdListsCount; ++i) {
+        const ImDrawList& list = *draw_data.CmdLists[i];
+        for (const ImDrawCmd& command : list.CmdBuffer) {
+            // Clip rectangles are in the same pixels as the vertices; clamp them to the target.
+            float x0 = std::max(command.ClipRect.x - origin.x, 0.0f);
+            float y0 = std::max(command.ClipRect.y - origin.y, 0.0f);
+            float x1 = std::min(command.ClipRect.z - origin.x, float(extent.width));
+            float y1 = std::min(command.ClipRect.w - origin.y, float(extent.height));
+            if (x1 <= x0 || y1 <= y0)
+                continue;
+            VkRect2D scissor{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            vkCmdDrawIndexed(cmd, command.ElemCount, 1, first_index + command.IdxOffset,
+                             int32_t(first_vertex + command.VtxOffset), 0);
+        }
+        first_vertex += uint32_t(list.VtxBuffer.Size);
+        first_index += uint32_t(list.IdxBuffer.Size);
+    }
+    vkCmdEndRendering(cmd);
+}
+
+} // namespace app

@@ -1,0 +1,29 @@
+# The panel is drawn: the viewer's screenshot with it differs from one without it only inside the
+# rectangle the viewer reports for it ("panel rectangle X,Y WxH"), and there on at least 10% of the
+# pixels. Both at 640x480 and a frozen time, validation on.
+#   cmake -DVKPHONG=<exe> -DCHECK=<panel_rect_check> -DOUT=<prefix> -P panel_check.cmake
+cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
+
+foreach(panel on off)
+  execute_process(COMMAND xvfb-run -a "${VKPHONG}" view --validation --size 640x480 --time 2 --frames 4
+                          --panel ${panel} --screenshot "${OUT}_${panel}.png"
+                  RESULT_VARIABLE code OUTPUT_VARIABLE out_${panel} ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "view --panel ${panel} exited ${code}:\n${out_${panel}}${err}")
+  endif()
+  fail_on_validation_messages("${out_${panel}}${err}" "view --panel ${panel}")
+endforeach()
+if(NOT out_on MATCHES "panel rectangle ([0-9]+),([0-9]+) ([0-9]+)x([0-9]+)")
+  message(FATAL_ERROR "the viewer did not report the panel's rectangle:\n${out_on}")
+endif()
+set(rectangle ${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3} ${CMAKE_MATCH_4})
+if(out_off MATCHES "panel rectangle")
+  message(FATAL_ERROR "--panel off reported a panel:\n${out_off}")
+endif()
+execute_process(COMMAND "${CHECK}" "${OUT}_on.png" "${OUT}_off.png" ${rectangle}
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "panel_rect_check exited ${code}:\n${out}${err}")
+endif()
+message(STATUS "${out}")
