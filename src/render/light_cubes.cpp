@@ -12,7 +12,6 @@
 namespace render {
 namespace {
 
-constexpr float LIGHT_CUBE_SIZE = 0.2f; // as the original's lamp cube
 constexpr uint32_t CUBE_VERTICES = 36;
 
 // The 36 vertices of a unit cube centred at the origin, counter-clockwise from outside.
@@ -52,7 +51,7 @@ LightCubes::LightCubes(const vk::Context& context, vk::PipelineCache& cache, VkP
     pipeline_ = vk::create_graphics_pipeline(context, cache.handle(), desc);
 }
 
-void LightCubes::record(VkCommandBuffer cmd, const gpu::PointLightsBlock& points, uint32_t count,
+void LightCubes::record(VkCommandBuffer cmd, const gpu::PointLightsBlock& points, uint32_t count, float size,
                         DrawStats& stats) const {
     if (count == 0)
         return;
@@ -66,7 +65,7 @@ void LightCubes::record(VkCommandBuffer cmd, const gpu::PointLightsBlock& points
         const gpu::PointLight& light = points.lights[i];
         gpu::CubePush push{};
         push.model = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(light.position)),
-                                glm::vec3(LIGHT_CUBE_SIZE));
+                                glm::vec3(size));
         push.color = {glm::vec3(light.diffuse), 1.0f};
         vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(push), &push);

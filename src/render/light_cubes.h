@@ -17,8 +17,9 @@ public:
     LightCubes(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,
                VkFormat color_format, VkFormat depth_format, VkSampleCountFlagBits samples);
 
-    // Draws a cube at each of the first `count` lights, inside the frame's rendering.
-    void record(VkCommandBuffer cmd, const gpu::PointLightsBlock& points, uint32_t count, DrawStats& stats) const;
+    // Draws a cube of edge `size` at each of the first `count` lights, inside the frame's rendering.
+    void record(VkCommandBuffer cmd, const gpu::PointLightsBlock& points, uint32_t count, float size,
+                DrawStats& stats) const;
 
 private:
     VkPipelineLayout layout_;

@@ -175,7 +175,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     DrawStats stats;
     record_model(cmd, state, stats);
     if (light_cubes)
-        light_cubes_.record(cmd, state.points, state.features.point_lights, stats);
+        light_cubes_.record(cmd, state.points, state.features.point_lights, state.light_cube_size, stats);
     vkCmdEndRendering(cmd);
     return stats;
 }

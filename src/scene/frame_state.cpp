@@ -108,6 +108,7 @@ FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect
     frame.features.shading = config.shading;
     frame.features.debug = debug;
     frame.background = config.background;
+    frame.light_cube_size = config.light_cube_size;
     return frame;
 }
 

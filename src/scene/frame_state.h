@@ -27,6 +27,7 @@ struct FrameState {
     gpu::SpotBlock spot{};
     FrameFeatures features;
     glm::vec3 background{0.1f};
+    float light_cube_size = 0.2f; // edge length of the cubes that mark the point lights
 };
 
 // Evaluates camera and lights at time `seconds` for a viewport of the given aspect ratio

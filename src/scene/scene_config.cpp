@@ -48,6 +48,44 @@ Attenuation attenuation_for_range(float range) {
     return attenuation;
 }
 
+// Whether a cube of edge `cube` at `light` hides part of the sphere (centre, radius) from `eye`: it
+// lies nearer than the centre and within the sphere's outline plus the cube's own angular size.
+bool covers_sphere(const glm::vec3& eye, const glm::vec3& light, float cube, const glm::vec3& centre, float radius) {
+    const glm::vec3 to_centre = centre - eye, to_light = light - eye;
+    const float distance = glm::length(to_centre), light_distance = glm::length(to_light);
+    if (distance <= radius || light_distance <= 0.0f) {
+        return false; // the camera inside the sphere: no outline to keep clear
+    }
+    if (glm::dot(to_light, to_centre) / distance >= distance) {
+        return false; // behind the centre: the model hides the cube rather than the other way round
+    }
+    const float outline = std::asin(radius / distance) + std::atan(cube * 0.87f / light_distance);
+    const float angle = std::acos(std::clamp(glm::dot(to_light / light_distance, to_centre / distance), -1.0f, 1.0f));
+    return angle < outline;
+}
+
+// The default lights start (t = 0) on the camera's side of the model, where their cubes can cover
+// it (a standing figure's face): an orbit whose light covers the model's bounding sphere as the
+// camera sees it at t = 0 is raised, in steps of a tenth of the radius, until it clears it.
+void keep_cubes_off_model(SceneConfig& config, const glm::vec3& centre, float radius) {
+    const CameraConfig& camera = config.camera;
+    const glm::vec3 eye = camera.orbit ? camera.target + glm::vec3(0.0f, camera.orbit->height, camera.orbit->radius)
+                                       : camera.position;
+    for (PointConfig& point : config.points) {
+        if (!point.orbit) {
+            continue;
+        }
+        Orbit& orbit = *point.orbit;
+        for (int step = 0; step < 100; ++step) {
+            const glm::vec3 light = point.orbit_center + glm::vec3(0.0f, orbit.height, orbit.radius);
+            if (!covers_sphere(eye, light, config.light_cube_size, centre, radius)) {
+                break;
+            }
+            orbit.height += 0.1f * radius;
+        }
+    }
+}
+
 // The model's KHR_lights_punctual replace the defaults: the first directional light, the first
 // spot (else the flashlight stays) and up to MAX_POINT_LIGHTS point lights, all fixed in place.
 void use_model_lights(SceneConfig& config, const std::vector<Light>& lights) {
@@ -130,8 +168,11 @@ void fit_to_model(SceneConfig& config, const Model& model) {
     if (config.spot) {
         scale_attenuation(config.spot->attenuation, s);
     }
+    config.light_cube_size *= s;
     if (!model.lights.empty()) {
         use_model_lights(config, model.lights);
+    } else if (sized) {
+        keep_cubes_off_model(config, c, r);
     }
 }
 

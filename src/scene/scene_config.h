@@ -87,6 +87,7 @@ struct SceneConfig {
     std::optional<float> shininess; // material.shininess: overrides every material
     Shading shading = Shading::Phong;
     bool light_cubes = true;
+    float light_cube_size = 0.2f; // "light_cube_size"; fit_to_model scales it with the default lights
 
     // Which parts the file set explicitly. What it leaves unset is framed to the model
     // (camera, point-light orbits) or taken from the model's KHR_lights_punctual.

@@ -303,7 +303,7 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
     const json document = parse_json(text, name);
     const ObjectReader root(document, Location(name, ""),
                             {"version", "model", "background", "camera", "directional", "points", "spot",
-                             "material", "shading", "light_cubes"});
+                             "material", "shading", "light_cubes", "light_cube_size"});
     SceneConfig config = default_scene_config();
 
     float version = 1.0f;
@@ -337,6 +337,7 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
     }
     config.shading = parse_shading(root);
     root.read("light_cubes", config.light_cubes);
+    root.read("light_cube_size", config.light_cube_size, positive);
     return config;
 }
 

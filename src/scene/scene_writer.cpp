@@ -86,6 +86,7 @@ std::string write_scene_json(const SceneConfig& config, const std::filesystem::p
         out["material"] = {{"shininess", *config.shininess}};
     out["shading"] = config.shading == Shading::Blinn ? "blinn" : "phong";
     out["light_cubes"] = config.light_cubes;
+    out["light_cube_size"] = config.light_cube_size;
     // Vectors on one line each: [x, y, z].
     static const std::regex vector(R"(\[\s+(-?[0-9.e+-]+),\s+(-?[0-9.e+-]+),\s+(-?[0-9.e+-]+)\s+\])");
     return std::regex_replace(out.dump(2), vector, "[$1, $2, $3]") + "\n";

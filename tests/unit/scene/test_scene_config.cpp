@@ -1,5 +1,6 @@
 // Scene file parsing (every error message, exactly), defaults, and adapting a scene to a model
 // and to the command line.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "base/input_error.h"
+#include "scene/frame_state.h"
 #include "scene/scene_config.h"
 
 namespace scene {
@@ -318,6 +320,58 @@ bool bounds_in_view(const SceneConfig& config, const Bounds& bounds, float secon
     return true;
 }
 
+// The screen rectangle (NDC x0, y0, x1, y1) of points seen by the camera at t = 0.
+glm::vec4 screen_rect(const SceneConfig& config, const std::vector<glm::vec3>& points) {
+    FrameState frame = evaluate_frame(config, 0.0f, 16.0f / 9.0f, DebugView::None);
+    glm::vec4 rect{1e9f, 1e9f, -1e9f, -1e9f};
+    for (const glm::vec3& p : points) {
+        glm::vec4 clip = frame.camera.projection * frame.camera.view * glm::vec4(p, 1.0f);
+        glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        rect = {std::min(rect.x, ndc.x), std::min(rect.y, ndc.y), std::max(rect.z, ndc.x), std::max(rect.w, ndc.y)};
+    }
+    return rect;
+}
+
+std::vector<glm::vec3> box_corners(const glm::vec3& min, const glm::vec3& max) {
+    std::vector<glm::vec3> corners;
+    for (int i = 0; i < 8; ++i)
+        corners.push_back({i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z});
+    return corners;
+}
+
+// Tall (a standing figure), flat (a floor), tiny and reference-sized models: at the default camera
+// and t = 0 the light cube's screen rectangle does not touch the model's, and the cube's size
+// follows the model's.
+TEST(SceneFit, LightCubeClearsModelAtTimeZero) {
+    const std::pair<glm::vec3, glm::vec3> models[] = {
+        {{-0.25f, 0.0f, -0.15f}, {0.25f, 1.8f, 0.15f}}, // standing figure, 1.8 tall
+        {{-5.0f, 0.0f, -5.0f}, {5.0f, 0.05f, 5.0f}},   // floor
+        {{-0.005f, -0.005f, -0.005f}, {0.005f, 0.005f, 0.005f}}, // 1 cm cube
+        {{-1.0f, -1.0f, -1.0f}, {1.0f, 1.0f, 1.0f}},
+        {{10.0f, 20.0f, 30.0f}, {12.0f, 21.0f, 30.5f}}, // away from the origin
+    };
+    for (const auto& [min, max] : models) {
+        SCOPED_TRACE(testing::Message() << "bounds " << min.x << "," << min.y << "," << min.z << " .. " << max.x
+                                        << "," << max.y << "," << max.z);
+        const Model model = cube_model(min, max);
+        SceneConfig config = default_scene_config();
+        fit_to_model(config, model);
+        const float r = model.bounds.radius();
+        EXPECT_NEAR(config.light_cube_size, 0.2f * r / (5.0f / 3.0f), 1e-6f);
+        ASSERT_EQ(config.points.size(), 1u);
+        const glm::vec3 light = evaluate_frame(config, 0.0f, 1.0f, DebugView::None).points.lights[0].position;
+        const float h = config.light_cube_size / 2;
+        const glm::vec4 cube = screen_rect(config, box_corners(light - h, light + h));
+        const glm::vec4 body = screen_rect(config, box_corners(min, max));
+        const bool overlap = cube.x < body.z && body.x < cube.z && cube.y < body.w && body.y < cube.w;
+        EXPECT_FALSE(overlap) << "cube " << cube.x << "," << cube.y << " .. " << cube.z << "," << cube.w << "; model "
+                              << body.x << "," << body.y << " .. " << body.z << "," << body.w;
+        // Above the model (Vulkan NDC: y down); at t = 0 it may be above the top of the image too,
+        // since the model fills the view's height.
+        EXPECT_LT(cube.w, body.y);
+    }
+}
+
 TEST(SceneFit, FramesAHundredUnitModel) {
     const Model model = cube_model({-50.0f, 0.0f, -50.0f}, {50.0f, 100.0f, 50.0f});
     SceneConfig config = default_scene_config();
@@ -331,13 +385,14 @@ TEST(SceneFit, FramesAHundredUnitModel) {
         EXPECT_TRUE(bounds_in_view(config, model.bounds, t, 16.0f / 9.0f)) << "t = " << t;
         EXPECT_TRUE(bounds_in_view(config, model.bounds, t, 1.0f)) << "t = " << t;
     }
-    // The default light orbits the model's centre at 1.2 r, 0.6 r above it, and fades as the
-    // reference light does at its radius of 2.
+    // The default light orbits the model's centre at 1.2 r, and fades as the reference light does
+    // at its radius of 2. The reference height, 0.6 r, would put its cube over the model at t = 0:
+    // it is raised in steps of 0.1 r, here four.
     ASSERT_EQ(config.points.size(), 1u);
     const PointConfig& point = config.points[0];
     expect_near(point.orbit_center, {0.0f, 50.0f, 0.0f});
     EXPECT_NEAR(point.orbit->radius, 1.2f * r, 1e-3f);
-    EXPECT_NEAR(point.orbit->height, 0.6f * r, 1e-3f);
+    EXPECT_NEAR(point.orbit->height, 1.0f * r, 1e-3f);
     EXPECT_NEAR(attenuation_at(point.attenuation, point.orbit->radius), attenuation_at(Attenuation{}, 2.0f),
                 1e-5f);
     EXPECT_NEAR(config.spot->attenuation.linear, 0.09f * 2.0f / (1.2f * r), 1e-6f);
