@@ -30,6 +30,7 @@ struct BenchOptions {
     uint32_t frames = 100;
     uint32_t warmup = 10;
     bool window = false;
+    bool panel = false; // --window: with the viewer's panel shown
     bool load_only = false;
 };
 
@@ -74,7 +75,7 @@ nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& 
     double cold = 0, warm = 0;
     for (double* ms : {&cold, &warm}) {
         auto start = Clock::now();
-        render::Renderer renderer(session.context(), cache, render::OffscreenTarget::COLOR_FORMAT);
+        render::Renderer renderer(session.context(), cache, render::OffscreenTarget::COLOR_FORMAT, session.samples());
         renderer.set_model(scene.model, session.gpu_model(), scene.expected_features());
         *ms = ms_since(start);
     }
@@ -92,6 +93,7 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     stages.end("session", session_start);
     result["device"] = session.context().properties.deviceName;
     result["driver"] = session.context().driver_info;
+    result["samples"] = session.samples();
     result["upload_ms"] = session.timings().upload.upload_ms;
     result["device_setup_ms"] = stages.find("device")->wall_ms();
     result["pipelines_ms"] = pipeline_json(session, scene);
@@ -162,6 +164,7 @@ int run_bench(const BenchOptions& options) {
         view.present_mode = "immediate";                   // measure the renderer, not the display's refresh
         view.frames = options.warmup + options.frames + 1; // N frame periods lie between N + 1 presents
         view.paused = true;
+        view.panel = options.panel;
         ViewerStats stats;
         int code = run_viewer(view, &stats);
         if (code != EXIT_OK)
@@ -173,6 +176,8 @@ int run_bench(const BenchOptions& options) {
         gpu.erase(gpu.begin(), gpu.begin() + std::min<size_t>(options.warmup + 1, gpu.size()));
         result["device"] = stats.device;
         result["driver"] = stats.driver;
+        result["samples"] = stats.samples;
+        result["panel"] = options.panel;
         result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(gpu)}};
     } else if (headless) {
         bench_headless(options, started, stages, result);
@@ -195,6 +200,7 @@ void register_bench_command(CLI::App& root, CommandAction& selected) {
         ->check(CLI::Range(0u, 100000u));
     command->add_flag("--window", options->window,
                       "measure through the viewer's swapchain, present to present (needs a display)");
+    command->add_flag("--panel", options->panel, "with --window: show the viewer's panel (its cost per frame)");
     command->add_flag("--load-only", options->load_only, "only load the model and time the load stages");
     command->callback([&selected, options] { selected = [options] { return run_bench(*options); }; });
 }

@@ -11,10 +11,10 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
 
 HeadlessSession::HeadlessSession(LoadedScene& scene, std::unique_ptr<vk::Context> context)
     : scene_(&scene), owned_context_(std::move(context)), context_(*owned_context_), cache_(context_),
-      renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT),
+      renderer_(context_, cache_, render::OffscreenTarget::COLOR_FORMAT, sample_count(context_, scene.samples, 1)),
       gpu_model_(std::in_place, context_, scene.model, renderer_.material_layout(), scene.config.shininess,
                  &timings_.upload),
-      target_(std::in_place, context_, scene.size), timer_(context_, 1),
+      target_(std::in_place, context_, scene.size, renderer_.samples()), timer_(context_, 1),
       animator_(std::in_place, scene.model.rig, scene.animations) {
     set_model_pipelines();
 
@@ -47,7 +47,7 @@ void HeadlessSession::set_scene(LoadedScene& scene, bool keep_model) {
     }
     if (target_->extent().width != scene.size.width || target_->extent().height != scene.size.height) {
         target_.reset();
-        target_.emplace(context_, scene.size);
+        target_.emplace(context_, scene.size, renderer_.samples());
     }
     animator_.emplace(scene.model.rig, scene.animations); // a kept model has moved into `scene`
     set_model_pipelines();

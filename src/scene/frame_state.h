@@ -30,6 +30,7 @@ struct FrameState {
     glm::vec3 background{0.1f};
     // The model's animated state this frame (scene::Animator); null draws the rest pose.
     const Pose* pose = nullptr;
+    float light_cube_size = 0.2f; // edge length of the cubes that mark the point lights
 };
 
 // Evaluates camera and lights at time `seconds` for a viewport of the given aspect ratio

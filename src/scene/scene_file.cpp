@@ -137,13 +137,18 @@ private:
     Location at_;
 };
 
-// The "orbit" member of a camera or light; the keys it leaves out take `defaults`.
-std::optional<Orbit> read_orbit(const ObjectReader& owner, const Orbit& defaults) {
+// The "orbit" member of a camera or light; the keys it leaves out take `defaults`. A point light's
+// orbit may also name its "center" (the origin when left out; a camera orbits its target).
+std::optional<Orbit> read_orbit(const ObjectReader& owner, const Orbit& defaults, glm::vec3* center = nullptr) {
     const json* value = owner.find("orbit");
     if (value == nullptr) {
         return std::nullopt;
     }
-    const ObjectReader object(*value, owner.at("orbit"), {"radius", "height", "speed"});
+    const ObjectReader object = center ? ObjectReader(*value, owner.at("orbit"), {"radius", "height", "speed", "center"})
+                                       : ObjectReader(*value, owner.at("orbit"), {"radius", "height", "speed"});
+    if (center) {
+        object.read("center", *center);
+    }
     Orbit orbit = defaults;
     object.read("radius", orbit.radius, positive);
     object.read("height", orbit.height);
@@ -209,7 +214,7 @@ PointConfig parse_point(const json& value, const Location& at) {
     object.read("diffuse", light.diffuse, colour);
     object.read("specular", light.specular, colour);
     read_attenuation(object, light.attenuation);
-    light.orbit = read_orbit(object, DEFAULT_LIGHT_ORBIT);
+    light.orbit = read_orbit(object, DEFAULT_LIGHT_ORBIT, &light.orbit_center);
     return light;
 }
 
@@ -298,7 +303,7 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
     const json document = parse_json(text, name);
     const ObjectReader root(document, Location(name, ""),
                             {"version", "model", "background", "camera", "directional", "points", "spot",
-                             "material", "shading", "light_cubes"});
+                             "material", "shading", "light_cubes", "light_cube_size"});
     SceneConfig config = default_scene_config();
 
     float version = 1.0f;
@@ -332,6 +337,7 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
     }
     config.shading = parse_shading(root);
     root.read("light_cubes", config.light_cubes);
+    root.read("light_cube_size", config.light_cube_size, positive);
     return config;
 }
 
