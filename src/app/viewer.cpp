@@ -188,6 +188,7 @@ private:
     render::FrameAttachments attachments_; // depth and the MSAA colour image, per swapchain size
     render::Readback screenshot_; // the copy of a captured frame
     FrameGpuTimes gpu_times_;
+    scene::Animator animator_;
     Panel panel_;
     PanelStats panel_stats_;
 
@@ -201,7 +202,6 @@ private:
     double restore_at_ = -1.0; // --iconify-at: when to restore the window
     double title_clock_ = 0.0;
     uint32_t title_frames_ = 0;
-    scene::Animator animator_;
 };
 
 Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
