@@ -26,6 +26,17 @@ VKPHONG_CONST BINDING_DIRECTIONAL = 1;
 VKPHONG_CONST BINDING_POINTS = 2;
 VKPHONG_CONST BINDING_SPOT = 3;
 
+// Set 2: shadows (src/render/shadow_maps.h). The lit pipelines see all three bindings; the depth
+// passes that fill the maps see only the block.
+VKPHONG_CONST SET_SHADOW = 2;
+VKPHONG_CONST BINDING_SHADOW = 0;     // ShadowBlock
+VKPHONG_CONST BINDING_SHADOW_MAPS = 1; // depth array: layer SHADOW_VIEW_DIRECTIONAL, SHADOW_VIEW_SPOT
+
+// Shadow views: ShadowBlock.views[i], and the layer each one renders (gl_InstanceIndex of its draws).
+VKPHONG_CONST SHADOW_VIEW_DIRECTIONAL = 0;
+VKPHONG_CONST SHADOW_VIEW_SPOT = 1;
+VKPHONG_CONST SHADOW_VIEWS = 2;
+
 // Set 1: per material.
 VKPHONG_CONST SET_MATERIAL = 1;
 VKPHONG_CONST BINDING_MATERIAL = 0;
@@ -52,6 +63,8 @@ VKPHONG_CONST SPEC_DEBUG_VIEW = 2;   // DEBUG_*: the world-space TBN varyings ex
 VKPHONG_CONST SPEC_SHADING = 3;      // SHADING_*
 VKPHONG_CONST SPEC_LIGHT_KINDS = 4;  // LIGHT_* bits: the directional light and the spotlight
 VKPHONG_CONST SPEC_MATERIAL = 5;     // MATERIAL_* bits of the draw's material
+VKPHONG_CONST SPEC_SHADOW_PASS = 6;  // bool: phong.vert projects into a shadow view (the depth pass)
+VKPHONG_CONST SPEC_SHADOWS = 7;      // LIGHT_* bits: the lights whose shadow maps the lit pass reads
 
 // SPEC_LIGHT_KINDS bits
 VKPHONG_CONST LIGHT_DIRECTIONAL = 1;
@@ -68,7 +81,8 @@ VKPHONG_CONST DEBUG_UV = 3;
 VKPHONG_CONST DEBUG_DIFFUSE = 4;
 VKPHONG_CONST DEBUG_SPECULAR = 5;
 VKPHONG_CONST DEBUG_LIGHTING = 6;
-VKPHONG_CONST DEBUG_VIEW_COUNT = 7; // DEBUG_NONE included
+VKPHONG_CONST DEBUG_SHADOW = 7;   // the shadow visibility term: r directional, g spot
+VKPHONG_CONST DEBUG_VIEW_COUNT = 8; // DEBUG_NONE included
 
 // SPEC_MATERIAL bits
 VKPHONG_CONST MATERIAL_METALLIC_ROUGHNESS = 1;     // specular map: glTF core, g = roughness, b = metallic
@@ -144,6 +158,19 @@ struct MaterialBlock {
     vec4 uv_transform[TEXTURE_SLOTS * 2]; // per slot two rows of the 2x3 KHR_texture_transform matrix
 };
 
+// One light's shadow view: world to the map's clip space (Vulkan: y down, depth 0..1).
+struct ShadowView {
+    mat4 view_projection;
+    vec4 texel; // a texel's world size at distance d from the light is x + y * d (orthographic:
+                // y = 0; perspective: x = 0); the normal offset is scaled by it
+};
+
+struct ShadowBlock {
+    ShadowView views[SHADOW_VIEWS];
+    vec4 pcf;    // x PCF tap spacing in texels (the filter radius), y normal offset in texels,
+                 // z 1 / map size
+};
+
 // Push constants for lit geometry: the model matrix and its normal matrix.
 struct DrawPush {
     mat4 model;
@@ -167,6 +194,8 @@ static_assert(sizeof(SpotBlock) == 112);
 static_assert(sizeof(MaterialBlock) == 80 + TEXTURE_SLOTS * 2 * 16);
 static_assert(sizeof(DrawPush) == 112 && sizeof(DrawPush) <= 128); // 128: guaranteed push-constant space
 static_assert(sizeof(CubePush) == 80);
+static_assert(sizeof(ShadowView) == 80);
+static_assert(sizeof(ShadowBlock) == SHADOW_VIEWS * 80 + 16);
 } // namespace gpu
 #endif
 #endif

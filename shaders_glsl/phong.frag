@@ -2,35 +2,37 @@
 #extension GL_GOOGLE_include_directive : require
 #include "interface.h"
 #include "frame.glsl"
+#include "material.glsl"
+#include "lit_inputs.glsl"
+#include "shadow.glsl"
 
-layout(std140, set = SET_MATERIAL, binding = BINDING_MATERIAL) uniform MaterialUbo { MaterialBlock material; };
-layout(set = SET_MATERIAL, binding = BINDING_DIFFUSE_MAP) uniform sampler2D diffuse_map;
-layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_MAP) uniform sampler2D specular_map;
-layout(set = SET_MATERIAL, binding = BINDING_NORMAL_MAP) uniform sampler2D normal_map;
-layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_MAP) uniform sampler2D emissive_map;
-
-layout(constant_id = SPEC_ALPHA_MASK) const bool ALPHA_MASK = false;
 layout(constant_id = SPEC_DEBUG_VIEW) const uint DEBUG_VIEW = DEBUG_NONE;
 layout(constant_id = SPEC_SHADING) const uint SHADING = SHADING_PHONG;
 layout(constant_id = SPEC_LIGHT_KINDS) const uint LIGHT_KINDS = LIGHT_DIRECTIONAL | LIGHT_SPOT;
-layout(constant_id = SPEC_MATERIAL) const uint MATERIAL = 0;
+layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0;
 const bool PACKED_NORMAL = (MATERIAL & MATERIAL_NORMAL_IN_SPECULAR_MAP) != 0u;
-
-layout(location = 0) in TangentSpace ts;
-layout(location = 5) in vec4 in_uv;
-layout(location = 6) in vec4 in_color;
-layout(location = 7) in mat3 in_tbn;
-layout(location = 10) in vec3 point_pos_ts[MAX_POINT_LIGHTS];
 
 layout(location = 0) out vec4 out_color;
 
-// The material's UV set and KHR_texture_transform for one texture slot.
-vec2 slot_uv(uint slot) {
-    vec2 uv = ((MATERIAL >> (MATERIAL_UV1_SHIFT + slot)) & 1u) == 1u ? in_uv.zw : in_uv.xy;
-    if ((MATERIAL & MATERIAL_UV_TRANSFORM) == 0u)
-        return uv;
-    vec3 h = vec3(uv, 1.0);
-    return vec2(dot(material.uv_transform[slot * 2].xyz, h), dot(material.uv_transform[slot * 2 + 1].xyz, h));
+layout(set = SET_SHADOW, binding = BINDING_SHADOW_MAPS) uniform sampler2DArrayShadow shadow_maps;
+
+// The share of a light's 3x3 PCF taps (each a bilinear 2x2 comparison) that see the fragment:
+// 1 lit, 0 in shadow. The fragment first moves along its world normal by a few texels of the map
+// at its distance (normal offset), so a surface does not shadow itself between texel centres.
+float shadow_visibility(uint view, vec3 world_normal, float light_distance) {
+    ShadowView v = shadow.views[view];
+    float texel = v.texel.x + v.texel.y * light_distance;
+    vec4 clip = v.view_projection * vec4(in_world_pos + world_normal * (shadow.pcf.y * texel), 1.0);
+    vec3 ndc = clip.xyz / clip.w;
+    vec2 uv = ndc.xy * 0.5 + 0.5;
+    if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
+        return 1.0; // outside the map: nothing there casts
+    vec2 spacing = vec2(shadow.pcf.x * shadow.pcf.z);
+    float lit = 0.0;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x)
+            lit += texture(shadow_maps, vec4(uv + vec2(x, y) * spacing, float(view), min(ndc.z, 1.0)));
+    return lit / 9.0;
 }
 
 // Phong shininess from a microfacet roughness: the Blinn-Phong exponent whose lobe matches a
@@ -116,10 +118,22 @@ void main() {
         s.ks = vec3(1.0);
     }
 
+    // Shadows scale a light's diffuse and specular terms, never its ambient one.
+    vec3 world_normal = vec3(0.0);
+    if (SHADOWS != 0u) {
+        world_normal = normalize(in_tbn[2]);
+        if ((MATERIAL & MATERIAL_DOUBLE_SIDED) != 0u && !gl_FrontFacing)
+            world_normal = -world_normal;
+    }
+    float directional_lit = 1.0;
+    float spot_lit = 1.0;
     vec3 color = vec3(0.0);
-    if ((LIGHT_KINDS & LIGHT_DIRECTIONAL) != 0u)
+    if ((LIGHT_KINDS & LIGHT_DIRECTIONAL) != 0u) {
+        if ((SHADOWS & LIGHT_DIRECTIONAL) != 0u)
+            directional_lit = shadow_visibility(SHADOW_VIEW_DIRECTIONAL, world_normal, 0.0);
         color += phong(s, normalize(-ts.directional_dir), directional.ambient.rgb, directional.diffuse.rgb,
-                       directional.specular.rgb, 1.0);
+                       directional.specular.rgb, directional_lit);
+    }
     for (uint i = 0; i < POINT_LIGHTS; ++i) {
         vec3 to_light = point_pos_ts[i] - ts.frag_pos;
         float d = length(to_light);
@@ -133,6 +147,9 @@ void main() {
         float theta = dot(l, normalize(-ts.spot_dir));
         // epsilon = cos(inner) - cos(outer); kept above 0 so equal cutoffs give a hard edge, not NaN.
         float cone = clamp((theta - spot.cone.y) / max(spot.cone.x - spot.cone.y, 1e-6), 0.0, 1.0);
+        if ((SHADOWS & LIGHT_SPOT) != 0u)
+            spot_lit = shadow_visibility(SHADOW_VIEW_SPOT, world_normal, d);
+        cone *= spot_lit;
         color += attenuation(spot.attenuation, d) * phong(s, l, spot.ambient.rgb, spot.diffuse.rgb, spot.specular.rgb, cone);
     }
     if (debug_view != DEBUG_LIGHTING) {
@@ -154,5 +171,7 @@ void main() {
         color = s.kd;
     else if (debug_view == DEBUG_SPECULAR)
         color = s.ks;
+    else if (debug_view == DEBUG_SHADOW) // r directional, g spot, b both: 1 where the light reaches
+        color = srgb_to_linear(vec3(directional_lit, spot_lit, directional_lit * spot_lit));
     out_color = vec4(color, kd.a);
 }

@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "interface.h"
 #include "frame.glsl"
+#include "shadow.glsl"
 
 layout(location = ATTR_POSITION) in vec3 in_position;
 layout(location = ATTR_NORMAL) in vec3 in_normal;
@@ -13,12 +14,21 @@ layout(location = ATTR_COLOR) in vec4 in_color;
 layout(location = 0) out TangentSpace ts;
 layout(location = 5) out vec4 out_uv; // xy TEXCOORD_0, zw TEXCOORD_1
 layout(location = 6) out vec4 out_color;
-layout(location = 7) out mat3 out_tbn; // world-space T, B, N: debug views only
+layout(location = 7) out mat3 out_tbn; // world-space T, B, N: debug views and shadow lookups only
 layout(location = 10) out vec3 point_pos_ts[MAX_POINT_LIGHTS];
+layout(location = 26) out vec3 out_world_pos; // shadow lookups
 
 void main() {
     vec4 world = draw.model * vec4(in_position, 1.0);
+    out_uv = vec4(in_uv0, in_uv1);
+    out_color = in_color;
+    if (SHADOW_PASS) {
+        // The draw's first instance names the shadow view (render/shadow_maps.cpp).
+        gl_Position = shadow.views[gl_InstanceIndex].view_projection * world;
+        return;
+    }
     gl_Position = camera.projection * camera.view * world;
+    out_world_pos = world.xyz;
 
     mat3 normal_matrix = mat3(draw.normal_matrix[0].xyz, draw.normal_matrix[1].xyz, draw.normal_matrix[2].xyz);
     vec3 n = normalize(normal_matrix * in_normal);
@@ -38,7 +48,5 @@ void main() {
     for (uint i = 0; i < POINT_LIGHTS; ++i)
         point_pos_ts[i] = to_tangent * points.lights[i].position.xyz;
 
-    out_uv = vec4(in_uv0, in_uv1);
-    out_color = in_color;
     out_tbn = tbn;
 }

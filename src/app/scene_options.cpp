@@ -22,13 +22,14 @@ scene::DebugView parse_debug_view(const std::string& name) {
         {"uv", scene::DebugView::Uv},
         {"diffuse", scene::DebugView::Diffuse},
         {"specular", scene::DebugView::Specular},
-        {"lighting", scene::DebugView::Lighting}};
+        {"lighting", scene::DebugView::Lighting},
+        {"shadow", scene::DebugView::Shadow}};
     for (const auto& [view_name, view] : views) {
         if (name == view_name)
             return view;
     }
     throw base::InputError("--debug: unknown view '" + name +
-                           "' (expected normals, tangents, uv, diffuse, specular or lighting)");
+                           "' (expected normals, tangents, uv, diffuse, specular, lighting or shadow)");
 }
 
 // CLI::Range lets NaN through (every comparison with it is false), so finiteness is checked first.
@@ -65,7 +66,11 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_option("--shading", options.shading, "phong (default, as the original) or blinn")
         ->check(CLI::IsMember({"phong", "blinn"}));
     command.add_option("--debug", options.debug,
-                       "debug view: normals | tangents | uv | diffuse | specular | lighting");
+                       "debug view: normals | tangents | uv | diffuse | specular | lighting | shadow");
+    command.add_option("--shadows", options.shadows,
+                       "on | off: shadow maps for the directional and spot lights (default: as the scene "
+                       "file's shadows block says; the built-in scene has one)")
+        ->check(CLI::IsMember({"on", "off"}));
     command.add_option("--camera", options.camera, "view through the model's glTF camera N");
     command.add_flag("--recompute-tangents", options.recompute_tangents,
                      "ignore TANGENT attributes in the file and generate tangents");
@@ -129,6 +134,10 @@ LoadedScene load_scene(const SceneOptions& options) {
         scene::apply_light_filter(loaded.config, options.lights);
     if (!options.shading.empty())
         loaded.config.shading = options.shading == "blinn" ? scene::Shading::Blinn : scene::Shading::Phong;
+    if (options.shadows == "on" && !loaded.config.shadows)
+        loaded.config.shadows = scene::ShadowConfig{};
+    else if (options.shadows == "off")
+        loaded.config.shadows.reset();
     return loaded;
 }
 

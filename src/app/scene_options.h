@@ -28,6 +28,7 @@ struct SceneOptions {
     std::string lights;
     std::string shading;
     std::string debug;
+    std::string shadows; // on | off; empty: as the scene file says
     std::optional<uint32_t> camera;
     bool recompute_tangents = false;
     bool allow_external_uris = false;

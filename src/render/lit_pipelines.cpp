@@ -25,11 +25,15 @@ uint32_t debug_view_code(scene::DebugView view) {
         return gpu::DEBUG_SPECULAR;
     case scene::DebugView::Lighting:
         return gpu::DEBUG_LIGHTING;
+    case scene::DebugView::Shadow:
+        return gpu::DEBUG_SHADOW;
     }
     return gpu::DEBUG_NONE;
 }
 
-std::vector<VkVertexInputAttributeDescription> lit_attributes() {
+} // namespace
+
+std::vector<VkVertexInputAttributeDescription> lit_vertex_attributes() {
     return {
         {gpu::ATTR_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
         {gpu::ATTR_NORMAL, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
@@ -40,13 +44,11 @@ std::vector<VkVertexInputAttributeDescription> lit_attributes() {
     };
 }
 
-} // namespace
-
 LitVariant::LitVariant(const GpuMaterial& gpu_material, const scene::FrameFeatures& frame)
     : alpha_mode(gpu_material.alpha_mode), material(gpu_material.features), point_lights(frame.point_lights),
       light_kinds((frame.directional ? gpu::LIGHT_DIRECTIONAL : 0u) | (frame.spot ? gpu::LIGHT_SPOT : 0u)),
       shading(frame.shading == scene::Shading::Blinn ? gpu::SHADING_BLINN : gpu::SHADING_PHONG),
-      debug_view(debug_view_code(frame.debug)) {}
+      debug_view(debug_view_code(frame.debug)), shadows(frame.shadows) {}
 
 LitPipelines::LitPipelines(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,
                            VkFormat color_format, VkFormat depth_format)
@@ -74,9 +76,10 @@ vk::OwnedPipeline LitPipelines::create(const LitVariant& variant) const {
                       {gpu::SPEC_DEBUG_VIEW, variant.debug_view},
                       {gpu::SPEC_SHADING, variant.shading},
                       {gpu::SPEC_LIGHT_KINDS, variant.light_kinds},
-                      {gpu::SPEC_MATERIAL, variant.material}};
+                      {gpu::SPEC_MATERIAL, variant.material},
+                      {gpu::SPEC_SHADOWS, variant.shadows}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    desc.vertex_attributes = lit_attributes();
+    desc.vertex_attributes = lit_vertex_attributes();
     desc.layout = layout_;
     desc.color_format = color_format_;
     desc.depth_format = depth_format_;

@@ -24,10 +24,14 @@ struct LitVariant {
     uint32_t light_kinds = 0;  // gpu::LIGHT_* bits
     uint32_t shading = gpu::SHADING_PHONG;
     uint32_t debug_view = gpu::DEBUG_NONE;
+    uint32_t shadows = 0; // gpu::LIGHT_* bits: SPEC_SHADOWS
 
     LitVariant(const GpuMaterial& material, const scene::FrameFeatures& frame);
     auto operator<=>(const LitVariant&) const = default;
 };
+
+// The vertex attributes phong.vert reads from scene::Vertex (the lit and the shadow depth pipelines).
+std::vector<VkVertexInputAttributeDescription> lit_vertex_attributes();
 
 class LitPipelines {
 public:

@@ -63,11 +63,17 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
                           })),
       // One layout for both pipelines, so set 0 stays bound across them (layouts are compatible
       // only with identical push-constant ranges).
-      layout_(create_pipeline_layout(context.device(), {frame_layout_.get(), material_layout_.get()},
+      shadow_layouts_(create_shadow_set_layouts(context.device())),
+      layout_(create_pipeline_layout(context.device(),
+                                     {frame_layout_.get(), material_layout_.get(), shadow_layouts_.lit.get()},
                                      sizeof(gpu::DrawPush))),
+      depth_layout_(create_pipeline_layout(context.device(),
+                                           {frame_layout_.get(), material_layout_.get(), shadow_layouts_.depth.get()},
+                                           sizeof(gpu::DrawPush))),
       pool_(create_uniform_pool(context.device())),
       lit_pipelines_(context, cache, layout_.get(), color_format, DEPTH_FORMAT),
-      light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT), frames_(context) {
+      light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT),
+      shadow_maps_(context, cache, shadow_layouts_, depth_layout_.get()), frames_(context) {
     static_assert(sizeof(gpu::DrawPush) >= sizeof(gpu::CubePush));
     VkDeviceSize alignment = context.properties.limits.minUniformBufferOffsetAlignment;
     VkDeviceSize total = 0;
@@ -98,6 +104,7 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model,
     model_ = &model;
     gpu_model_ = &gpu_model;
     draws_.emplace(model, gpu_model);
+    shadow_maps_.invalidate();
     for (const scene::Draw& draw : model.draws) {
         uint32_t material = model.primitives[draw.primitive].material;
         lit_pipelines_.get(LitVariant(gpu_model.materials()[material], expected));
@@ -116,6 +123,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     std::memcpy(mapped + block_offsets_[1], &state.directional, sizeof(state.directional));
     std::memcpy(mapped + block_offsets_[2], &state.points, sizeof(state.points));
     std::memcpy(mapped + block_offsets_[3], &state.spot, sizeof(state.spot));
+    shadow_maps_.record(cmd, slot, frame.set, state, *model_, *gpu_model_, *draws_, [this] { wait_idle(); });
 
     // From UNDEFINED: the clear replaces the contents. The source stages order this frame's
     // writes after the last frame's reads of the image (a present or a read-back copy).
@@ -157,6 +165,9 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::SET_FRAME, 1, &frame.set,
+                            0, nullptr);
+    const VkDescriptorSet shadow_set = shadow_maps_.lit_set(slot);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::SET_SHADOW, 1, &shadow_set,
                             0, nullptr);
 
     DrawStats stats;

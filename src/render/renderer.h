@@ -14,6 +14,7 @@
 #include "render/gpu_model.h"
 #include "render/light_cubes.h"
 #include "render/lit_pipelines.h"
+#include "render/shadow_maps.h"
 #include "scene/frame_state.h"
 #include "scene/model.h"
 #include "vk/context.h"
@@ -63,6 +64,8 @@ public:
     void submit(uint32_t slot, VkSemaphore wait = VK_NULL_HANDLE, VkSemaphore signal = VK_NULL_HANDLE) {
         frames_.submit(slot, wait, signal);
     }
+    // How many times the shadow maps were rendered (a still scene: once).
+    uint64_t shadow_map_renders() const { return shadow_maps_.render_count(); }
     // Waits for every frame slot.
     void wait_idle() { frames_.wait_idle(); }
 
@@ -77,12 +80,15 @@ private:
     const vk::Context& context_;
     vk::OwnedDescriptorSetLayout frame_layout_;
     vk::OwnedDescriptorSetLayout material_layout_;
-    vk::OwnedPipelineLayout layout_; // lit and light-cube pipelines
+    ShadowSetLayouts shadow_layouts_;
+    vk::OwnedPipelineLayout layout_;       // lit and light-cube pipelines
+    vk::OwnedPipelineLayout depth_layout_; // the shadow maps' depth passes
     vk::OwnedDescriptorPool pool_;
     std::array<VkDeviceSize, 4> block_offsets_{};
     std::array<FrameUniforms, gpu::FRAMES_IN_FLIGHT> uniforms_;
     LitPipelines lit_pipelines_;
     LightCubes light_cubes_;
+    ShadowMaps shadow_maps_;
     FrameRing frames_; // last: destroyed first, after waiting for the device
 
     const scene::Model* model_ = nullptr;

@@ -108,6 +108,15 @@ FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect
     frame.features.shading = config.shading;
     frame.features.debug = debug;
     frame.background = config.background;
+    if (config.shadows) {
+        const ShadowConfig& shadows = *config.shadows;
+        frame.features.shadows = (frame.features.directional && shadows.directional ? gpu::LIGHT_DIRECTIONAL : 0u) |
+                                 (frame.features.spot && shadows.spot ? gpu::LIGHT_SPOT : 0u);
+        const float outer = config.spot ? config.spot->outer_cutoff_deg : 0.0f;
+        frame.shadow = shadow_block(shadows, config.caster_bounds, glm::vec3(frame.directional.direction),
+                                    glm::vec3(frame.spot.position), glm::vec3(frame.spot.direction), outer);
+        frame.shadow_config = shadows;
+    }
     return frame;
 }
 

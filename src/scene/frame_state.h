@@ -2,6 +2,7 @@
 // features the frame is drawn with, which the renderer's pipelines are specialised by.
 #pragma once
 #include <cstdint>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -17,6 +18,7 @@ struct FrameFeatures {
     bool spot = false;
     Shading shading = Shading::Phong;
     DebugView debug = DebugView::None;
+    uint32_t shadows = 0; // gpu::LIGHT_* bits: lights that are lit and cast shadows this frame
 };
 
 // Everything one frame needs: the uniform blocks of interface.h, what is lit, the clear colour.
@@ -25,6 +27,8 @@ struct FrameState {
     gpu::DirectionalBlock directional{};
     gpu::PointLightsBlock points{};
     gpu::SpotBlock spot{};
+    gpu::ShadowBlock shadow{}; // meaningful when features.shadows is not 0
+    std::optional<ShadowConfig> shadow_config; // map size and bias of the depth passes
     FrameFeatures features;
     glm::vec3 background{0.1f};
 };

@@ -92,6 +92,7 @@ SceneConfig default_scene_config() {
 }
 
 void fit_to_model(SceneConfig& config, const Model& model) {
+    config.caster_bounds = model.bounds;
     const glm::vec3 center = model.bounds.center();
     const float radius = model.bounds.radius();
     // An empty or degenerate model has no size to frame: keep the reference scene around it.

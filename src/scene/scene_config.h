@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/model.h"
+#include "scene/shadow_config.h"
 
 namespace scene {
 
@@ -74,8 +75,8 @@ struct SpotConfig {
 
 enum class Shading { Phong, Blinn };
 
-enum class DebugView { None, Normals, Tangents, Uv, Diffuse, Specular, Lighting };
-inline constexpr int DEBUG_VIEW_COUNT = static_cast<int>(DebugView::Lighting) + 1; // None included
+enum class DebugView { None, Normals, Tangents, Uv, Diffuse, Specular, Lighting, Shadow };
+inline constexpr int DEBUG_VIEW_COUNT = static_cast<int>(DebugView::Shadow) + 1; // None included
 
 struct SceneConfig {
     std::filesystem::path model; // empty: the built-in default scene (or MODEL on the command line)
@@ -87,6 +88,8 @@ struct SceneConfig {
     std::optional<float> shininess; // material.shininess: overrides every material
     Shading shading = Shading::Phong;
     bool light_cubes = true;
+    std::optional<ShadowConfig> shadows; // none: nothing casts (a v1 file without the block)
+    Bounds caster_bounds; // world bounds of the model, which the shadow maps cover (fit_to_model)
 
     // Which parts the file set explicitly. What it leaves unset is framed to the model
     // (camera, point-light orbits) or taken from the model's KHR_lights_punctual.

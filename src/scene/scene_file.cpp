@@ -248,6 +248,29 @@ SpotConfig parse_spot(const json& value, const Location& at) {
     return light;
 }
 
+ShadowConfig parse_shadows(const json& value, const Location& at) {
+    const ObjectReader object(value, at,
+                              {"directional", "spot", "map_size", "filter_radius", "bias", "normal_offset"});
+    ShadowConfig shadows;
+    object.read("directional", shadows.directional);
+    object.read("spot", shadows.spot);
+    float size = float(shadows.map_size);
+    if (object.read("map_size", size)) {
+        // Checked before anything is allocated: the map is size x size texels per light.
+        object.at("map_size").require(size == std::floor(size) && size >= float(MIN_SHADOW_MAP_SIZE) &&
+                                          size <= float(MAX_SHADOW_MAP_SIZE),
+                                      "must be a whole number from " + std::to_string(MIN_SHADOW_MAP_SIZE) +
+                                          " to " + std::to_string(MAX_SHADOW_MAP_SIZE));
+        shadows.map_size = uint32_t(size);
+    }
+    if (object.read("filter_radius", shadows.filter_radius, non_negative)) {
+        object.at("filter_radius").require(shadows.filter_radius <= MAX_SHADOW_FILTER_RADIUS, "must be <= 8");
+    }
+    object.read("bias", shadows.bias, non_negative);
+    object.read("normal_offset", shadows.normal_offset, non_negative);
+    return shadows;
+}
+
 // `null` switches a light kind off; an object replaces the defaults of that kind.
 template <class T, class Parse>
 void parse_switchable(const ObjectReader& root, std::string_view key, std::optional<T>& out,
@@ -298,7 +321,7 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
     const json document = parse_json(text, name);
     const ObjectReader root(document, Location(name, ""),
                             {"version", "model", "background", "camera", "directional", "points", "spot",
-                             "material", "shading", "light_cubes"});
+                             "material", "shading", "light_cubes", "shadows"});
     SceneConfig config = default_scene_config();
 
     float version = 1.0f;
@@ -332,6 +355,7 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
     }
     config.shading = parse_shading(root);
     root.read("light_cubes", config.light_cubes);
+    parse_switchable(root, "shadows", config.shadows, parse_shadows);
     return config;
 }
 

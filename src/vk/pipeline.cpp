@@ -122,6 +122,7 @@ OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache c
     VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.lineWidth = 1.0f;
+    raster.depthBiasEnable = desc.depth_bias ? VK_TRUE : VK_FALSE;
 
     VkPipelineMultisampleStateCreateInfo multisample{
         VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
@@ -145,17 +146,19 @@ OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache c
         attachment.alphaBlendOp = VK_BLEND_OP_ADD;
     }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend.attachmentCount = 1;
+    const bool has_color = desc.color_format != VK_FORMAT_UNDEFINED;
+    blend.attachmentCount = has_color ? 1 : 0;
     blend.pAttachments = &attachment;
 
     const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                             VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE};
+                                             VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE,
+                                             VK_DYNAMIC_STATE_DEPTH_BIAS};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = static_cast<uint32_t>(std::size(dynamic_states));
+    dynamic.dynamicStateCount = static_cast<uint32_t>(std::size(dynamic_states)) - (desc.depth_bias ? 0 : 1);
     dynamic.pDynamicStates = dynamic_states;
 
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
+    rendering.colorAttachmentCount = has_color ? 1 : 0;
     rendering.pColorAttachmentFormats = &desc.color_format;
     rendering.depthAttachmentFormat = desc.depth_format;
 

@@ -44,8 +44,9 @@ struct GraphicsPipelineDesc {
     std::vector<VkVertexInputBindingDescription> vertex_bindings;
     std::vector<VkVertexInputAttributeDescription> vertex_attributes;
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkFormat color_format = VK_FORMAT_UNDEFINED;
+    VkFormat color_format = VK_FORMAT_UNDEFINED; // UNDEFINED: depth only (a shadow map)
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
+    bool depth_bias = false;  // the depth bias is dynamic state (vkCmdSetDepthBias)
     bool depth_write = true;
     bool alpha_blend = false; // premultiplied-free "over": src alpha, one minus src alpha
     // Cull mode and front face are dynamic state (per draw: double-sided and mirrored nodes);

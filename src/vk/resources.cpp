@@ -85,7 +85,7 @@ void Image::create() {
     info.format = desc.format;
     info.extent = {desc.extent.width, desc.extent.height, 1};
     info.mipLevels = desc.mip_levels;
-    info.arrayLayers = 1;
+    info.arrayLayers = desc.layers;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
@@ -99,9 +99,9 @@ void Image::create() {
 
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image_;
-    view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view_info.viewType = desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
-    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
+    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
     VK_CHECK(vkCreateImageView(device, &view_info, nullptr, &view_));
 }
 
@@ -143,7 +143,7 @@ void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, c
     barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.image = image;
-    barrier.subresourceRange = {aspect, base_mip, mip_count, 0, 1};
+    barrier.subresourceRange = {aspect, base_mip, mip_count, 0, VK_REMAINING_ARRAY_LAYERS};
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dependency.imageMemoryBarrierCount = 1;
     dependency.pImageMemoryBarriers = &barrier;

@@ -46,9 +46,10 @@ struct ImageDesc {
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     uint32_t mip_levels = 1;
+    uint32_t layers = 1; // more than 1: an array image, and its view is a 2D array view
 };
 
-// A 2D device-local image and a view of all its mip levels.
+// A 2D device-local image and a view of all its mip levels and layers.
 class Image {
 public:
     Image() = default;
@@ -75,7 +76,7 @@ private:
 // Number of levels in a full mip chain down to 1x1.
 uint32_t full_mip_count(VkExtent2D extent);
 
-// An image layout transition (synchronization2), for the whole image or one mip level.
+// An image layout transition (synchronization2), for all layers of the whole image or of some mip levels.
 struct Transition {
     VkImageLayout from = VK_IMAGE_LAYOUT_UNDEFINED;
     VkImageLayout to = VK_IMAGE_LAYOUT_UNDEFINED;

@@ -35,6 +35,7 @@ TEST(LitVariant, EveryDebugViewHasItsShaderCode) {
         {scene::DebugView::Tangents, gpu::DEBUG_TANGENTS}, {scene::DebugView::Uv, gpu::DEBUG_UV},
         {scene::DebugView::Diffuse, gpu::DEBUG_DIFFUSE},   {scene::DebugView::Specular, gpu::DEBUG_SPECULAR},
         {scene::DebugView::Lighting, gpu::DEBUG_LIGHTING},
+        {scene::DebugView::Shadow, gpu::DEBUG_SHADOW},
     };
     static_assert(std::size(views) == scene::DEBUG_VIEW_COUNT);
     for (const auto& [view, code] : views) {

@@ -1,0 +1,240 @@
+#include "render/shadow_maps.h"
+
+#include <cstring>
+
+#include "render/lit_pipelines.h"
+#include "vk/check.h"
+#include "vk/descriptors.h"
+
+// SPIR-V compiled at build time from shaders_glsl/ (glslangValidator --vn).
+#include "phong.vert.h"
+#include "shadow_depth.frag.h"
+
+namespace render {
+namespace {
+
+constexpr VkFormat MAP_FORMAT = VK_FORMAT_D32_SFLOAT;
+constexpr VkShaderStageFlags BOTH_STAGES = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+vk::OwnedDescriptorPool create_pool(VkDevice device) {
+    const VkDescriptorPoolSize sizes[] = {
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu::FRAMES_IN_FLIGHT},
+    };
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.maxSets = 2 * gpu::FRAMES_IN_FLIGHT;
+    info.poolSizeCount = 2;
+    info.pPoolSizes = sizes;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
+    return {device, pool};
+}
+
+// Hardware comparison with bilinear filtering: each lookup is already a 2x2 PCF. Outside the map
+// the border's depth 1 compares as lit.
+vk::OwnedSampler create_compare_sampler(VkDevice device) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = VK_FILTER_LINEAR;
+    info.minFilter = VK_FILTER_LINEAR;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+    info.compareEnable = VK_TRUE;
+    info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL; // lit where the fragment is no farther than the map
+    info.maxLod = 0.0f;
+    VkSampler sampler = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
+    return {device, sampler};
+}
+
+} // namespace
+
+ShadowSetLayouts create_shadow_set_layouts(VkDevice device) {
+    ShadowSetLayouts layouts;
+    layouts.lit = vk::create_set_layout(
+        device, {
+                    {gpu::BINDING_SHADOW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, BOTH_STAGES},
+                    {gpu::BINDING_SHADOW_MAPS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                });
+    layouts.depth =
+        vk::create_set_layout(device, {{gpu::BINDING_SHADOW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, BOTH_STAGES}});
+    return layouts;
+}
+
+ShadowMaps::ShadowMaps(const vk::Context& context, vk::PipelineCache& cache, const ShadowSetLayouts& layouts,
+                       VkPipelineLayout depth_layout)
+    : context_(context), cache_(cache), depth_layout_(depth_layout), pool_(create_pool(context.device())),
+      sampler_(create_compare_sampler(context.device())) {
+    for (Slot& slot : slots_) {
+        slot.block = vk::Buffer(context, sizeof(gpu::ShadowBlock), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        slot.lit_set = vk::allocate_set(context.device(), pool_.get(), layouts.lit.get());
+        slot.depth_set = vk::allocate_set(context.device(), pool_.get(), layouts.depth.get());
+        vk::DescriptorWriter()
+            .uniform_buffer(gpu::BINDING_SHADOW, slot.block.handle(), 0, sizeof(gpu::ShadowBlock))
+            .write(context.device(), slot.depth_set);
+    }
+    // Until shadows are first needed, a 1x1 map keeps set 2 complete for pipelines that cast none.
+    create_maps(1);
+}
+
+void ShadowMaps::create_maps(uint32_t size) {
+    layer_views_ = {};
+    maps_ = vk::Image(context_, {{size, size},
+                                 MAP_FORMAT,
+                                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                 VK_IMAGE_ASPECT_DEPTH_BIT,
+                                 1,
+                                 gpu::SHADOW_VIEWS});
+    for (uint32_t layer = 0; layer < gpu::SHADOW_VIEWS; ++layer) {
+        VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        info.image = maps_.handle();
+        info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        info.format = MAP_FORMAT;
+        info.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, layer, 1};
+        VkImageView view = VK_NULL_HANDLE;
+        VK_CHECK(vkCreateImageView(context_.device(), &info, nullptr, &view));
+        layer_views_[layer] = {context_.device(), view};
+    }
+    for (Slot& slot : slots_) {
+        vk::DescriptorWriter()
+            .uniform_buffer(gpu::BINDING_SHADOW, slot.block.handle(), 0, sizeof(gpu::ShadowBlock))
+            .sampled_image(gpu::BINDING_SHADOW_MAPS, maps_.view(), sampler_.get())
+            .write(context_.device(), slot.lit_set);
+    }
+    maps_readable_ = false;
+    rendered_.reset();
+}
+
+VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material) {
+    const bool mask = material.alpha_mode == scene::AlphaMode::Mask;
+    const DepthKey key{mask, mask ? material.features : 0u};
+    auto it = pipelines_.find(key);
+    if (it != pipelines_.end())
+        return it->second.get();
+    vk::GraphicsPipelineDesc desc;
+    desc.vertex_spirv = spv_phong_vert;
+    desc.fragment_spirv = spv_shadow_depth_frag;
+    desc.constants = {{gpu::SPEC_SHADOW_PASS, 1u}, {gpu::SPEC_ALPHA_MASK, mask ? 1u : 0u},
+                      {gpu::SPEC_MATERIAL, key.material}, {gpu::SPEC_POINT_LIGHTS, 0u}};
+    desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertex_attributes = lit_vertex_attributes();
+    desc.layout = depth_layout_;
+    desc.depth_format = MAP_FORMAT;
+    desc.depth_bias = true;
+    return pipelines_.emplace(key, vk::create_graphics_pipeline(context_, cache_.handle(), desc)).first->second.get();
+}
+
+bool ShadowMaps::up_to_date(const scene::FrameState& state) const {
+    return rendered_ && rendered_->lights == state.features.shadows &&
+           rendered_->slope_bias == scene::shadow_slope_bias(*state.shadow_config) &&
+           std::memcmp(rendered_->views.data(), state.shadow.views, sizeof(state.shadow.views)) == 0;
+}
+
+void ShadowMaps::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
+                        const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws,
+                        const std::function<void()>& wait_idle) {
+    std::memcpy(slots_[slot].block.mapped(), &state.shadow, sizeof(state.shadow));
+    if (state.features.shadows != 0) {
+        const uint32_t size = state.shadow_config->map_size;
+        if (maps_.desc().extent.width != size) {
+            wait_idle(); // frames in flight still sample the old maps through set 2
+            create_maps(size);
+        }
+        if (!up_to_date(state))
+            render(cmd, slot, frame_set, state, model, gpu_model, draws);
+    }
+    if (!maps_readable_) {
+        // Never rendered (no light casts yet): the lit pipelines' set 2 still needs a readable map.
+        vk::transition(cmd, maps_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                       {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        maps_readable_ = true;
+    }
+}
+
+void ShadowMaps::render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
+                        const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws) {
+    // Every layer is cleared, so a light that casts nothing this frame reads as lit. The source
+    // stage orders the writes after the fragment shaders of earlier frames that sampled the maps.
+    vk::transition(cmd, maps_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                   {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT});
+    const VkExtent2D extent = maps_.desc().extent;
+    const scene::ShadowConfig& config = *state.shadow_config;
+    const uint32_t casting[gpu::SHADOW_VIEWS] = {gpu::LIGHT_DIRECTIONAL, gpu::LIGHT_SPOT};
+    for (uint32_t view = 0; view < gpu::SHADOW_VIEWS; ++view) {
+        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        depth.imageView = layer_views_[view].get();
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        depth.clearValue.depthStencil = {1.0f, 0};
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, extent};
+        rendering.layerCount = 1;
+        rendering.pDepthAttachment = &depth;
+        vkCmdBeginRendering(cmd, &rendering);
+        if ((state.features.shadows & casting[view]) != 0)
+            record_casters(cmd, slot, frame_set, view, model, gpu_model, draws, extent, config);
+        vkCmdEndRendering(cmd);
+    }
+    vk::transition(cmd, maps_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                   {VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    maps_readable_ = true;
+    Rendered rendered;
+    std::memcpy(rendered.views.data(), state.shadow.views, sizeof(state.shadow.views));
+    rendered.lights = state.features.shadows;
+    rendered.slope_bias = scene::shadow_slope_bias(config);
+    rendered_ = rendered;
+    ++render_count_;
+}
+
+void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view, const scene::Model& model,
+                                const GpuModel& gpu_model, const DrawList& draws, VkExtent2D extent,
+                                const scene::ShadowConfig& config) {
+    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    // D32_SFLOAT: the constant term is in units of the depth's own precision; the slope term in
+    // texels of depth slope is what keeps lit surfaces from shadowing themselves.
+    vkCmdSetDepthBias(cmd, 1.0f, 0.0f, scene::shadow_slope_bias(config));
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_FRAME, 1, &frame_set, 0,
+                            nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_SHADOW, 1,
+                            &slots_[slot].depth_set, 0, nullptr);
+    VkDeviceSize zero = 0;
+    VkBuffer vertex_buffer = gpu_model.vertices().handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);
+    vkCmdBindIndexBuffer(cmd, gpu_model.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+    VkPipeline bound = VK_NULL_HANDLE;
+    // Blended surfaces are see-through and cast no shadow; opaque and masked ones do, a
+    // double-sided one from both faces.
+    for (const PreparedDraw& prepared : draws.opaque()) {
+        const GpuMaterial& material = gpu_model.materials()[prepared.material];
+        VkPipeline pipeline = depth_pipeline(material);
+        if (pipeline != bound) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            bound = pipeline;
+        }
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_MATERIAL, 1,
+                                &material.set, 0, nullptr);
+        vkCmdSetCullMode(cmd, material.double_sided() ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        vkCmdSetFrontFace(cmd, prepared.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        vkCmdPushConstants(cmd, depth_layout_, BOTH_STAGES, 0, sizeof(prepared.push), &prepared.push);
+        const scene::Primitive& primitive = model.primitives[prepared.primitive];
+        // The instance index names the shadow view phong.vert projects into.
+        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, primitive.vertex_offset, view);
+    }
+}
+
+} // namespace render

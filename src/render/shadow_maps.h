@@ -1,0 +1,97 @@
+// render::ShadowMaps: the shadow maps of the directional and the spot light (one depth array
+// image, a layer each), the depth passes that fill them, and set 2, through which the lit pass
+// reads them. The depth passes draw with phong.vert itself (SPEC_SHADOW_PASS), so whatever moves a
+// vertex in the lit pass moves it in the maps too. Maps are re-rendered only when their views,
+// the lights that cast or the casters changed; a still scene renders them once.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+
+#include "interface.h"
+#include "render/draw_list.h"
+#include "render/gpu_model.h"
+#include "scene/frame_state.h"
+#include "scene/model.h"
+#include "vk/context.h"
+#include "vk/owned.h"
+#include "vk/pipeline.h"
+#include "vk/resources.h"
+
+namespace render {
+
+// Set 2's two layouts: the lit pipelines' (the shadow block and the maps) and the depth passes'
+// (the block alone: the maps are their attachments).
+struct ShadowSetLayouts {
+    vk::OwnedDescriptorSetLayout lit;
+    vk::OwnedDescriptorSetLayout depth;
+};
+ShadowSetLayouts create_shadow_set_layouts(VkDevice device);
+
+class ShadowMaps {
+public:
+    // `depth_layout`: sets frame, material and layouts.depth, with the lit pipelines' push constants.
+    ShadowMaps(const vk::Context& context, vk::PipelineCache& cache, const ShadowSetLayouts& layouts,
+               VkPipelineLayout depth_layout);
+
+    // The casters changed (another model, moved nodes): the next frame re-renders the maps.
+    void invalidate() { rendered_.reset(); }
+
+    // Writes slot `slot`'s shadow block and, when something changed, records the depth passes of
+    // the maps `state` needs, leaving the image ready for the lit pass's fragment shaders.
+    // `wait_idle` is called before a map of another size replaces the current one.
+    // `frame_set` is the slot's set 0, which phong.vert declares in the depth pass too.
+    void record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
+                const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws,
+                const std::function<void()>& wait_idle);
+
+    // The lit pass's set 2 for frame slot `slot`.
+    VkDescriptorSet lit_set(uint32_t slot) const { return slots_[slot].lit_set; }
+
+    // How many times the maps were rendered (tests and bench: a still scene renders them once).
+    uint64_t render_count() const { return render_count_; }
+
+private:
+    struct Slot {
+        vk::Buffer block; // gpu::ShadowBlock, persistently mapped
+        VkDescriptorSet lit_set = VK_NULL_HANDLE;
+        VkDescriptorSet depth_set = VK_NULL_HANDLE;
+    };
+    // What the maps were last rendered from; equal inputs give equal maps.
+    struct Rendered {
+        std::array<gpu::ShadowView, gpu::SHADOW_VIEWS> views;
+        uint32_t lights = 0;
+        float slope_bias = 0;
+    };
+    // The depth pipeline of a caster's material: masked ones sample the diffuse alpha.
+    struct DepthKey {
+        bool mask = false;
+        uint32_t material = 0; // gpu::MATERIAL_* bits, for masked materials only
+        auto operator<=>(const DepthKey&) const = default;
+    };
+    void create_maps(uint32_t size);
+    VkPipeline depth_pipeline(const GpuMaterial& material);
+    bool up_to_date(const scene::FrameState& state) const;
+    void render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
+                const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws);
+    void record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view, const scene::Model& model,
+                        const GpuModel& gpu_model, const DrawList& draws, VkExtent2D extent,
+                        const scene::ShadowConfig& config);
+
+    const vk::Context& context_;
+    vk::PipelineCache& cache_;
+    VkPipelineLayout depth_layout_;
+    vk::OwnedDescriptorPool pool_;
+    std::array<Slot, gpu::FRAMES_IN_FLIGHT> slots_;
+    vk::OwnedSampler sampler_; // depth comparison, bilinear, border: lit
+    vk::Image maps_;           // one layer per gpu::SHADOW_VIEW_*
+    std::array<vk::OwnedImageView, gpu::SHADOW_VIEWS> layer_views_;
+    bool maps_readable_ = false; // out of UNDEFINED: in SHADER_READ_ONLY_OPTIMAL between frames
+    std::optional<Rendered> rendered_;
+    std::map<DepthKey, vk::OwnedPipeline> pipelines_;
+    uint64_t render_count_ = 0;
+};
+
+} // namespace render
