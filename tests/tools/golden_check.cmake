@@ -17,7 +17,7 @@
 # Descriptor keys (all optional but size): model (relative to the repo root, where a corpus model
 # is "../shared/corpus/..." and stands for CORPUS_DIR/... when CORPUS_DIR is given; none: the
 # built-in scene), size "WxH", time, scene (scene file, relative to the repo root), lights, shading,
-# debug, recompute_tangents (bool); and for cross-checks compare_with (the golden of another
+# debug, shadows ("on" or "off"), recompute_tangents (bool); and for cross-checks compare_with (the golden of another
 # case, instead of NAME's own) and expect ("match", the default, or "differ": the diff must
 # exit 1, so a change the thresholds must catch is proven caught).
 cmake_minimum_required(VERSION 3.25)
@@ -48,7 +48,7 @@ if(json_error OR NOT kind STREQUAL "OBJECT")
 endif()
 
 # Unknown keys are an error, as in scene files: a typo must not silently render the default.
-set(known model size time scene lights shading debug recompute_tangents compare_with expect)
+set(known model size time scene lights shading debug shadows recompute_tangents compare_with expect)
 string(JSON count LENGTH "${json}")
 math(EXPR last "${count} - 1")
 foreach(i RANGE ${last})
@@ -73,6 +73,7 @@ get(scene scene)
 get(lights lights)
 get(shading shading)
 get(debug debug)
+get(shadows shadows)
 get(recompute recompute_tangents)
 get(compare_with compare_with)
 get(expect expect)
@@ -105,7 +106,7 @@ endif()
 if(scene)
   list(APPEND render_args --scene "${SOURCE_DIR}/${scene}")
 endif()
-foreach(option lights shading debug)
+foreach(option lights shading debug shadows)
   if(${option})
     list(APPEND render_args --${option} ${${option}})
   endif()

@@ -53,6 +53,7 @@ protected:
     void SetUp() override {
         app::SceneOptions options;
         options.size = std::to_string(WIDTH) + "x" + std::to_string(HEIGHT);
+        options.shadows = "off"; // the per-pixel reference below has no shadow term (tests/unit/app/test_shadows.cpp)
         scene_ = app::load_scene(options);
         vk::ContextOptions context = app::context_options(options); // VKPHONG_VALIDATION=1 in CTest
         context.validation_messages = &messages_;                   // this session's own count

@@ -1,0 +1,201 @@
+// Shadows against geometry whose shadows are known exactly (tests/data/shadow_models, made by
+// make_shadow_models.py): a camera straight above a floor, and for every pixel the floor point it
+// sees, whether the caster lies between that point and the light. Pixels farther than 2 px from
+// a shadow edge must be fully lit or fully shadowed in the `shadow` debug view; fully lit pixels
+// must equal the unshadowed render byte for byte, shadowed ones the ambient term alone.
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/headless.h"
+#include "lighting_reference.h"
+
+namespace {
+
+constexpr uint32_t SIZE = 256;
+constexpr int EDGE_PX = 2; // the bound on how far a shadow edge may sit from its true place
+const std::filesystem::path MODELS = std::filesystem::path(VKPHONG_SOURCE_DIR) / "tests/data/shadow_models";
+
+enum class Seen { Lit, Shadow, Skip }; // Skip: not the floor, or not decided by this test
+
+struct Frame {
+    image::Rgba8Image image;
+    scene::SceneConfig config;
+};
+
+// Renders a scene file of MODELS at t = 0 under validation (the counter must stay at 0).
+Frame render(const std::string& scene_file, scene::DebugView debug, const std::string& shadows) {
+    app::SceneOptions options;
+    options.scene_file = (MODELS / scene_file).string();
+    options.size = std::to_string(SIZE) + "x" + std::to_string(SIZE);
+    options.shadows = shadows;
+    app::LoadedScene loaded = app::load_scene(options);
+    loaded.debug = debug;
+    std::atomic<uint32_t> messages{0};
+    Frame frame;
+    {
+        vk::ContextOptions context = app::context_options(options);
+        context.validation_messages = &messages;
+        app::HeadlessSession session(loaded, context);
+        session.draw(0.0, true);
+        session.read_pixels(frame.image);
+    }
+    EXPECT_EQ(messages.load(), 0u) << "the validation layer reported messages (see stderr)";
+    frame.config = loaded.config;
+    return frame;
+}
+
+const uint8_t* pixel(const image::Rgba8Image& image, uint32_t x, uint32_t y) {
+    return &image.pixels[(size_t(y) * image.width + x) * 4];
+}
+
+// Where the ray through image point (x, y) meets the floor (y = 0, |x|, |z| <= 10), if it does
+// before `blocked` says it hit something else first.
+std::optional<glm::dvec3> floor_point(const scene::SceneConfig& config, double x, double y,
+                                      const std::function<bool(const lighting::Ray&)>& blocked) {
+    const lighting::Ray ray = lighting::pixel_ray(config.camera, SIZE, SIZE, x, y);
+    if (ray.direction.y >= 0.0 || blocked(ray))
+        return std::nullopt;
+    const glm::dvec3 point = ray.origin + ray.direction * (-ray.origin.y / ray.direction.y);
+    if (std::abs(point.x) > 10.0 || std::abs(point.z) > 10.0)
+        return std::nullopt;
+    return point;
+}
+
+// A pixel is decided when the 5 x 5 grid of points within EDGE_PX of its centre all agree.
+Seen decided(const std::function<Seen(double, double)>& classify, uint32_t x, uint32_t y) {
+    const Seen centre = classify(x + 0.5, y + 0.5);
+    for (int dy = -EDGE_PX; dy <= EDGE_PX; ++dy)
+        for (int dx = -EDGE_PX; dx <= EDGE_PX; ++dx)
+            if (classify(x + 0.5 + dx, y + 0.5 + dy) != centre)
+                return Seen::Skip;
+    return centre;
+}
+
+// Ray and axis-aligned box (slab test): does the segment from `from` to `to` cross the box?
+bool segment_hits_box(glm::dvec3 from, glm::dvec3 to, glm::dvec3 low, glm::dvec3 high) {
+    double enter = 0.0, leave = 1.0;
+    const glm::dvec3 d = to - from;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-12) {
+            if (from[i] < low[i] || from[i] > high[i])
+                return false;
+            continue;
+        }
+        double t0 = (low[i] - from[i]) / d[i], t1 = (high[i] - from[i]) / d[i];
+        if (t0 > t1)
+            std::swap(t0, t1);
+        enter = std::max(enter, t0);
+        leave = std::min(leave, t1);
+    }
+    return enter <= leave;
+}
+
+// Checks the visibility channel (0 directional, 1 spot) of the `shadow` view against `classify`,
+// and the lit image against the unshadowed one; returns how many pixels were in shadow.
+int check_shadow(const std::string& scene_file, int channel, const std::function<Seen(double, double)>& classify,
+                 const std::function<glm::dvec3(const scene::SceneConfig&)>& ambient_only) {
+    const Frame view = render(scene_file, scene::DebugView::Shadow, "");
+    const Frame lit = render(scene_file, scene::DebugView::None, "");
+    const Frame unshadowed = render(scene_file, scene::DebugView::None, "off");
+    int shadowed = 0, lit_pixels = 0, wrong = 0;
+    const int ambient = lighting::srgb8(ambient_only(view.config).x);
+    for (uint32_t y = 0; y < SIZE; ++y) {
+        for (uint32_t x = 0; x < SIZE; ++x) {
+            const Seen seen = decided(classify, x, y);
+            if (seen == Seen::Skip)
+                continue;
+            const uint8_t visibility = pixel(view.image, x, y)[channel];
+            const uint8_t* on = pixel(lit.image, x, y);
+            const uint8_t* off = pixel(unshadowed.image, x, y);
+            bool ok = true;
+            if (seen == Seen::Lit) {
+                ++lit_pixels;
+                ok = visibility == 255 && on[0] == off[0] && on[1] == off[1] && on[2] == off[2];
+            } else {
+                ++shadowed;
+                ok = visibility == 0 && std::abs(on[0] - ambient) <= 1;
+            }
+            if (!ok && ++wrong <= 5)
+                ADD_FAILURE() << scene_file << ": pixel (" << x << ", " << y << ") should be "
+                              << (seen == Seen::Lit ? "lit" : "in shadow") << ": visibility " << int(visibility)
+                              << ", colour " << int(on[0]) << " (unshadowed " << int(off[0]) << ", ambient "
+                              << ambient << ")";
+        }
+    }
+    EXPECT_EQ(wrong, 0) << scene_file;
+    EXPECT_GT(lit_pixels, int(SIZE * SIZE / 2)) << scene_file;
+    return shadowed;
+}
+
+TEST(Shadows, DirectionalShadowOfAQuadIsItsProjectionAlongTheLight) {
+    const scene::SceneConfig config = scene::parse_scene_file(MODELS / "quad_directional.json");
+    const glm::dvec3 direction = glm::normalize(glm::dvec3(config.directional->direction));
+    constexpr double QUAD_Y = 1.5, QUAD_HALF = 0.5;
+    auto over_quad = [](glm::dvec3 p) { return std::abs(p.x) <= QUAD_HALF && std::abs(p.z) <= QUAD_HALF; };
+    auto classify = [&](double x, double y) {
+        auto hits_quad = [&](const lighting::Ray& ray) {
+            return over_quad(ray.origin + ray.direction * ((QUAD_Y - ray.origin.y) / ray.direction.y));
+        };
+        const auto point = floor_point(config, x, y, hits_quad);
+        if (!point)
+            return Seen::Skip;
+        // Back along the light's travel to the quad's height: is the quad there?
+        return over_quad(*point - direction * (QUAD_Y / -direction.y)) ? Seen::Shadow : Seen::Lit;
+    };
+    auto ambient_only = [](const scene::SceneConfig& c) {
+        scene::SceneConfig dark = c;
+        dark.directional->diffuse = glm::vec3(0.0f);
+        dark.directional->specular = glm::vec3(0.0f);
+        return lighting::shade(dark, {glm::dvec3(0.0), glm::dvec3(0, 1, 0), glm::dvec3(1.0), glm::dvec3(0.04), 1.0});
+    };
+    EXPECT_GT(check_shadow("quad_directional.json", 0, classify, ambient_only), 500);
+}
+
+TEST(Shadows, SpotShadowOfAPoleIsWhereThePoleHidesTheLight) {
+    const scene::SceneConfig config = scene::parse_scene_file(MODELS / "pole_spot.json");
+    const glm::dvec3 light = glm::dvec3(config.spot->position);
+    const glm::dvec3 low(-0.1, 0.0, -0.1), high(0.1, 2.0, 0.1);
+    const lighting::SpotPose pose = lighting::spot_pose(config);
+    auto classify = [&](double x, double y) {
+        auto hits_pole = [&](const lighting::Ray& ray) {
+            return segment_hits_box(ray.origin, ray.origin + ray.direction * 100.0, low, high);
+        };
+        const auto point = floor_point(config, x, y, hits_pole);
+        // Inside the inner cone only: the shadow test is about visibility, not the cone's edge.
+        if (!point || lighting::spot_cone(*config.spot, pose, *point) < 1.0)
+            return Seen::Skip;
+        return segment_hits_box(*point, light, low, high) ? Seen::Shadow : Seen::Lit;
+    };
+    auto ambient_only = [](const scene::SceneConfig&) { return glm::dvec3(0.0); }; // the spot's ambient is 0
+    EXPECT_GT(check_shadow("pole_spot.json", 1, classify, ambient_only), 300);
+}
+
+// A plane facing the lights casts on nothing but itself: no pixel may lose any light, straight on
+// or at 80 degrees from the normal.
+void expect_no_acne(const std::string& scene_file) {
+    const Frame view = render(scene_file, scene::DebugView::Shadow, "");
+    int dark = 0;
+    for (uint32_t y = 0; y < SIZE; ++y)
+        for (uint32_t x = 0; x < SIZE; ++x) {
+            const uint8_t* p = pixel(view.image, x, y);
+            if (p[0] != 255 || p[1] != 255)
+                ++dark;
+        }
+    EXPECT_EQ(dark, 0) << scene_file << ": pixels with some light shadowed away";
+}
+
+TEST(Shadows, NoAcneAtNormalIncidence) {
+    expect_no_acne("acne_normal.json");
+}
+
+TEST(Shadows, NoAcneAtGrazingIncidence) {
+    expect_no_acne("acne_grazing.json");
+}
+
+} // namespace
