@@ -199,6 +199,7 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
     state_.paused = options.paused;
     state_.shading = scene_.config.shading;
     state_.debug = scene_.debug;
+    state_.shadows = scene_.config.shadows.has_value();
     if (scene_.config.spot)
         state_.flashlight = scene_.config.spot->on;
     bind_input(window_.get(), state_, scene_.config);

@@ -15,7 +15,7 @@ const char* const VIEWER_CONTROLS_HELP =
     "  left-drag orbit, scroll zoom, right/middle-drag pan (the camera auto-orbits until you drag)\n"
     "  Tab    free-fly camera: WASD move, mouse look (hold left button), Shift faster\n"
     "  F      flashlight on/off     1 / 2 / 3  directional / point / spot lights\n"
-    "  Space  pause/resume time      B  Phong/Blinn     N  next debug view\n"
+    "  Space  pause/resume time      B  Phong/Blinn     N  next debug view     G  shadows on/off\n"
     "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n"
     "  Ctrl+R recompile the shaders from --shader-dir (a failed compile keeps the running ones)\n";
 
@@ -66,6 +66,10 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
         break;
     case GLFW_KEY_3:
         s.flashlight = !s.flashlight;
+        break;
+    case GLFW_KEY_G:
+        s.shadows = !s.shadows;
+        std::cerr << (s.shadows ? "shadows: on\n" : "shadows: off\n");
         break;
     case GLFW_KEY_SPACE:
         s.paused = !s.paused;
@@ -154,6 +158,10 @@ void ViewerState::apply(const scene::SceneConfig& config, scene::SceneConfig& c)
     if (c.spot)
         c.spot->on = c.spot->on && flashlight;
     c.shading = shading;
+    if (!shadows)
+        c.shadows.reset();
+    else if (!c.shadows)
+        c.shadows = scene::ShadowConfig{}; // G on a scene without a shadows block: the defaults
 }
 
 void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config) {

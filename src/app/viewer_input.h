@@ -20,6 +20,7 @@ struct ViewerState {
     glm::vec3 target{0.0f};
     glm::vec3 fly_position{0.0f};
     bool flashlight = true, directional = true, points = true;
+    bool shadows = false; // G; starts as the scene says
     bool paused = false;
     double time = 0.0;
     scene::Shading shading = scene::Shading::Phong;
