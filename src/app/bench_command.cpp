@@ -116,6 +116,8 @@ nlohmann::json bench_headless(const BenchOptions& options, LoadedScene& scene, n
             {"fragment_invocations_per_target_pixel",
              double(statistics->fragment_invocations) / (double(size.width) * size.height)}};
     }
+    // 1 for a still scene: the maps are drawn once and then only looked up.
+    result["shadow_map_renders"] = session.renderer().shadow_map_renders();
     double median_frame = summarise(wall)["median"].get<double>();
     result["frame_ms"] = {{"wall", summarise(wall)}, {"gpu", summarise(gpu)}};
 

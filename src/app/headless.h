@@ -44,6 +44,7 @@ public:
     const vk::Context& context() const { return context_; }
     const vk::PipelineCache& pipeline_cache() const { return cache_; }
     const render::GpuModel& gpu_model() const { return gpu_model_; }
+    const render::Renderer& renderer() const { return renderer_; }
     const HeadlessTimings& timings() const { return timings_; }
 
 private:

@@ -27,5 +27,9 @@ vkphong_bad_scene_test(bad_vector "background: expected an array of 3 numbers")
 vkphong_bad_scene_test(negative_colour "directional.diffuse[1]: must be >= 0")
 vkphong_bad_scene_test(deep_nesting "nested deeper than 64 levels")
 vkphong_bad_scene_test(too_many_points "points: at most 16 point lights")
+# The shadow map's size is checked before anything is allocated.
+vkphong_bad_scene_test(bad_shadow_map_size "shadows.map_size: must be a whole number from 16 to 8192")
+vkphong_bad_scene_test(bad_shadow_key "shadows.soft: unknown key")
+vkphong_bad_scene_test(bad_shadow_filter "shadows.filter_radius: must be <= 8")
 # No such file in data/scenes_bad: the unreadable-file path.
 vkphong_bad_scene_test(missing "cannot open file")

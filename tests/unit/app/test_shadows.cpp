@@ -198,4 +198,33 @@ TEST(Shadows, NoAcneAtGrazingIncidence) {
     expect_no_acne("acne_grazing.json");
 }
 
+// A still scene renders its maps once; a moving light re-renders them every frame.
+uint64_t map_renders(const std::string& scene_file, const std::initializer_list<double>& times) {
+    app::SceneOptions options;
+    options.scene_file = scene_file;
+    options.size = "64x64";
+    app::LoadedScene loaded = app::load_scene(options);
+    std::atomic<uint32_t> messages{0};
+    vk::ContextOptions context = app::context_options(options);
+    context.validation_messages = &messages;
+    uint64_t renders = 0;
+    {
+        app::HeadlessSession session(loaded, context);
+        for (double t : times)
+            session.draw(t, true);
+        renders = session.renderer().shadow_map_renders();
+    }
+    EXPECT_EQ(messages.load(), 0u) << "the validation layer reported messages (see stderr)";
+    return renders;
+}
+
+TEST(Shadows, StillSceneRendersItsMapsOnce) {
+    EXPECT_EQ(map_renders((MODELS / "pole_spot.json").string(), {0.0, 1.0, 2.0, 3.0}), 1u);
+}
+
+TEST(Shadows, MovingFlashlightRerendersTheMapsEachFrame) {
+    // The built-in scene: its flashlight follows the orbiting camera.
+    EXPECT_EQ(map_renders("", {0.0, 1.0, 2.0}), 3u);
+}
+
 } // namespace
