@@ -105,7 +105,7 @@ void ShadowMaps::create_maps(uint32_t size) {
             .write(context_.device(), slot.lit_set);
     }
     maps_readable_ = false;
-    rendered_.reset();
+    rendered_ = {};
 }
 
 VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material) {
@@ -127,15 +127,15 @@ VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material) {
     return pipelines_.emplace(key, vk::create_graphics_pipeline(context_, cache_.handle(), desc)).first->second.get();
 }
 
-bool ShadowMaps::up_to_date(const scene::FrameState& state) const {
-    return rendered_ && rendered_->lights == state.features.shadows &&
-           rendered_->slope_bias == scene::shadow_slope_bias(*state.shadow_config) &&
-           std::memcmp(rendered_->views.data(), state.shadow.views, sizeof(state.shadow.views)) == 0;
+bool ShadowMaps::Rendered::operator==(const Rendered& other) const {
+    // A map that draws nothing is the same whatever its view.
+    return casts == other.casts &&
+           (!casts || (slope_bias == other.slope_bias && std::memcmp(&view, &other.view, sizeof(view)) == 0));
 }
 
-void ShadowMaps::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
-                        const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws,
-                        const std::function<void()>& wait_idle) {
+void ShadowMaps::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set,
+                        const scene::FrameState& state, const scene::Model& model, const GpuModel& gpu_model,
+                        const DrawList& draws, const std::function<void()>& wait_idle) {
     std::memcpy(slots_[slot].block.mapped(), &state.shadow, sizeof(state.shadow));
     if (state.features.shadows != 0) {
         const uint32_t size = state.shadow_config->map_size;
@@ -143,8 +143,14 @@ void ShadowMaps::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet fram
             wait_idle(); // frames in flight still sample the old maps through set 2
             create_maps(size);
         }
-        if (!up_to_date(state))
-            render(cmd, slot, frame_set, state, model, gpu_model, draws);
+        const uint32_t casting[gpu::SHADOW_VIEWS] = {gpu::LIGHT_DIRECTIONAL, gpu::LIGHT_SPOT};
+        for (uint32_t view = 0; view < gpu::SHADOW_VIEWS; ++view) {
+            const Rendered inputs{state.shadow.views[view], (state.features.shadows & casting[view]) != 0,
+                                  scene::shadow_slope_bias(*state.shadow_config)};
+            if (!rendered_[view] || !(*rendered_[view] == inputs))
+                render(cmd, slot, frame_set, view, inputs, model, gpu_model, draws);
+        }
+        maps_readable_ = true; // every layer has been rendered or cleared
     }
     if (!maps_readable_) {
         // Never rendered (no light casts yet): the lit pipelines' set 2 still needs a readable map.
@@ -156,58 +162,53 @@ void ShadowMaps::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet fram
     }
 }
 
-void ShadowMaps::render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
-                        const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws) {
-    // Every layer is cleared, so a light that casts nothing this frame reads as lit. The source
-    // stage orders the writes after the fragment shaders of earlier frames that sampled the maps.
+void ShadowMaps::render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view,
+                        const Rendered& inputs, const scene::Model& model, const GpuModel& gpu_model,
+                        const DrawList& draws) {
+    // The layer is cleared, so a light that casts nothing reads as lit. The source stage orders
+    // the writes after the fragment shaders of earlier frames that sampled the map.
     vk::transition(cmd, maps_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT});
-    const VkExtent2D extent = maps_.desc().extent;
-    const scene::ShadowConfig& config = *state.shadow_config;
-    const uint32_t casting[gpu::SHADOW_VIEWS] = {gpu::LIGHT_DIRECTIONAL, gpu::LIGHT_SPOT};
-    for (uint32_t view = 0; view < gpu::SHADOW_VIEWS; ++view) {
-        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        depth.imageView = layer_views_[view].get();
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        depth.clearValue.depthStencil = {1.0f, 0};
-        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        rendering.renderArea = {{0, 0}, extent};
-        rendering.layerCount = 1;
-        rendering.pDepthAttachment = &depth;
-        vkCmdBeginRendering(cmd, &rendering);
-        if ((state.features.shadows & casting[view]) != 0)
-            record_casters(cmd, slot, frame_set, view, model, gpu_model, draws, extent, config);
-        vkCmdEndRendering(cmd);
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT},
+                   0, 1, view, 1);
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = layer_views_[view].get();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, maps_.desc().extent};
+    rendering.layerCount = 1;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    if (inputs.casts) {
+        record_casters(cmd, slot, frame_set, view, inputs.slope_bias, model, gpu_model, draws);
+        ++render_count_;
     }
+    vkCmdEndRendering(cmd);
     vk::transition(cmd, maps_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
                    {VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-    maps_readable_ = true;
-    Rendered rendered;
-    std::memcpy(rendered.views.data(), state.shadow.views, sizeof(state.shadow.views));
-    rendered.lights = state.features.shadows;
-    rendered.slope_bias = scene::shadow_slope_bias(config);
-    rendered_ = rendered;
-    ++render_count_;
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+                   0, 1, view, 1);
+    rendered_[view] = inputs;
 }
 
-void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view, const scene::Model& model,
-                                const GpuModel& gpu_model, const DrawList& draws, VkExtent2D extent,
-                                const scene::ShadowConfig& config) {
+void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view,
+                                float slope_bias, const scene::Model& model, const GpuModel& gpu_model,
+                                const DrawList& draws) {
+    const VkExtent2D extent = maps_.desc().extent;
     VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
     VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     // D32_SFLOAT: the constant term is in units of the depth's own precision; the slope term in
     // texels of depth slope is what keeps lit surfaces from shadowing themselves.
-    vkCmdSetDepthBias(cmd, 1.0f, 0.0f, scene::shadow_slope_bias(config));
+    vkCmdSetDepthBias(cmd, 1.0f, 0.0f, slope_bias);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_FRAME, 1, &frame_set, 0,
                             nullptr);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_SHADOW, 1,

@@ -2,7 +2,8 @@
 // image, a layer each), the depth passes that fill them, and set 2, through which the lit pass
 // reads them. The depth passes draw with phong.vert itself (SPEC_SHADOW_PASS), so whatever moves a
 // vertex in the lit pass moves it in the maps too. Maps are re-rendered only when their views,
-// the lights that cast or the casters changed; a still scene renders them once.
+// the lights that cast or the casters changed, each map on its own (the directional one stays
+// while an orbiting camera moves the flashlight); a still scene renders them once.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -37,7 +38,7 @@ public:
                VkPipelineLayout depth_layout);
 
     // The casters changed (another model, moved nodes): the next frame re-renders the maps.
-    void invalidate() { rendered_.reset(); }
+    void invalidate() { rendered_ = {}; }
 
     // Writes slot `slot`'s shadow block and, when something changed, records the depth passes of
     // the maps `state` needs, leaving the image ready for the lit pass's fragment shaders.
@@ -50,7 +51,7 @@ public:
     // The lit pass's set 2 for frame slot `slot`.
     VkDescriptorSet lit_set(uint32_t slot) const { return slots_[slot].lit_set; }
 
-    // How many times the maps were rendered (tests and bench: a still scene renders them once).
+    // How many times a map was rendered (tests and bench: a still scene renders each once).
     uint64_t render_count() const { return render_count_; }
 
 private:
@@ -59,11 +60,12 @@ private:
         VkDescriptorSet lit_set = VK_NULL_HANDLE;
         VkDescriptorSet depth_set = VK_NULL_HANDLE;
     };
-    // What the maps were last rendered from; equal inputs give equal maps.
+    // What a map was last rendered from; equal inputs give an equal map.
     struct Rendered {
-        std::array<gpu::ShadowView, gpu::SHADOW_VIEWS> views;
-        uint32_t lights = 0;
+        gpu::ShadowView view{};
+        bool casts = false; // false: cleared, nothing drawn (its light is off or casts none)
         float slope_bias = 0;
+        bool operator==(const Rendered& other) const;
     };
     // The depth pipeline of a caster's material: masked ones sample the diffuse alpha.
     struct DepthKey {
@@ -73,12 +75,10 @@ private:
     };
     void create_maps(uint32_t size);
     VkPipeline depth_pipeline(const GpuMaterial& material);
-    bool up_to_date(const scene::FrameState& state) const;
-    void render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
+    void render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view, const Rendered& inputs,
                 const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws);
-    void record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view, const scene::Model& model,
-                        const GpuModel& gpu_model, const DrawList& draws, VkExtent2D extent,
-                        const scene::ShadowConfig& config);
+    void record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view,
+                        float slope_bias, const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws);
 
     const vk::Context& context_;
     vk::PipelineCache& cache_;
@@ -89,7 +89,7 @@ private:
     vk::Image maps_;           // one layer per gpu::SHADOW_VIEW_*
     std::array<vk::OwnedImageView, gpu::SHADOW_VIEWS> layer_views_;
     bool maps_readable_ = false; // out of UNDEFINED: in SHADER_READ_ONLY_OPTIMAL between frames
-    std::optional<Rendered> rendered_;
+    std::array<std::optional<Rendered>, gpu::SHADOW_VIEWS> rendered_; // per layer
     std::map<DepthKey, vk::OwnedPipeline> pipelines_;
     uint64_t render_count_ = 0;
 };

@@ -132,7 +132,7 @@ uint32_t full_mip_count(VkExtent2D extent) {
 }
 
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t,
-                uint32_t base_mip, uint32_t mip_count) {
+                uint32_t base_mip, uint32_t mip_count, uint32_t base_layer, uint32_t layer_count) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = t.src_stage;
     barrier.srcAccessMask = t.src_access;
@@ -143,7 +143,7 @@ void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, c
     barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.image = image;
-    barrier.subresourceRange = {aspect, base_mip, mip_count, 0, VK_REMAINING_ARRAY_LAYERS};
+    barrier.subresourceRange = {aspect, base_mip, mip_count, base_layer, layer_count};
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dependency.imageMemoryBarrierCount = 1;
     dependency.pImageMemoryBarriers = &barrier;

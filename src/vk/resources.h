@@ -76,7 +76,7 @@ private:
 // Number of levels in a full mip chain down to 1x1.
 uint32_t full_mip_count(VkExtent2D extent);
 
-// An image layout transition (synchronization2), for all layers of the whole image or of some mip levels.
+// An image layout transition (synchronization2), for the whole image or some of its mip levels and layers.
 struct Transition {
     VkImageLayout from = VK_IMAGE_LAYOUT_UNDEFINED;
     VkImageLayout to = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -86,6 +86,7 @@ struct Transition {
     VkAccessFlags2 dst_access = VK_ACCESS_2_NONE;
 };
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t,
-                uint32_t base_mip = 0, uint32_t mip_count = VK_REMAINING_MIP_LEVELS);
+                uint32_t base_mip = 0, uint32_t mip_count = VK_REMAINING_MIP_LEVELS, uint32_t base_layer = 0,
+                uint32_t layer_count = VK_REMAINING_ARRAY_LAYERS);
 
 } // namespace vk

@@ -198,7 +198,7 @@ TEST(Shadows, NoAcneAtGrazingIncidence) {
     expect_no_acne("acne_grazing.json");
 }
 
-// A still scene renders its maps once; a moving light re-renders them every frame.
+// A still scene renders its maps once; a moving light re-renders its own map every frame.
 uint64_t map_renders(const std::string& scene_file, const std::initializer_list<double>& times) {
     app::SceneOptions options;
     options.scene_file = scene_file;
@@ -222,9 +222,10 @@ TEST(Shadows, StillSceneRendersItsMapsOnce) {
     EXPECT_EQ(map_renders((MODELS / "pole_spot.json").string(), {0.0, 1.0, 2.0, 3.0}), 1u);
 }
 
-TEST(Shadows, MovingFlashlightRerendersTheMapsEachFrame) {
-    // The built-in scene: its flashlight follows the orbiting camera.
-    EXPECT_EQ(map_renders("", {0.0, 1.0, 2.0}), 3u);
+TEST(Shadows, MovingFlashlightRerendersOnlyItsOwnMap) {
+    // The built-in scene: its flashlight follows the orbiting camera (3 renders); the directional
+    // map does not depend on the camera (1).
+    EXPECT_EQ(map_renders("", {0.0, 1.0, 2.0}), 4u);
 }
 
 } // namespace
