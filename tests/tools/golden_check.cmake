@@ -107,7 +107,7 @@ if(scene)
   list(APPEND render_args --scene "${SOURCE_DIR}/${scene}")
 endif()
 foreach(option lights shading debug shadows)
-  if(${option})
+  if(NOT "${${option}}" STREQUAL "") # not if(${option}): "off" is a value here, not CMake's false
     list(APPEND render_args --${option} ${${option}})
   endif()
 endforeach()
