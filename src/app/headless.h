@@ -55,6 +55,7 @@ public:
     const vk::PipelineCache& pipeline_cache() const { return cache_; }
     const render::GpuModel& gpu_model() const { return *gpu_model_; }
     VkSampleCountFlagBits samples() const { return renderer_.samples(); }
+    const render::Renderer& renderer() const { return renderer_; }
     const HeadlessTimings& timings() const { return timings_; }
 
 private:

@@ -30,6 +30,7 @@ struct SceneOptions {
     std::string lights;
     std::string shading;
     std::string debug;
+    std::string shadows; // on | off; empty: as the scene file says
     std::optional<uint32_t> camera;
     std::string animation; // --animation N|NAME|all|none; empty: the first animation
     bool recompute_tangents = false;

@@ -64,11 +64,17 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
                           })),
       // One layout for both pipelines, so set 0 stays bound across them (layouts are compatible
       // only with identical push-constant ranges).
-      layout_(create_pipeline_layout(context.device(), {frame_layout_.get(), material_layout_.get()},
+      shadow_layouts_(create_shadow_set_layouts(context.device())),
+      layout_(create_pipeline_layout(context.device(),
+                                     {frame_layout_.get(), material_layout_.get(), shadow_layouts_.lit.get()},
                                      sizeof(gpu::DrawPush))),
+      depth_layout_(create_pipeline_layout(context.device(),
+                                           {frame_layout_.get(), material_layout_.get(), shadow_layouts_.depth.get()},
+                                           sizeof(gpu::DrawPush))),
       pool_(create_uniform_pool(context.device())),
       lit_pipelines_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
-      light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples), frames_(context) {
+      light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
+      shadow_maps_(context, cache, shadow_layouts_, depth_layout_.get()), frames_(context) {
     static_assert(sizeof(gpu::DrawPush) >= sizeof(gpu::CubePush));
     VkDeviceSize alignment = context.properties.limits.minUniformBufferOffsetAlignment;
     VkDeviceSize total = 0;
@@ -99,6 +105,7 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model,
     model_ = &model;
     gpu_model_ = &gpu_model;
     draws_.emplace(model, gpu_model);
+    shadow_maps_.invalidate();
     for (const scene::Draw& draw : model.draws) {
         uint32_t material = model.primitives[draw.primitive].material;
         lit_pipelines_.get(LitVariant(gpu_model.materials()[material], expected));
@@ -117,6 +124,13 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     std::memcpy(mapped + block_offsets_[1], &state.directional, sizeof(state.directional));
     std::memcpy(mapped + block_offsets_[2], &state.points, sizeof(state.points));
     std::memcpy(mapped + block_offsets_[3], &state.spot, sizeof(state.spot));
+    if (state.pose) {
+        // Before the shadow passes, which draw the same placed draws. An animated model's casters
+        // may have moved, so its maps are drawn again every frame.
+        draws_->place(*state.pose, *model_);
+        shadow_maps_.invalidate();
+    }
+    shadow_maps_.record(cmd, slot, frame.set, state, *model_, *gpu_model_, *draws_, [this] { wait_idle(); });
 
     // From UNDEFINED: the clear replaces the contents. The source stages order this frame's
     // writes after the last frame's reads of the image (a present or a read-back copy).
@@ -171,6 +185,9 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::SET_FRAME, 1, &frame.set,
                             0, nullptr);
+    const VkDescriptorSet shadow_set = shadow_maps_.lit_set(slot);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::SET_SHADOW, 1, &shadow_set,
+                            0, nullptr);
 
     DrawStats stats;
     record_model(cmd, state, stats);
@@ -181,8 +198,6 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
 }
 
 void Renderer::record_model(VkCommandBuffer cmd, const scene::FrameState& state, DrawStats& stats) {
-    if (state.pose)
-        draws_->place(*state.pose, *model_);
     VkDeviceSize zero = 0;
     VkBuffer vertex_buffer = gpu_model_->vertices().handle();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);

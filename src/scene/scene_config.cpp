@@ -161,6 +161,7 @@ void fit_to_model(SceneConfig& config, const Model& model, const Bounds* framed)
     const Bounds& bounds = framed ? *framed : model.bounds;
     const glm::vec3 center = bounds.center();
     const float radius = bounds.radius();
+    config.caster_bounds = bounds; // over the clip when animated: the maps cover every pose
     // An empty or degenerate model has no size to frame: keep the reference scene around it.
     const bool sized = radius > 0.0f && std::isfinite(radius) && std::isfinite(center.x) &&
                        std::isfinite(center.y) && std::isfinite(center.z);

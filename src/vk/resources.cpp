@@ -85,8 +85,8 @@ void Image::create() {
     info.format = desc.format;
     info.extent = {desc.extent.width, desc.extent.height, 1};
     info.mipLevels = desc.mip_levels;
-    info.arrayLayers = 1;
-    info.samples = desc_.samples;
+    info.arrayLayers = desc.layers;
+    info.samples = desc.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -99,9 +99,9 @@ void Image::create() {
 
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image_;
-    view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view_info.viewType = desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
-    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
+    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
     VK_CHECK(vkCreateImageView(device, &view_info, nullptr, &view_));
 }
 
@@ -132,7 +132,7 @@ uint32_t full_mip_count(VkExtent2D extent) {
 }
 
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t,
-                uint32_t base_mip, uint32_t mip_count) {
+                uint32_t base_mip, uint32_t mip_count, uint32_t base_layer, uint32_t layer_count) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = t.src_stage;
     barrier.srcAccessMask = t.src_access;
@@ -143,7 +143,7 @@ void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, c
     barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.image = image;
-    barrier.subresourceRange = {aspect, base_mip, mip_count, 0, 1};
+    barrier.subresourceRange = {aspect, base_mip, mip_count, base_layer, layer_count};
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dependency.imageMemoryBarrierCount = 1;
     dependency.pImageMemoryBarriers = &barrier;

@@ -47,9 +47,10 @@ struct ImageDesc {
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     uint32_t mip_levels = 1;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // above 1: a multisampled attachment
+    uint32_t layers = 1; // more than 1: an array image, and its view is a 2D array view
 };
 
-// A 2D device-local image and a view of all its mip levels.
+// A 2D device-local image and a view of all its mip levels and layers.
 class Image {
 public:
     Image() = default;
@@ -76,7 +77,7 @@ private:
 // Number of levels in a full mip chain down to 1x1.
 uint32_t full_mip_count(VkExtent2D extent);
 
-// An image layout transition (synchronization2), for the whole image or one mip level.
+// An image layout transition (synchronization2), for the whole image or some of its mip levels and layers.
 struct Transition {
     VkImageLayout from = VK_IMAGE_LAYOUT_UNDEFINED;
     VkImageLayout to = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -86,6 +87,7 @@ struct Transition {
     VkAccessFlags2 dst_access = VK_ACCESS_2_NONE;
 };
 void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t,
-                uint32_t base_mip = 0, uint32_t mip_count = VK_REMAINING_MIP_LEVELS);
+                uint32_t base_mip = 0, uint32_t mip_count = VK_REMAINING_MIP_LEVELS, uint32_t base_layer = 0,
+                uint32_t layer_count = VK_REMAINING_ARRAY_LAYERS);
 
 } // namespace vk
