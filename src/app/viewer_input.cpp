@@ -15,7 +15,7 @@ const char* const VIEWER_CONTROLS_HELP =
     "  left-drag orbit, scroll zoom, right/middle-drag pan (the camera auto-orbits until you drag)\n"
     "  Tab    free-fly camera: WASD move, mouse look (hold left button), Shift faster\n"
     "  F      flashlight on/off     1 / 2 / 3  directional / point / spot lights\n"
-    "  Space  pause/resume time      B  Phong/Blinn     N  next debug view     G  shadows on/off\n"
+    "  Space  pause/resume time      B  Phong/Blinn     N  next debug view     O  shadows on/off\n"
     "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n"
     "  [ / ]  previous / next glTF animation (then all of them, then none)\n"
     "  G      the panel: stats, lights, camera, time, material, Save scene\n"
@@ -71,7 +71,7 @@ void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
     case GLFW_KEY_3:
         s.flashlight = !s.flashlight;
         break;
-    case GLFW_KEY_G:
+    case GLFW_KEY_O:
         s.shadows = !s.shadows;
         std::cerr << (s.shadows ? "shadows: on\n" : "shadows: off\n");
         break;

@@ -87,6 +87,7 @@ void ShadowMaps::create_maps(uint32_t size) {
                                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                                  VK_IMAGE_ASPECT_DEPTH_BIT,
                                  1,
+                                 VK_SAMPLE_COUNT_1_BIT,
                                  gpu::SHADOW_VIEWS});
     for (uint32_t layer = 0; layer < gpu::SHADOW_VIEWS; ++layer) {
         VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
