@@ -191,7 +191,7 @@ void ViewerState::apply(const scene::SceneConfig& config, scene::SceneConfig& c)
     if (!shadows)
         c.shadows.reset();
     else if (!c.shadows)
-        c.shadows = scene::ShadowConfig{}; // G on a scene without a shadows block: the defaults
+        c.shadows = scene::ShadowConfig{}; // O on a scene without a shadows block: the defaults
 }
 
 void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config, InputSink* sink) {

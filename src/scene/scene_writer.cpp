@@ -87,6 +87,13 @@ std::string write_scene_json(const SceneConfig& config, const std::filesystem::p
     out["shading"] = config.shading == Shading::Blinn ? "blinn" : "phong";
     out["light_cubes"] = config.light_cubes;
     out["light_cube_size"] = config.light_cube_size;
+    out["shadows"] = nullptr; // written either way: a file without the block has none
+    if (config.shadows) {
+        const ShadowConfig& shadows = *config.shadows;
+        out["shadows"] = {{"directional", shadows.directional}, {"spot", shadows.spot},
+                          {"map_size", shadows.map_size},       {"filter_radius", shadows.filter_radius},
+                          {"bias", shadows.bias},               {"normal_offset", shadows.normal_offset}};
+    }
     // Vectors on one line each: [x, y, z].
     static const std::regex vector(R"(\[\s+(-?[0-9.e+-]+),\s+(-?[0-9.e+-]+),\s+(-?[0-9.e+-]+)\s+\])");
     return std::regex_replace(out.dump(2), vector, "[$1, $2, $3]") + "\n";

@@ -18,6 +18,7 @@ using namespace gpu;
 // Reflection names (block instance.member) -> C++ offsets.
 const std::map<std::string, size_t>& expected_offsets() {
     constexpr size_t lights = offsetof(PointLightsBlock, lights);
+    constexpr size_t views = offsetof(ShadowBlock, views);
     static const std::map<std::string, size_t> offsets = {
         {"camera.view", offsetof(CameraBlock, view)},
         {"camera.projection", offsetof(CameraBlock, projection)},
@@ -49,6 +50,9 @@ const std::map<std::string, size_t>& expected_offsets() {
         {"material.shininess_override", offsetof(MaterialBlock, shininess_override)},
         {"material.shininess", offsetof(MaterialBlock, shininess)},
         {"material.uv_transform", offsetof(MaterialBlock, uv_transform)},
+        {"shadow.views.view_projection", views + offsetof(ShadowView, view_projection)},
+        {"shadow.views.texel", views + offsetof(ShadowView, texel)},
+        {"shadow.pcf", offsetof(ShadowBlock, pcf)},
         {"draw.model", offsetof(DrawPush, model)},
         {"draw.normal_matrix", offsetof(DrawPush, normal_matrix)},
         {"cube.model", offsetof(CubePush, model)},
@@ -61,7 +65,7 @@ const std::map<std::string, size_t> block_sizes = {
     {"CameraUbo", sizeof(CameraBlock)},      {"DirectionalUbo", sizeof(DirectionalBlock)},
     {"PointsUbo", sizeof(PointLightsBlock)}, {"SpotUbo", sizeof(SpotBlock)},
     {"MaterialUbo", sizeof(MaterialBlock)},  {"DrawPushBlock", sizeof(DrawPush)},
-    {"CubePushBlock", sizeof(CubePush)}};
+    {"CubePushBlock", sizeof(CubePush)},    {"ShadowUbo", sizeof(ShadowBlock)}};
 
 std::string reflect(const std::string& shader) {
     std::string command = std::string(VKPHONG_GLSLANG) + " -V --target-env vulkan1.3 -q -o /dev/null -I" +
