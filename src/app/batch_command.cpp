@@ -72,6 +72,13 @@ public:
     // kept the model the job before it had loaded.
     bool run(const BatchJob& job, Progress& progress) {
         FrameOutput output(job.options.output, job.options.frames, "output");
+        // Another sample count needs other pipelines and targets: a new session, which uploads
+        // the model again (the held one gave its pixels to the old session's GPU).
+        const uint32_t samples = job.options.samples == 0 ? 1 : job.options.samples;
+        if (session_ && uint32_t(session_->samples()) != samples) {
+            session_.reset();
+            held_.reset();
+        }
         std::optional<ModelKey> key;
         scene::LoadOptions load_options;
         bool reused = false;

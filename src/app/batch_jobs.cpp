@@ -1,5 +1,6 @@
 #include "app/batch_jobs.h"
 
+#include <bit>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -113,13 +114,20 @@ const std::map<std::string, FieldReader>& job_fields() {
                                   BatchJob& job) { job.options.recompute_tangents = bool_field(v, w, p); }},
         {"allow_external_uris", [](const json& v, const Where& w, const std::string& p,
                                    BatchJob& job) { job.options.allow_external_uris = bool_field(v, w, p); }},
-        // MSAA is not in render yet: the field is part of the format, and only 1 is accepted.
         {"samples",
          [](const json& v, const Where& w, const std::string& p, BatchJob& job) {
-             job.samples = count_field(v, w, p, 1, 64);
-             if (job.samples != 1)
-                 w.fail(p, "only 1 is supported (this build has no multisampling)");
+             job.options.samples = count_field(v, w, p, 1, 8);
+             if (std::popcount(job.options.samples) != 1)
+                 w.fail(p, "must be 1, 2, 4 or 8");
          }},
+        {"shadows",
+         [](const json& v, const Where& w, const std::string& p, BatchJob& job) {
+             job.options.shadows = string_field(v, w, p);
+             if (job.options.shadows != "on" && job.options.shadows != "off")
+                 w.fail(p, "must be \"on\" or \"off\"");
+         }},
+        {"animation", [](const json& v, const Where& w, const std::string& p,
+                         BatchJob& job) { job.options.animation = string_field(v, w, p); }},
     };
     return fields;
 }

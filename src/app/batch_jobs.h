@@ -14,7 +14,6 @@ namespace app {
 struct BatchJob {
     SceneOptions options; // model and scene resolved against the job file's folder, output against
                           // the output folder
-    uint32_t samples = 1;
 };
 
 // `base`: the batch command's own options (device, validation, ...) every job starts from.

@@ -39,7 +39,7 @@ endfunction()
 vkphong_bad_batch_test(bad_version "bad_version.json: version: must be 1")
 vkphong_bad_batch_test(unknown_key "unknown_key.json: jobs[0].colour: unknown key")
 vkphong_bad_batch_test(bad_size "bad_size.json: defaults.size: 0x0 is out of range (1x1 to 16384x16384)")
-vkphong_bad_batch_test(samples "samples.json: jobs[0].samples: only 1 is supported (this build has no multisampling)")
+vkphong_bad_batch_test(samples "samples.json: jobs[0].samples: must be 1, 2, 4 or 8")
 vkphong_bad_batch_test(same_output "same_output.json: jobs[1].output: the same as jobs[0]'s")
 vkphong_bad_batch_test(no_pattern
   "no_pattern.json: jobs[0].output: with --frames 2 the path needs one %d-style frame number, e.g. out_%04d.png")

@@ -1,7 +1,8 @@
 # `vkphong batch` writes each job's output byte for byte as `vkphong render` does for the same
 # settings (tests/data/batch/jobs.json; the render arguments of each job are listed below). The
 # jobs reuse a model (quad/lit then quad/normals), change the shininess override on it (quad/shiny:
-# the model is loaded again) and change size and model between jobs.
+# the model is loaded again), change size and model between jobs, and change the sample count
+# (default/msaa4: a new session, then back to one sample).
 #
 #   cmake -DVKPHONG_EXE=<vkphong> -DSOURCE_DIR=<repo> -DWORK_DIR=<dir> -P tests/tools/batch_matches_render.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -11,7 +12,7 @@ set(data ${SOURCE_DIR}/tests/data)
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${VKPHONG_EXE} batch ${data}/batch/jobs.json --output-dir ${WORK_DIR}/batch --validation
                 RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT code STREQUAL "0" OR NOT out MATCHES "\n8 jobs: 8 ok, 0 failed, 0 skipped, ")
+if(NOT code STREQUAL "0" OR NOT out MATCHES "\n9 jobs: 9 ok, 0 failed, 0 skipped, ")
   message(FATAL_ERROR "batch failed (exit ${code})\n${out}${err}")
 endif()
 fail_on_validation_messages("${out}${err}" "batch")
@@ -25,6 +26,7 @@ set(jobs
   "quad/normals.png|${data}/golden_models/mr_normal_quad.gltf --debug normals --size 64x64"
   "quad/shiny.png|${data}/golden_models/mr_normal_quad.gltf --scene ${data}/batch/shiny.scene.json --size 96x54"
   "double/behind.png|${data}/golden_models/double_sided.gltf --scene ${data}/golden_models/behind.scene.json --size 96x54"
+  "default/msaa4.png|--size 96x54 --samples 4 --shadows off"
   "default/lights.png|--size 96x54 --lights dir,spot")
 foreach(job IN LISTS jobs)
   string(FIND "${job}" "|" bar)
