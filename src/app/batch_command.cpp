@@ -95,14 +95,14 @@ public:
                 }
                 scene_->model = {}; // the last model's CPU side goes before the next one loads
             }
-            return load_model_with_warnings(path, load, timings);
+            return scene::load_model(path, load, timings);
         };
         auto next = std::make_unique<LoadedScene>(load_scene(job.options, source));
         if (reused && next->config.shininess != last_shininess_) {
             // Another material.shininess override needs another GPU model, and the held CPU model
             // gave its pixels to the GPU: load the file again.
             reused = false;
-            next->model = load_model_with_warnings(key->path, load_options, &next->load_timings);
+            next->model = scene::load_model(key->path, load_options, &next->load_timings);
         }
         const fs::path folder = fs::path(output.path(0)).parent_path();
         if (!folder.empty())

@@ -114,16 +114,9 @@ VkExtent2D parse_size(const std::string& text) {
     return {width, height};
 }
 
-scene::Model load_model_with_warnings(const std::filesystem::path& path, const scene::LoadOptions& options,
-                                      scene::LoadTimings* timings) {
-    scene::Model model = scene::load_model(path, options, timings);
-    for (const std::string& warning : model.warnings)
-        std::cerr << "warning: " << warning << "\n";
-    return model;
-}
-
 LoadedScene load_scene(const SceneOptions& options) {
-    return load_scene(options, load_model_with_warnings);
+    return load_scene(options, [](const std::filesystem::path& path, const scene::LoadOptions& load,
+                                  scene::LoadTimings* timings) { return scene::load_model(path, load, timings); });
 }
 
 LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {

@@ -67,15 +67,11 @@ struct LoadedScene {
 // stderr; throws base::InputError on bad input.
 LoadedScene load_scene(const SceneOptions& options);
 
-// Where load_scene gets the model from: load_model_with_warnings, or (batch) the model a job before
-// already loaded.
+// Where load_scene gets the model from: scene::load_model (which prints the warnings), or (batch)
+// the model a job before already loaded.
 using ModelSource =
     std::function<scene::Model(const std::filesystem::path&, const scene::LoadOptions&, scene::LoadTimings*)>;
 LoadedScene load_scene(const SceneOptions& options, const ModelSource& source);
-
-// scene::load_model, then its warnings on stderr.
-scene::Model load_model_with_warnings(const std::filesystem::path& path, const scene::LoadOptions& options,
-                                      scene::LoadTimings* timings);
 
 // A --debug view's name; throws base::InputError naming the option.
 scene::DebugView parse_debug_view(const std::string& name);
