@@ -113,14 +113,15 @@ public:
 private:
     void judge_pair(PairResult& result, const fs::path& folder) const {
         image::Rgba8Image a;
-        image::Rgba8Image b;
+        std::optional<image::Rgba8Image> actual; // empty: the same file as `a`'s, byte for byte
         try {
             a = image::read_png(expected_ / result.path);
-            // Most pairs in CI are the same file byte for byte: decode it once.
-            b = same_bytes(expected_ / result.path, actual_ / result.path) ? a : image::read_png(actual_ / result.path);
-            if (a.width != b.width || a.height != b.height)
+            // Most pairs in CI are the same file byte for byte: decode it once and compare it with itself.
+            if (!same_bytes(expected_ / result.path, actual_ / result.path))
+                actual = image::read_png(actual_ / result.path);
+            if (actual && (a.width != actual->width || a.height != actual->height))
                 throw base::InputError("sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                                       " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
+                                       " vs " + std::to_string(actual->width) + "x" + std::to_string(actual->height));
         } catch (const base::InputError& e) {
             result.status = PairResult::Status::Error;
             result.failures.push_back(e.what());
@@ -128,6 +129,7 @@ private:
                 copy_sources({result.path, true, true}, folder);
             return;
         }
+        const image::Rgba8Image& b = actual ? *actual : a;
         result.width = a.width;
         result.height = a.height;
         result.metrics = image::compare_images(a, b, thresholds_.threshold);
