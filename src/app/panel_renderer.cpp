@@ -81,7 +81,8 @@ void ensure_size(const vk::Context& context, vk::Buffer& buffer, VkDeviceSize by
 
 } // namespace
 
-PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format)
+PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
+                             VkFormat depth_format, VkSampleCountFlagBits samples)
     : context_(context), font_(upload_font(context)), sampler_(create_linear_sampler(context.device())),
       set_layout_(vk::create_set_layout(
           context.device(), {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}})),
@@ -96,7 +97,10 @@ PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cach
                               {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
                               {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)}};
     desc.layout = layout_.get();
-    desc.color_format = color_format; // no depth attachment: the panel lies over everything
+    desc.color_format = color_format;
+    desc.depth_format = depth_format;
+    desc.samples = samples;
+    desc.depth_test = false; // the panel lies over everything
     desc.depth_write = false;
     desc.alpha_blend = true;
     pipeline_ = vk::create_graphics_pipeline(context, cache.handle(), desc);
@@ -119,30 +123,11 @@ void PanelRenderer::upload(Geometry& geometry, const ImDrawData& draw_data) {
     }
 }
 
-void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage color_image, VkImageView color_view,
-                           VkExtent2D extent, const ImDrawData& draw_data) {
+void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const ImDrawData& draw_data) {
     if (draw_data.TotalVtxCount == 0)
         return;
     Geometry& geometry = geometry_[slot];
     upload(geometry, draw_data);
-
-    // After the frame's own colour writes (or its resolve), blended over them.
-    vk::transition(cmd, color_image, VK_IMAGE_ASPECT_COLOR_BIT,
-                   {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = color_view;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    vkCmdBeginRendering(cmd, &rendering);
 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
@@ -180,7 +165,6 @@ void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage color_ima
         first_vertex += uint32_t(list.VtxBuffer.Size);
         first_index += uint32_t(list.IdxBuffer.Size);
     }
-    vkCmdEndRendering(cmd);
 }
 
 } // namespace app

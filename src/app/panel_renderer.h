@@ -19,14 +19,17 @@ namespace app {
 
 class PanelRenderer {
 public:
-    // Uploads the current ImGui context's font atlas; draws into single-sampled `color_format` targets.
-    PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format);
+    // Uploads the current ImGui context's font atlas; draws inside the frame's own rendering
+    // (render::Renderer's overlay), so its pipeline has that rendering's colour and depth formats
+    // and sample count. A rendering pass of its own would load and store the whole target again,
+    // which costs lavapipe 15-50 ms a frame at 1280x720 (BENCHMARKS.md, issue 16).
+    PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
+                  VkFormat depth_format, VkSampleCountFlagBits samples);
 
-    // Records the draw data into `color_view` (in COLOR_ATTACHMENT_OPTIMAL after the frame's own
-    // rendering), keeping what is there. `slot` is the frame slot: its vertex buffers are reused
-    // only once the slot's previous frame is done.
-    void record(VkCommandBuffer cmd, uint32_t slot, VkImage color_image, VkImageView color_view, VkExtent2D extent,
-                const ImDrawData& draw_data);
+    // Records the draw data into the rendering begun on `cmd` (of `extent`), blended over what is
+    // drawn, without depth test. `slot` is the frame slot: its vertex buffers are reused only once
+    // the slot's previous frame is done.
+    void record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const ImDrawData& draw_data);
 
 private:
     struct Geometry {

@@ -213,7 +213,8 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
       gpu_model_(std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                     scene_.config.shininess)),
       gpu_times_(context_, stats), animator_(scene_.model.rig, scene_.animations),
-      panel_(window_.get(), context_, cache_, swapchain_.format()) {
+      panel_(window_.get(), context_, cache_, swapchain_.format(), render::Renderer::DEPTH_FORMAT,
+             renderer_.samples()) {
     renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
     for (vk::OwnedSemaphore& semaphore : image_available_)
         semaphore = vk::create_semaphore(context_.device());
@@ -417,9 +418,10 @@ bool Viewer::draw_and_present() {
                                                     float(extent.width) / float(extent.height), state_.debug);
     frame.pose = animator_.at(state_.time);
     render::Target target = attachments_.target(swapchain_.image(index), swapchain_.view(index));
-    renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes);
+    render::Renderer::Overlay panel;
     if (state_.panel)
-        panel_.record(cmd, slot_, target.color_image, target.color_view, extent);
+        panel = [this, extent](VkCommandBuffer panel_cmd) { panel_.record(panel_cmd, slot_, extent); };
+    renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes, panel);
     VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     if (capture) {
         screenshot_.record(cmd, target.color_image);

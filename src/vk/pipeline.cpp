@@ -129,7 +129,7 @@ OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache c
     multisample.rasterizationSamples = desc.samples;
 
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depth.depthTestEnable = VK_TRUE;
+    depth.depthTestEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
     depth.depthWriteEnable = desc.depth_write ? VK_TRUE : VK_FALSE;
     depth.depthCompareOp = VK_COMPARE_OP_LESS;
 

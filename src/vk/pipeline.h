@@ -47,6 +47,7 @@ struct GraphicsPipelineDesc {
     VkFormat color_format = VK_FORMAT_UNDEFINED; // UNDEFINED: depth only (a shadow map)
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
     bool depth_bias = false;  // the depth bias is dynamic state (vkCmdSetDepthBias)
+    bool depth_test = true;   // off: drawn over whatever depth is there (the viewer's panel)
     bool depth_write = true;
     bool alpha_blend = false; // premultiplied-free "over": src alpha, one minus src alpha
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // the target's (MSAA)
