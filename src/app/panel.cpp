@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include <GLFW/glfw3.h>
@@ -134,6 +135,69 @@ void time_section(PanelContext& c) {
     ImGui::SliderFloat("speed", &c.state.time_speed, -4.0f, 4.0f);
 }
 
+// The model's animations in the order `[` / `]` step through them: each one, all of them (when
+// there are several), none.
+void animation_section(PanelContext& c) {
+    const scene::Rig& rig = c.model.rig;
+    std::vector<std::vector<uint32_t>> choices;
+    for (uint32_t i = 0; i < rig.animations.size(); ++i)
+        choices.push_back({i});
+    if (rig.animations.size() > 1)
+        choices.push_back(scene::select_animations(rig, "all"));
+    choices.push_back({});
+    const std::vector<uint32_t>& selected = c.animator.selected();
+    if (ImGui::BeginCombo("animation", scene::selection_name(rig, selected).c_str())) {
+        for (size_t i = 0; i < choices.size(); ++i) {
+            ImGui::PushID(int(i));
+            if (ImGui::Selectable(scene::selection_name(rig, choices[i]).c_str(), choices[i] == selected))
+                c.animator.select(choices[i]);
+            ImGui::PopID();
+        }
+        ImGui::EndCombo();
+    }
+    if (selected.size() == 1)
+        ImGui::Text("%.2f s of %.2f s", animation_clock(rig, selected, c.state.time),
+                    double(rig.animations[selected[0]].duration));
+    else
+        ImGui::Text("scene time %.2f s", c.state.time);
+}
+
+bool has_animations(const PanelContext& c) { return !c.model.rig.animations.empty(); }
+
+// The lights that can cast (scene::ShadowConfig's switches); a new kind of shadow adds a line.
+struct ShadowCaster {
+    const char* label;
+    bool scene::ShadowConfig::*casts;
+};
+const ShadowCaster SHADOW_CASTERS[] = {
+    {"directional casts", &scene::ShadowConfig::directional},
+    {"flashlight casts", &scene::ShadowConfig::spot},
+};
+constexpr uint32_t SHADOW_MAP_SIZES[] = {256, 512, 1024, 2048, 4096, 8192};
+
+void shadows_section(PanelContext& c) {
+    ImGui::Checkbox("shadows (O)", &c.state.shadows);
+    if (!c.state.shadows)
+        return;
+    if (!c.config.shadows)
+        c.config.shadows = scene::ShadowConfig{}; // what O gives a scene without a shadows block
+    scene::ShadowConfig& shadows = *c.config.shadows;
+    for (const ShadowCaster& caster : SHADOW_CASTERS)
+        ImGui::Checkbox(caster.label, &(shadows.*caster.casts));
+    // Changing the size makes new maps (the renderer waits for the frames in flight).
+    if (ImGui::BeginCombo("map size", std::to_string(shadows.map_size).c_str())) {
+        for (uint32_t size : SHADOW_MAP_SIZES) {
+            if (ImGui::Selectable(std::to_string(size).c_str(), size == shadows.map_size))
+                shadows.map_size = size;
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::SliderFloat("filter radius", &shadows.filter_radius, 0.0f, scene::MAX_SHADOW_FILTER_RADIUS,
+                       "%.2f texels");
+    ImGui::SliderFloat("bias", &shadows.bias, 0.0f, 8.0f, "%.2f texels");
+    ImGui::SliderFloat("normal offset", &shadows.normal_offset, 0.0f, 8.0f, "%.2f texels");
+}
+
 void material_section(PanelContext& c) {
     bool override_on = c.config.shininess.has_value();
     if (ImGui::Checkbox("shininess override", &override_on)) {
@@ -164,13 +228,19 @@ void save_section(PanelContext& c) {
 struct Section {
     const char* title;
     void (*draw)(PanelContext&);
-    bool open; // at start
+    bool open;                                    // at start
+    bool (*shown)(const PanelContext&) = nullptr; // null: always
 };
 
 // The panel's sections, top to bottom. A feature with its own knobs adds a line here.
 const Section SECTIONS[] = {
-    {"Stats", stats_section, true},      {"Lights", lights_section, false}, {"Camera", camera_section, false},
-    {"Time", time_section, false},       {"Material", material_section, false},
+    {"Stats", stats_section, true},
+    {"Lights", lights_section, false},
+    {"Camera", camera_section, false},
+    {"Time", time_section, false},
+    {"Animation", animation_section, false, has_animations},
+    {"Material", material_section, false},
+    {"Shadows", shadows_section, false},
     {"Save scene", save_section, false},
 };
 
@@ -191,10 +261,18 @@ void apply_panel_test_edits(PanelContext& c) {
         c.config.spot->cutoff_deg = 20.0f;
         c.config.spot->outer_cutoff_deg = 28.0f;
     }
+    if (c.config.shadows) {
+        c.config.shadows->map_size = 1024;
+        c.config.shadows->filter_radius = 2.0f;
+    }
     c.config.background = {0.2f, 0.15f, 0.1f};
     c.config.shininess = 8.0f;
     c.requests.update_materials = true;
     c.state.shading = scene::Shading::Blinn;
+}
+
+double animation_clock(const scene::Rig& rig, const std::vector<uint32_t>& selected, double seconds) {
+    return selected.size() == 1 ? scene::clip_time(seconds, rig.animations[selected[0]].duration) : seconds;
 }
 
 void PanelStats::add_frame(float ms, std::optional<double> gpu) {
@@ -237,6 +315,8 @@ void Panel::build(PanelContext& context) {
     if (!context.stats.error.empty())
         ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", context.stats.error.c_str());
     for (const Section& section : SECTIONS) {
+        if (section.shown && !section.shown(context))
+            continue;
         if (ImGui::CollapsingHeader(section.title, section.open ? ImGuiTreeNodeFlags_DefaultOpen : 0))
             section.draw(context);
     }

@@ -1,5 +1,5 @@
 // The viewer's panel (Dear ImGui 1.86 with its GLFW backend from libimgui-dev; app/panel_renderer.h
-// draws it): stats, lights, camera, time, material and "Save scene". Each section is one function
+// draws it): stats, lights, camera, time, animation, material, shadows and "Save scene". Each section is one function
 // in panel.cpp, listed in its SECTIONS table; a feature adds its own section there.
 #pragma once
 #include <deque>
@@ -11,6 +11,7 @@
 
 #include "app/panel_renderer.h"
 #include "app/viewer_input.h"
+#include "scene/animation.h"
 #include "scene/model.h"
 #include "scene/scene_config.h"
 #include "vk/context.h"
@@ -43,10 +44,16 @@ struct PanelContext {
     const scene::Model& model;
     const PanelStats& stats;
     PanelRequests& requests;
+    scene::Animator& animator; // which of the model's animations play (as `[` / `]` choose)
 };
 
-// The viewer's --panel-edits-at test hook: changes lights, attenuation, the spot cone, shading and
-// the shininess override through `context`, as the panel's widgets would.
+// The clock a choice of animations shows (the panel, the window title): the one animation
+// playing shows its own looping clock; "all" and "none" the scene's time.
+double animation_clock(const scene::Rig& rig, const std::vector<uint32_t>& selected, double seconds);
+
+// The viewer's --panel-edits-at test hook: changes lights, attenuation, the spot cone, shading,
+// the shadow maps' size and filter and the shininess override through `context`, as the panel's
+// widgets would.
 void apply_panel_test_edits(PanelContext& context);
 
 class Panel : public InputSink {

@@ -343,7 +343,7 @@ void Viewer::open_dropped() {
 void Viewer::build_panel(float dt) {
     panel_stats_.add_frame(dt * 1000.0f, gpu_times_.take_latest());
     PanelRequests requests;
-    PanelContext context{state_, scene_.config, loaded_config_, scene_.model, panel_stats_, requests};
+    PanelContext context{state_, scene_.config, loaded_config_, scene_.model, panel_stats_, requests, animator_};
     if (options_.panel_edits_at && *options_.panel_edits_at == presented_)
         apply_panel_test_edits(context);
     if (state_.panel)
@@ -519,10 +519,8 @@ void Viewer::update_title(float dt) {
     title << std::fixed << title_base_ << " - ";
     const scene::Rig& rig = scene_.model.rig;
     if (!rig.animations.empty()) {
-        // The one animation playing shows its own clock; "all" and "none" the scene's.
         const std::vector<uint32_t>& playing = animator_.selected();
-        const double t = playing.size() == 1 ? scene::clip_time(state_.time, rig.animations[playing[0]].duration)
-                                             : state_.time;
+        const double t = animation_clock(rig, playing, state_.time);
         title << scene::selection_name(rig, playing) << " " << std::setprecision(2) << t << " s - "
               << std::setprecision(1);
     }
