@@ -18,7 +18,7 @@ const char* const VIEWER_CONTROLS_HELP =
     "  Space  pause/resume time      B  Phong/Blinn     N  next debug view     O  shadows on/off\n"
     "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n"
     "  [ / ]  previous / next glTF animation (then all of them, then none)\n"
-    "  G      the panel: stats, lights, camera, time, material, Save scene\n"
+    "  G      the panel: stats, lights, camera, time, animation, material, shadows, Save scene\n"
     "  drop a .gltf, .glb or .obj file onto the window to open it\n"
     "  Ctrl+R recompile the shaders from --shader-dir (a failed compile keeps the running ones)\n";
 
