@@ -8,6 +8,9 @@ file(MAKE_DIRECTORY ${PANEL_OUT})
 add_test(NAME view.panel_only_in_its_rectangle
   COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DCHECK=$<TARGET_FILE:panel_rect_check> -DOUT=${PANEL_OUT}/rect
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/panel_check.cmake)
+add_test(NAME view.panel_only_in_its_rectangle_1_sample
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DCHECK=$<TARGET_FILE:panel_rect_check>
+          -DOUT=${PANEL_OUT}/rect_1 -DSAMPLES=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/panel_check.cmake)
 # The test edits (lights, attenuation, spot cone, background, shininess, Blinn) after frame 1, saved
 # after frame 3; the last frame must match the headless render of the saved file, and not the plain one.
 add_test(NAME view.save_scene_round_trip
@@ -25,5 +28,6 @@ add_test(NAME view.drop_bad_file_keeps_model
           "-DVIEW_ARGS=--drop-at=2:${CMAKE_SOURCE_DIR}/README.md"
           "-DEXPECT_STDERR=error: [^\n]*README.md[^\n]*keeping the previous scene"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
-set_tests_properties(view.panel_only_in_its_rectangle view.save_scene_round_trip view.drop_opens_model
+set_tests_properties(view.panel_only_in_its_rectangle view.panel_only_in_its_rectangle_1_sample
+                     view.save_scene_round_trip view.drop_opens_model
                      view.drop_bad_file_keeps_model PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)

@@ -1,13 +1,18 @@
 # The panel is drawn: the viewer's screenshot with it differs from one without it only inside the
 # rectangle the viewer reports for it ("panel rectangle X,Y WxH"), and there on at least 10% of the
-# pixels. Both at 640x480 and a frozen time, validation on.
-#   cmake -DVKPHONG=<exe> -DCHECK=<panel_rect_check> -DOUT=<prefix> -P panel_check.cmake
+# pixels. Both at 640x480 and a frozen time, validation on; SAMPLES (optional) is passed as
+# --samples (the panel is drawn inside the frame's rendering, at its sample count).
+#   cmake -DVKPHONG=<exe> -DCHECK=<panel_rect_check> -DOUT=<prefix> [-DSAMPLES=N] -P panel_check.cmake
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
 
+set(samples_args)
+if(DEFINED SAMPLES)
+  set(samples_args --samples ${SAMPLES})
+endif()
 foreach(panel on off)
   execute_process(COMMAND xvfb-run -a "${VKPHONG}" view --validation --size 640x480 --time 2 --frames 4
-                          --panel ${panel} --screenshot "${OUT}_${panel}.png"
+                          ${samples_args} --panel ${panel} --screenshot "${OUT}_${panel}.png"
                   RESULT_VARIABLE code OUTPUT_VARIABLE out_${panel} ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "view --panel ${panel} exited ${code}:\n${out_${panel}}${err}")
