@@ -95,6 +95,9 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     result["driver"] = session.context().driver_info;
     result["samples"] = session.samples();
     result["upload_ms"] = session.timings().upload.upload_ms;
+    const render::UploadSplit& split = session.timings().upload.images;
+    result["upload_images_ms"] = {{"fill", {{"wall", split.fill_ms}, {"cpu", split.fill_cpu_ms}}},
+                                  {"copy", {{"wall", split.copy_ms}, {"cpu", split.copy_cpu_ms}}}};
     result["device_setup_ms"] = stages.find("device")->wall_ms();
     result["pipelines_ms"] = pipeline_json(session, scene);
 

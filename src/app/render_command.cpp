@@ -32,11 +32,13 @@ int run_render(const RenderOptions& render) {
     StageLog stages;
     StartedScene started = start_scene(options, stages); // the device is made while the model loads
     LoadedScene& scene = started.scene;
+    render::UploadSplit upload_split;
 
     {
         StageLog::Mark stage_start = stages.mark();
         HeadlessSession session(scene, std::move(started.context));
         stages.end("session", stage_start);
+        upload_split = session.timings().upload.images;
         stage_start = stages.mark();
         base::DeferStop defer; // SIGINT/SIGTERM: finish the frame being drawn and its file, then stop
         Progress progress(range.end - range.begin, !render.quiet);
@@ -49,8 +51,10 @@ int run_render(const RenderOptions& render) {
         progress.finish();
         output.finish();
     }
-    if (options.verbose)
+    if (options.verbose) {
         stages.print(std::cerr);
+        print_upload_split(std::cerr, upload_split);
+    }
     return exit_code_after_validation();
 }
 

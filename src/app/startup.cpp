@@ -4,18 +4,11 @@
 #include <iomanip>
 #include <iostream>
 
-#include <time.h>
+#include "base/cpu_time.h"
 
 namespace app {
-namespace {
 
-double cpu_ms(clockid_t clock) {
-    timespec time{};
-    clock_gettime(clock, &time);
-    return double(time.tv_sec) * 1e3 + double(time.tv_nsec) / 1e6;
-}
-
-} // namespace
+using base::cpu_ms;
 
 StageLog::StageLog() : start_(std::chrono::steady_clock::now()) {}
 
@@ -64,6 +57,13 @@ void StageLog::print(std::ostream& out) const {
             << s.wall_ms() << " ms, CPU " << s.cpu_ms << " ms)\n";
     out << "stages load and device overlapped " << overlap_ms("load", "device") << " ms\n";
     out << std::defaultfloat;
+}
+
+void print_upload_split(std::ostream& out, const render::UploadSplit& split) {
+    out << std::fixed << std::setprecision(1) << "upload images: fill staging " << split.fill_ms << " ms (CPU "
+        << split.fill_cpu_ms << " ms), buffer-to-image copies " << split.copy_ms << " ms (CPU "
+        << split.copy_cpu_ms << " ms)\n"
+        << std::defaultfloat;
 }
 
 DeviceStart::DeviceStart(vk::ContextOptions options, StageLog& log) : log_(log) {

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/scene_options.h"
+#include "render/image_upload.h"
 #include "vk/context.h"
 
 namespace app {
@@ -53,6 +54,10 @@ private:
     std::chrono::steady_clock::time_point start_;
     std::vector<StageTime> stages_;
 };
+
+// "upload images: fill staging W ms (CPU C ms), buffer-to-image copies W ms (CPU C ms)", the
+// images' part of stage "session" (-v).
+void print_upload_split(std::ostream& out, const render::UploadSplit& split);
 
 // A Vulkan context being made on a thread of its own (stage "device"). Destroying a DeviceStart
 // whose get() was never called (the load failed first) waits for the context, destroys it and

@@ -87,7 +87,7 @@ GpuModel::GpuModel(const vk::Context& context, scene::Model& model, VkDescriptor
     : context_(context) {
     auto start = std::chrono::steady_clock::now();
     upload_geometry(model);
-    upload_images(model);
+    upload_images(model, timings ? &timings->images : nullptr);
     create_material_sets(model, material_layout, shininess_override);
     if (timings)
         timings->upload_ms =
@@ -147,7 +147,7 @@ GpuModel::ImageKey GpuModel::image_key(const scene::Model& model, const scene::M
     return {image_of(slot.ref), ImageKey::SINGLE, slot.srgb};
 }
 
-void GpuModel::upload_images(scene::Model& model) {
+void GpuModel::upload_images(scene::Model& model, UploadSplit* split) {
     // What the materials sample; each image's CPU pixels go once its last upload is done, so that
     // the CPU and GPU copies of all images never coexist.
     std::set<ImageKey> uploads;
@@ -169,7 +169,7 @@ void GpuModel::upload_images(scene::Model& model) {
                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     // A reader of the stream upload_levels asks for: level 0 from `level0`, the rest from `mips`.
-    auto stream = [](const std::vector<uint8_t>& level0, const std::vector<uint8_t>& mips) {
+    auto stream = [](const base::PixelBytes& level0, const base::PixelBytes& mips) {
         return [&level0, &mips](size_t offset) {
             return offset < level0.size() ? level0.data() + offset : mips.data() + (offset - level0.size());
         };
@@ -185,22 +185,25 @@ void GpuModel::upload_images(scene::Model& model) {
 
     for (const ImageKey& key : uploads) {
         scene::Image& source = model.images[key.image];
-        const std::vector<uint8_t>& mips = key.srgb ? source.srgb_mips : source.linear_mips;
+        const base::PixelBytes& mips = key.srgb ? source.srgb_mips : source.linear_mips;
         VkExtent2D extent{source.width, source.height};
         vk::ImageDesc desc{extent, key.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, usage,
                            VK_IMAGE_ASPECT_COLOR_BIT, mips.empty() ? 1 : vk::full_mip_count(extent)};
         auto [it, inserted] = images_.emplace(key, vk::Image(context_, desc));
         auto at = stream(source.rgba, mips);
         if (key.packed_with == ImageKey::SINGLE) {
-            upload_levels(context_, staging, it->second, [&](uint8_t* out, size_t offset, size_t bytes) {
-                std::memcpy(out, at(offset), bytes);
-            });
+            upload_levels(
+                context_, staging, it->second,
+                [&](uint8_t* out, size_t offset, size_t bytes) { std::memcpy(out, at(offset), bytes); }, split);
         } else {
             const scene::Image& mr = model.images[key.packed_with];
             auto mr_at = stream(mr.rgba, mr.linear_mips);
-            upload_levels(context_, staging, it->second, [&](uint8_t* out, size_t offset, size_t bytes) {
-                pack_normal_with_metallic_roughness(out, at(offset), mr_at(offset), bytes / 4);
-            });
+            upload_levels(
+                context_, staging, it->second,
+                [&](uint8_t* out, size_t offset, size_t bytes) {
+                    pack_normal_with_metallic_roughness(out, at(offset), mr_at(offset), bytes / 4);
+                },
+                split);
         }
 
         for (uint32_t index : {key.image, key.packed_with}) {
@@ -208,9 +211,9 @@ void GpuModel::upload_images(scene::Model& model) {
                 continue;
             // The GPU has every copy it needs: the CPU one is not needed again.
             scene::Image& done = model.images[index];
-            std::vector<uint8_t>().swap(done.rgba);
-            std::vector<uint8_t>().swap(done.srgb_mips);
-            std::vector<uint8_t>().swap(done.linear_mips);
+            base::PixelBytes().swap(done.rgba);
+            base::PixelBytes().swap(done.srgb_mips);
+            base::PixelBytes().swap(done.linear_mips);
         }
     }
 }

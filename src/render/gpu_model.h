@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "interface.h"
+#include "render/image_upload.h"
 #include "scene/model.h"
 #include "vk/context.h"
 #include "vk/owned.h"
@@ -24,6 +25,7 @@ struct GpuMaterial {
 
 struct UploadTimings {
     double upload_ms = 0; // staging copies and mip generation, until the GPU has finished
+    UploadSplit images;   // the images' part of it
 };
 
 class GpuModel {
@@ -66,7 +68,7 @@ private:
                               const MaterialSlot& slot);
     VkSampler sampler_for(const scene::Sampler& sampler);
     void upload_geometry(const scene::Model& model);
-    void upload_images(scene::Model& model);
+    void upload_images(scene::Model& model, UploadSplit* split);
     void create_material_sets(const scene::Model& model, VkDescriptorSetLayout layout,
                               std::optional<float> shininess_override);
 

@@ -1,14 +1,41 @@
 #include "render/image_upload.h"
 
 #include <algorithm>
+#include <chrono>
 #include <vector>
 
+#include "base/cpu_time.h"
 #include "scene/mipmaps.h"
 
 namespace render {
+namespace {
+
+// Adds the wall and process CPU time since its creation to two counters when it goes.
+class SplitTimer {
+public:
+    SplitTimer(double* wall_ms, double* cpu_ms)
+        : wall_ms_(wall_ms), cpu_ms_(cpu_ms), wall_start_(std::chrono::steady_clock::now()),
+          cpu_start_(wall_ms ? base::cpu_ms(CLOCK_PROCESS_CPUTIME_ID) : 0) {}
+    ~SplitTimer() {
+        if (!wall_ms_)
+            return;
+        *wall_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start_).count();
+        *cpu_ms_ += base::cpu_ms(CLOCK_PROCESS_CPUTIME_ID) - cpu_start_;
+    }
+    SplitTimer(const SplitTimer&) = delete;
+    SplitTimer& operator=(const SplitTimer&) = delete;
+
+private:
+    double* wall_ms_;
+    double* cpu_ms_;
+    std::chrono::steady_clock::time_point wall_start_;
+    double cpu_start_;
+};
+
+} // namespace
 
 void upload_levels(const vk::Context& context, const vk::Buffer& staging, const vk::Image& target,
-                   const LevelReader& read) {
+                   const LevelReader& read, UploadSplit* split) {
     const vk::ImageDesc& desc = target.desc();
     VkImage image = target.handle();
     auto* mapped = static_cast<uint8_t*>(staging.mapped());
@@ -16,6 +43,7 @@ void upload_levels(const vk::Context& context, const vk::Buffer& staging, const 
     VkDeviceSize used = 0;
     bool first = true;
     auto flush = [&](bool last) {
+        SplitTimer timer(split ? &split->copy_ms : nullptr, split ? &split->copy_cpu_ms : nullptr);
         context.submit_once([&](VkCommandBuffer cmd) {
             // The first band starts the image's life as a copy destination; later ones wait for the
             // copies before them (write after write to the same image).
@@ -51,7 +79,10 @@ void upload_levels(const vk::Context& context, const vk::Buffer& staging, const 
             uint32_t rows =
                 uint32_t(std::min<VkDeviceSize>(height - row, (staging.size() - used) / row_bytes));
             VkDeviceSize bytes = rows * row_bytes;
-            read(mapped + used, stream_offset, size_t(bytes));
+            {
+                SplitTimer timer(split ? &split->fill_ms : nullptr, split ? &split->fill_cpu_ms : nullptr);
+                read(mapped + used, stream_offset, size_t(bytes));
+            }
             VkBufferImageCopy copy{};
             copy.bufferOffset = used;
             copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};

@@ -88,16 +88,16 @@ void fill_fallback(Image& image, bool normal_map) {
     image.source = "fallback";
     // A flat tangent-space normal for normal maps; white (the factor alone) for colour maps.
     image.rgba =
-        normal_map ? std::vector<uint8_t>{128, 128, 255, 255} : std::vector<uint8_t>{255, 255, 255, 255};
+        normal_map ? base::PixelBytes{128, 128, 255, 255} : base::PixelBytes{255, 255, 255, 255};
 }
 
 // Decodes into image.rgba at the size its header gave; false (and no pixels) when that fails.
 bool decode_one(const EncodedImage& encoded, const image::TextureHeader& header, Image& image) {
-    image.rgba.resize(size_t(header.width) * header.height * 4);
+    image.rgba.resize(size_t(header.width) * header.height * 4); // uninitialised: the decoder writes all
     if (image::decode_texture(encoded.bytes, header, image.rgba)) {
         return true;
     }
-    std::vector<uint8_t>().swap(image.rgba);
+    base::PixelBytes().swap(image.rgba);
     return false;
 }
 

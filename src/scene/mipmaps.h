@@ -2,7 +2,9 @@
 // plain copy: on lavapipe a GPU blit chain costs more than the decode itself.
 #pragma once
 #include <cstdint>
-#include <vector>
+#include <span>
+
+#include "base/pixel_bytes.h"
 
 namespace scene {
 
@@ -15,7 +17,6 @@ inline uint32_t mip_size(uint32_t size, uint32_t level) {
 // area average of the level-above texels it covers (2x2 for even sides, up to 3x3 for odd ones);
 // with `srgb` the colour channels
 // are averaged in linear light, as a sampler's sRGB decode expects. Alpha is always linear.
-std::vector<uint8_t> build_mip_chain(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height,
-                                     bool srgb);
+base::PixelBytes build_mip_chain(std::span<const uint8_t> rgba, uint32_t width, uint32_t height, bool srgb);
 
 } // namespace scene

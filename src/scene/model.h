@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "base/pixel_bytes.h"
 #include "scene/animation.h"
 
 namespace scene {
@@ -41,12 +42,12 @@ struct Image {
     std::string source; // "file foo.png", "data: URI", "bufferView 3", "fallback"
     uint32_t width = 1;
     uint32_t height = 1;
-    std::vector<uint8_t> rgba; // width * height * 4 bytes
+    base::PixelBytes rgba; // width * height * 4 bytes
     bool used_as_srgb = false;
     bool used_as_linear = false;
     // Mip levels 1..N for each use, built with the decode (scene/mipmaps.h); empty when unused.
-    std::vector<uint8_t> srgb_mips;
-    std::vector<uint8_t> linear_mips;
+    base::PixelBytes srgb_mips;
+    base::PixelBytes linear_mips;
 };
 
 struct Texture {

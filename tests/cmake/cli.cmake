@@ -51,7 +51,7 @@ vkphong_cli_failure(missing_model_and_device 2 "missing.gltf"
 # the overlap of load and device.
 add_test(NAME cli.verbose_stages
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
-          "-DEXPECT_STDERR=^Vulkan devices:\n.*using .*\nstage load: 0[.][0-9] to [0-9.]+ ms [(]wall [0-9.]+ ms, CPU [0-9.]+ ms[)]\n.*stage device: .*stage session: .*stage first_frame: .*stages load and device overlapped [0-9.]+ ms\n$"
+          "-DEXPECT_STDERR=^Vulkan devices:\n.*using .*\nstage load: 0[.][0-9] to [0-9.]+ ms [(]wall [0-9.]+ ms, CPU [0-9.]+ ms[)]\n.*stage device: .*stage session: .*stage first_frame: .*stages load and device overlapped [0-9.]+ ms\nupload images: fill staging [0-9.]+ ms [(]CPU [0-9.]+ ms[)], buffer-to-image copies [0-9.]+ ms [(]CPU [0-9.]+ ms[)]\n$"
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 64x64 -v --validation -o ${CLI_OUT}/verbose_stages.png)
 
 add_test(NAME cli.version

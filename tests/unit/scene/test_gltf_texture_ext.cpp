@@ -55,6 +55,10 @@ protected:
     static json basisu_doc(const json& texture) { return doc(texture, "pic.ktx2", "KHR_texture_basisu"); }
 
     static const scene::Image& shown(const scene::Model& m) { return m.images[m.textures.at(0).image]; }
+    static std::vector<uint8_t> shown_pixels(const scene::Model& m) {
+        const base::PixelBytes& rgba = shown(m).rgba;
+        return {rgba.begin(), rgba.end()};
+    }
     static std::vector<uint8_t> white() { return {255, 255, 255, 255}; }
 };
 
@@ -63,7 +67,7 @@ TEST_F(TextureExtensions, WebpIsPreferredToTheFallbackSource) {
     scene::Model m = scene::load_gltf(write_json("m.gltf", webp_doc(texture)), {});
     EXPECT_EQ(m.textures.at(0).image, 1u);
     EXPECT_EQ(shown(m).width, 16u);
-    EXPECT_EQ(shown(m).rgba, webp_pixels);
+    EXPECT_EQ(shown_pixels(m), webp_pixels);
     EXPECT_TRUE(m.warnings.empty());
 }
 
@@ -74,7 +78,7 @@ TEST_F(TextureExtensions, WebpWithoutFallbackSource) {
     gltf["images"][1]["mimeType"] = "image/webp";
     gltf["extensionsRequired"] = {"EXT_texture_webp"};
     scene::Model m = scene::load_gltf(write_json("m.gltf", gltf), {});
-    EXPECT_EQ(shown(m).rgba, webp_pixels);
+    EXPECT_EQ(shown_pixels(m), webp_pixels);
 }
 
 // The header still reads (16x16), the pixels do not: the neutral image, with a warning.
@@ -86,7 +90,7 @@ TEST_F(TextureExtensions, TruncatedWebpWarnsAndFallsBack) {
     scene::Model m = scene::load_gltf(write_json("m.gltf", webp_doc(texture, "cut.webp")), {});
     EXPECT_EQ(m.warnings, std::vector<std::string>{
                               "m.gltf: images[1]: 'cut.webp' failed to decode; using a neutral 1x1 image"});
-    EXPECT_EQ(shown(m).rgba, white());
+    EXPECT_EQ(shown_pixels(m), white());
 }
 
 TEST_F(TextureExtensions, HeaderlessWebpWarnsAndFallsBack) {
@@ -99,7 +103,7 @@ TEST_F(TextureExtensions, HeaderlessWebpWarnsAndFallsBack) {
         m.warnings,
         std::vector<std::string>{
             "m.gltf: images[1]: 'bad.webp' is not an image libwebp can read; using a neutral 1x1 image"});
-    EXPECT_EQ(shown(m).rgba, white());
+    EXPECT_EQ(shown_pixels(m), white());
 }
 
 TEST_F(TextureExtensions, WebpSizeIsCheckedBeforeDecoding) {
@@ -123,7 +127,7 @@ TEST_F(TextureExtensions, BasisuUsesTheFallbackSource) {
     gltf["extensionsRequired"] = {"KHR_texture_basisu"};
     scene::Model m = scene::load_gltf(write_json("m.gltf", gltf), {});
     EXPECT_EQ(m.textures.at(0).image, 0u);
-    EXPECT_EQ(shown(m).rgba, png_pixels);
+    EXPECT_EQ(shown_pixels(m), png_pixels);
     EXPECT_TRUE(m.warnings.empty());
 }
 
@@ -134,7 +138,7 @@ TEST_F(TextureExtensions, BasisuWithoutFallbackWarnsWhenOnlyUsed) {
               std::vector<std::string>{"m.gltf: images[1]: 'pic.ktx2' is a KTX2 image "
                                        "(KHR_texture_basisu), which cannot be decoded here; using a "
                                        "neutral 1x1 image"});
-    EXPECT_EQ(shown(m).rgba, white());
+    EXPECT_EQ(shown_pixels(m), white());
 }
 
 TEST_F(TextureExtensions, BasisuWithoutFallbackIsRefusedWhenRequired) {

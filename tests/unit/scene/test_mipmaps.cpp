@@ -17,7 +17,7 @@ TEST(Mipmaps, ChainHoldsEveryLevelDownToOnePixel) {
 TEST(Mipmaps, LinearDataIsBoxAveragedWithRounding) {
     // 2x2: red channel 0, 10, 20, 31 -> 61 / 4 = 15.25 -> 15; alpha 255 everywhere.
     std::vector<uint8_t> image = {0, 0, 0, 255, 10, 0, 0, 255, 20, 0, 0, 255, 31, 0, 0, 255};
-    std::vector<uint8_t> chain = scene::build_mip_chain(image, 2, 2, false);
+    base::PixelBytes chain = scene::build_mip_chain(image, 2, 2, false);
     ASSERT_EQ(chain.size(), 4u);
     EXPECT_EQ(chain[0], 15);
     EXPECT_EQ(chain[3], 255);
@@ -26,8 +26,8 @@ TEST(Mipmaps, LinearDataIsBoxAveragedWithRounding) {
 TEST(Mipmaps, SrgbDataIsAveragedInLinearLight) {
     // Black and white texels average to linear 0.5, which is sRGB code 188, not 128.
     std::vector<uint8_t> image = {0, 0, 0, 0, 255, 255, 255, 255, 0, 0, 0, 0, 255, 255, 255, 255};
-    std::vector<uint8_t> srgb = scene::build_mip_chain(image, 2, 2, true);
-    std::vector<uint8_t> linear = scene::build_mip_chain(image, 2, 2, false);
+    base::PixelBytes srgb = scene::build_mip_chain(image, 2, 2, true);
+    base::PixelBytes linear = scene::build_mip_chain(image, 2, 2, false);
     EXPECT_EQ(srgb[0], 188);
     EXPECT_EQ(srgb[3], 128); // alpha stays linear
     EXPECT_EQ(linear[0], 128);
@@ -36,7 +36,7 @@ TEST(Mipmaps, SrgbDataIsAveragedInLinearLight) {
 // An odd side keeps every texel: 3x1 -> 1x1 weighs the three texels by 1/3 each.
 TEST(Mipmaps, OddSidesAverageEveryTexel) {
     std::vector<uint8_t> image = {0, 0, 0, 255, 30, 0, 0, 255, 90, 0, 0, 255};
-    std::vector<uint8_t> chain = scene::build_mip_chain(image, 3, 1, false);
+    base::PixelBytes chain = scene::build_mip_chain(image, 3, 1, false);
     ASSERT_EQ(chain.size(), 4u);
     EXPECT_EQ(chain[0], 40);
 }

@@ -167,7 +167,7 @@ TEST_F(ObjLoader, MissingMapsAndMtlAreWarningsWithFallbacks) {
                           "newmtl a\nmap_Kd nowhere.png\nmap_Bump ../outside.png\n");
     ASSERT_EQ(m.images.size(), 2u);
     EXPECT_EQ(m.images[0].source, "fallback");
-    EXPECT_EQ(m.images[1].rgba, (std::vector<uint8_t>{128, 128, 255, 255})); // flat normal
+    EXPECT_EQ(m.images[1].rgba, (base::PixelBytes{128, 128, 255, 255})); // flat normal
     EXPECT_TRUE(has_warning(m, "m.mtl: material 'a': map_Kd: cannot read 'nowhere.png'; using a neutral 1x1 image"));
     EXPECT_TRUE(has_warning(m, "m.mtl: material 'a': map_Bump: '../outside.png' is outside the model's folder"));
 
