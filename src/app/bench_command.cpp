@@ -104,7 +104,7 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     result["first_frame_ms"] = stages.stages().back().wall_ms();
     result["draw_calls"] = stats.draw_calls;
 
-    std::vector<double> wall, gpu, animation;
+    std::vector<double> wall, gpu, animation, morph;
     for (uint32_t i = 0; i < options.warmup + options.frames; ++i) {
         auto start = Clock::now();
         session.draw(options.scene.time + i / options.scene.fps, false);
@@ -112,6 +112,7 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
             continue;
         wall.push_back(ms_since(start));
         animation.push_back(session.timings().animation_ms);
+        morph.push_back(session.timings().morph_ms);
         if (auto gpu_ms = session.last_gpu_ms())
             gpu.push_back(*gpu_ms);
     }
@@ -129,6 +130,8 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     result["frame_ms"] = {{"wall", summarise(wall)}, {"gpu", summarise(gpu)}};
     // CPU time of each frame's pose (animation sampling and node matrices), inside the wall time.
     result["animation_ms"] = summarise(animation);
+    // CPU time of each frame's morph target blend (0 where the weights did not change), inside the wall time.
+    result["morph_ms"] = summarise(morph);
 
     auto start = Clock::now();
     session.draw(options.scene.time, true);

@@ -72,6 +72,7 @@ render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
         vkCmdBeginQuery(cmd, statistics_.get(), 0, 0);
     }
     render::DrawStats stats = renderer_.record(cmd, 0, target_->target(), state, scene_->config.light_cubes);
+    timings_.morph_ms = renderer_.morph_blend_ms();
     if (statistics_)
         vkCmdEndQuery(cmd, statistics_.get(), 0);
     if (read_back)

@@ -20,6 +20,7 @@ struct HeadlessTimings {
     render::UploadTimings upload;
     double pipelines_ms = 0; // creating the pipelines the model needs (from the cache when warm)
     double animation_ms = 0; // the last frame's CPU time evaluating its pose (animations, node matrices)
+    double morph_ms = 0;     // the last frame's CPU time blending morph targets (inside its recording)
 };
 
 class HeadlessSession {

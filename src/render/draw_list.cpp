@@ -18,12 +18,27 @@ gpu::DrawPush draw_push(const glm::mat4& world) {
 
 } // namespace
 
+int32_t bind_vertices(VkCommandBuffer cmd, const VertexSource& source, VertexSource& bound) {
+    if (source.buffer != bound.buffer || source.offset != bound.offset) {
+        vkCmdBindVertexBuffers(cmd, 0, 1, &source.buffer, &source.offset);
+        bound = source;
+    }
+    return source.vertex_offset;
+}
+
 DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
     const std::vector<GpuMaterial>& materials = gpu_model.materials();
+    int32_t morphed = 0; // numbered in model.draws order, as MorphBuffers numbers them
     for (const scene::Draw& draw : model.draws) {
         const scene::Primitive& primitive = model.primitives[draw.primitive];
-        PreparedDraw prepared{draw_push(draw.world), draw.primitive, primitive.material, draw.node, draw.mirrored,
-                              glm::vec3(draw.world * glm::vec4(primitive.bounds.center(), 1.0f))};
+        PreparedDraw prepared{draw_push(draw.world),
+                              draw.primitive,
+                              primitive.material,
+                              draw.node,
+                              draw.mirrored,
+                              glm::vec3(draw.world * glm::vec4(primitive.bounds.center(), 1.0f)),
+                              {gpu_model.vertices().handle(), 0, primitive.vertex_offset},
+                              primitive.morph >= 0 ? morphed++ : -1};
         (materials[primitive.material].alpha_mode == scene::AlphaMode::Blend ? blended_ : opaque_)
             .push_back(prepared);
     }
@@ -42,6 +57,15 @@ void DrawList::place(const scene::Pose& pose, const scene::Model& model) {
             prepared.push = draw_push(world);
             prepared.mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
             prepared.center = glm::vec3(world * glm::vec4(model.primitives[prepared.primitive].bounds.center(), 1.0f));
+        }
+    }
+}
+
+void DrawList::use_morphed_vertices(std::span<const VertexSource> sources) {
+    for (std::vector<PreparedDraw>* list : {&opaque_, &blended_}) {
+        for (PreparedDraw& prepared : *list) {
+            if (prepared.morphed >= 0)
+                prepared.vertices = sources[size_t(prepared.morphed)];
         }
     }
 }

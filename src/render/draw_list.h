@@ -18,6 +18,17 @@ struct DrawStats {
     uint64_t triangles = 0;
 };
 
+// Where a draw's vertices come from: the model's vertex buffer, or for a morphed draw this
+// frame's blend (render/morph_buffers.h), bound at `offset` and drawn with `vertex_offset`.
+struct VertexSource {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceSize offset = 0;
+    int32_t vertex_offset = 0;
+};
+
+// Binds `source` at binding 0 unless `bound` already is it; returns the draw's vertexOffset.
+int32_t bind_vertices(VkCommandBuffer cmd, const VertexSource& source, VertexSource& bound);
+
 struct PreparedDraw {
     gpu::DrawPush push; // model and normal matrices
     uint32_t primitive;
@@ -25,6 +36,8 @@ struct PreparedDraw {
     uint32_t node;      // the glTF node placing it (scene::Draw::node)
     bool mirrored;      // the world matrix flips the winding
     glm::vec3 center;   // world-space centre of the primitive's bounds, for sorting blended draws
+    VertexSource vertices;
+    int32_t morphed;    // its place among the model's morphed draws (render/morph_buffers.h), or -1
 };
 
 class DrawList {
@@ -35,6 +48,8 @@ public:
     // Places every draw by its node's world matrix in `pose` (an animated frame). The rest pose
     // is what the constructor prepared; a draw posed once stays posed until the next call.
     void place(const scene::Pose& pose, const scene::Model& model);
+    // Points every morphed draw at its blend in `sources` (indexed by PreparedDraw::morphed).
+    void use_morphed_vertices(std::span<const VertexSource> sources);
     // The blended draws, farthest centre from `eye` first (sorted in place: no allocation).
     std::span<const PreparedDraw> blended_back_to_front(const glm::vec3& eye);
 

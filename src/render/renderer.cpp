@@ -105,6 +105,7 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model,
     model_ = &model;
     gpu_model_ = &gpu_model;
     draws_.emplace(model, gpu_model);
+    morphs_.emplace(context_, model);
     shadow_maps_.invalidate();
     for (const scene::Draw& draw : model.draws) {
         uint32_t material = model.primitives[draw.primitive].material;
@@ -129,6 +130,11 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
         // may have moved, so its maps are drawn again every frame.
         draws_->place(*state.pose, *model_);
         shadow_maps_.invalidate();
+    }
+    if (!morphs_->empty()) {
+        // Also before the shadow passes. Without a pose the rest weights hold (mesh or node weights).
+        draws_->use_morphed_vertices(
+            morphs_->update(slot, state.pose ? state.pose->weights : model_->rig.rest_weights));
     }
     shadow_maps_.record(cmd, slot, frame.set, state, *model_, *gpu_model_, *draws_, [this] { wait_idle(); });
 
@@ -198,9 +204,7 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
 }
 
 void Renderer::record_model(VkCommandBuffer cmd, const scene::FrameState& state, DrawStats& stats) {
-    VkDeviceSize zero = 0;
-    VkBuffer vertex_buffer = gpu_model_->vertices().handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);
+    VertexSource bound_vertices;
     vkCmdBindIndexBuffer(cmd, gpu_model_->indices().handle(), 0, VK_INDEX_TYPE_UINT32);
 
     VkPipeline bound = VK_NULL_HANDLE;
@@ -223,7 +227,8 @@ void Renderer::record_model(VkCommandBuffer cmd, const scene::FrameState& state,
         vkCmdSetFrontFace(cmd, prepared.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         vkCmdPushConstants(cmd, layout_.get(), BOTH_STAGES, 0, sizeof(prepared.push), &prepared.push);
         const scene::Primitive& primitive = model_->primitives[prepared.primitive];
-        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, primitive.vertex_offset, 0);
+        const int32_t vertex_offset = bind_vertices(cmd, prepared.vertices, bound_vertices);
+        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, vertex_offset, 0);
         ++stats.draw_calls;
         stats.triangles += primitive.index_count / 3;
     };

@@ -14,6 +14,7 @@
 #include "render/gpu_model.h"
 #include "render/light_cubes.h"
 #include "render/lit_pipelines.h"
+#include "render/morph_buffers.h"
 #include "render/shadow_maps.h"
 #include "scene/frame_state.h"
 #include "scene/model.h"
@@ -72,6 +73,8 @@ public:
     }
     // How many times the shadow maps were rendered (a still scene: once).
     uint64_t shadow_map_renders() const { return shadow_maps_.render_count(); }
+    // CPU time the last record() spent blending morph targets (MorphBuffers::last_blend_ms).
+    double morph_blend_ms() const { return morphs_ ? morphs_->last_blend_ms() : 0.0; }
     // Waits for every frame slot.
     void wait_idle() { frames_.wait_idle(); }
 
@@ -101,6 +104,7 @@ private:
     const scene::Model* model_ = nullptr;
     const GpuModel* gpu_model_ = nullptr;
     std::optional<DrawList> draws_;
+    std::optional<MorphBuffers> morphs_; // the blended vertices of morphed draws
 };
 
 } // namespace render

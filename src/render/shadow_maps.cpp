@@ -214,9 +214,7 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
                             nullptr);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_SHADOW, 1,
                             &slots_[slot].depth_set, 0, nullptr);
-    VkDeviceSize zero = 0;
-    VkBuffer vertex_buffer = gpu_model.vertices().handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);
+    VertexSource bound_vertices;
     vkCmdBindIndexBuffer(cmd, gpu_model.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
     VkPipeline bound = VK_NULL_HANDLE;
     // Blended surfaces are see-through and cast no shadow; opaque and masked ones do, a
@@ -235,7 +233,8 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
         vkCmdPushConstants(cmd, depth_layout_, BOTH_STAGES, 0, sizeof(prepared.push), &prepared.push);
         const scene::Primitive& primitive = model.primitives[prepared.primitive];
         // The instance index names the shadow view phong.vert projects into.
-        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, primitive.vertex_offset, view);
+        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index,
+                         bind_vertices(cmd, prepared.vertices, bound_vertices), view);
     }
 }
 

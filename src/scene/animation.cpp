@@ -162,6 +162,7 @@ void evaluate_pose(const Rig& rig, const std::vector<uint32_t>& selected, double
     // Local transforms start at rest; the channels overwrite what they animate.
     std::vector<NodeRest>& local = pose.local;
     local.assign(rig.nodes.begin(), rig.nodes.end());
+    pose.weights.assign(rig.rest_weights.begin(), rig.rest_weights.end());
     for (uint32_t a : selected) {
         const Animation& animation = rig.animations[a];
         const float t = clip_time(seconds, animation.duration);
@@ -183,7 +184,9 @@ void evaluate_pose(const Rig& rig, const std::vector<uint32_t>& selected, double
                 node.scale = glm::vec3(value[0], value[1], value[2]);
                 break;
             case AnimatedPath::Weights:
-                break; // morph targets are not drawn yet
+                // gltf_rules matched the sampler's values per key to the node's target count.
+                sample(sampler, t, false, pose.weights.data() + node.weights_offset);
+                break;
             }
         }
     }

@@ -45,6 +45,10 @@ struct NodeRest {
     bool has_matrix = false;
     glm::mat4 matrix{1.0f};
     int32_t parent = -1;
+    // The node's morph weights: Rig::rest_weights and Pose::weights [weights_offset, + weight_count)
+    // (the morph target count of its mesh; 0 for other nodes).
+    uint32_t weights_offset = 0;
+    uint32_t weight_count = 0;
 };
 
 // A glTF skin as `info` reports it. Skinned meshes are not deformed yet: they draw in the pose
@@ -61,12 +65,15 @@ struct Rig {
     std::vector<uint32_t> parents_first; // node indices, each after its parent
     std::vector<Animation> animations;
     std::vector<Skin> skins;
+    // Every morphed node's weights at rest: node.weights, else its mesh's weights, else zeros.
+    std::vector<float> rest_weights;
 };
 
 // The animated state of one frame, consumed by the renderer in one place: the world matrix of
 // every node (indexed like Rig::nodes and scene::Draw::node).
 struct Pose {
     std::vector<glm::mat4> node_world;
+    std::vector<float> weights; // morph weights, laid out like Rig::rest_weights
     std::vector<NodeRest> local; // scratch: this frame's local transforms, kept for its allocation
 };
 

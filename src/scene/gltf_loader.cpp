@@ -11,6 +11,7 @@
 
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_animation.h"
+#include "scene/gltf_morph.h"
 #include "scene/gltf_draco.h"
 #include "scene/gltf_files.h"
 #include "scene/gltf_images.h"
@@ -154,6 +155,7 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     gltf::build_materials(ctx, model, out);
     std::vector<std::vector<uint32_t>> meshes = gltf::build_meshes(ctx, model, options, out, t.tangents_ms);
     gltf::build_scene(ctx, model, meshes, out);
+    gltf::build_morph_weights(model, out);
     gltf::build_animations(ctx, model, out);
     t.validate_ms = ms_since(start) - t.tangents_ms;
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "scene/gltf_accessor.h"
+#include "scene/gltf_morph.h"
 #include "scene/primitive_append.h"
 #include "scene/tangents.h"
 
@@ -118,6 +119,8 @@ public:
         std::vector<uint32_t> sequence = read_indices(prim, count, path);
         std::vector<uint32_t> indices =
             to_triangle_list(ctx_, prim.mode < 0 ? MODE_TRIANGLES : prim.mode, std::move(sequence), path);
+        std::optional<MorphTargets> morph =
+            read_morph_targets(ctx_, model_, prim, path, uint32_t(count), morph_budget_);
 
         int normal = attribute("NORMAL");
         if (normal >= 0) {
@@ -127,6 +130,9 @@ public:
                       });
             repair_normals(vertices, indices, attr_path + ".NORMAL");
         } else {
+            if (morph) {
+                remap_morph_targets(*morph, indices); // flat_normals gives vertex i the old indices[i]
+            }
             flat_normals(vertices, indices);
         }
 
@@ -155,6 +161,13 @@ public:
             out.tangents_generated = true;
         }
         make_tangents_usable(vertices);
+        if (morph) {
+            if (!out.tangents_from_file) {
+                morph->tangents.clear(); // deltas of tangents that were generated instead of read
+            }
+            out.morph = int32_t(out_.morphs.size());
+            out_.morphs.push_back(std::move(*morph));
+        }
         return append(std::move(out), vertices, indices, path);
     }
 
@@ -286,6 +299,7 @@ private:
     const LoadOptions& options_;
     Model& out_;
     std::optional<uint32_t> default_material_;
+    uint64_t morph_budget_ = options_.limits.max_total_bytes; // what all morph deltas may take
 };
 
 } // namespace

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/animation.h"
+#include "scene/morph_targets.h"
 
 namespace scene {
 
@@ -112,6 +113,7 @@ struct Primitive {
     Bounds bounds;         // object space, over the vertices the indices use
     bool tangents_generated = false; // false: read from TANGENT (or not needed)
     bool tangents_from_file = false; // TANGENT was read (and not replaced by generated ones)
+    int32_t morph = -1;              // index into Model::morphs; -1: no morph targets
     std::string mesh_name;
 };
 
@@ -170,6 +172,7 @@ struct Model {
     std::vector<Camera> cameras;
     Bounds bounds; // world-space bounds of all draws (rest pose)
     Rig rig;       // node rest transforms and animations (scene/animation.h)
+    std::vector<MorphTargets> morphs; // of the primitives with morph targets (Primitive::morph)
     uint32_t node_count = 0;
     uint32_t mesh_count = 0;
     std::vector<std::string> warnings; // each also printed as "warning: ..." by load_model

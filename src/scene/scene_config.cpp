@@ -144,7 +144,14 @@ Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animatio
         const double t = double(longest) * i / (ANIMATION_FRAMING_SAMPLES - 1) * (1.0 - 1e-6);
         evaluate_pose(model.rig, animations, t, pose);
         for (const Draw& draw : model.draws) {
-            const Bounds& box = model.primitives[draw.primitive].bounds;
+            const Primitive& primitive = model.primitives[draw.primitive];
+            Bounds box = primitive.bounds;
+            if (primitive.morph >= 0) {
+                // The morphed shape lies inside the base box grown by each target's weighted deltas.
+                const NodeRest& node = model.rig.nodes[draw.node];
+                box = morphed_bounds(box, model.morphs[size_t(primitive.morph)],
+                                     {pose.weights.data() + node.weights_offset, node.weight_count});
+            }
             for (int corner = 0; corner < 8; ++corner) {
                 const glm::vec3 local(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y,
                                       corner & 4 ? box.max.z : box.min.z);

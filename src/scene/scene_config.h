@@ -119,8 +119,9 @@ std::string write_scene_json(const SceneConfig& config, const std::filesystem::p
 void fit_to_model(SceneConfig& config, const Model& model, const Bounds* framed = nullptr);
 
 // What the default camera frames for a model whose `animations` play: the rest pose's bounds
-// with nothing playing; else every draw's primitive box placed by the pose at ANIMATION_FRAMING_SAMPLES
-// times spread evenly over the longest clip, so a walking figure stays in the frame.
+// with nothing playing; else every draw's primitive box (grown by its morph targets' weighted
+// deltas, scene/morph_targets.h) placed by the pose at ANIMATION_FRAMING_SAMPLES times spread
+// evenly over the longest clip, so a walking figure stays in the frame.
 constexpr uint32_t ANIMATION_FRAMING_SAMPLES = 64;
 Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animations);
 

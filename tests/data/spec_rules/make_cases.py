@@ -369,6 +369,13 @@ error("target_without_base", "meshes[0].primitives[0].targets[0].NORMAL: the pri
 error("target_count_mismatch", "meshes[0].primitives[0].targets[0].POSITION: count 2 differs from the attribute's 3")(
     lambda d: d.prim.update(targets=[{"POSITION": d.accessor(None, FLOAT, "VEC3", 2)}]))
 
+error("target_not_finite", "meshes[0].primitives[0].targets[0].POSITION: element 2 is not finite (NaN or infinity)")(
+    lambda d: d.prim.update(targets=[{"POSITION": d.accessor(
+        d.view(floats(0, 0, 0, 0, 0, 0, 0, float("nan"), 0), ARRAY_BUFFER), FLOAT, "VEC3", 3)}]))
+error("target_format",
+      "meshes[0].primitives[0].targets[0].POSITION: accessor 2 componentType UNSIGNED_BYTE is not allowed here")(
+    lambda d: d.prim.update(targets=[{"POSITION": d.accessor(d.view(bytes(12), ARRAY_BUFFER), UBYTE, "VEC3", 3)}]))
+
 
 @error("primitives_unequal_targets",
        "meshes[0].primitives[1].targets: 0 morph targets, but primitive 0 has 1 (all must have the same number)")
@@ -483,6 +490,13 @@ error("animation_node_with_matrix", "animations[0].channels[0].target: node 0's 
 error("animation_weights_without_morph_targets",
       "animations[0].channels[0].target: node 0's weights cannot be animated: the node has no mesh with morph targets")(
     lambda d: d.animation(path="weights"))
+error("animation_weights_output_count",
+      "animations[0].samplers[0].output: accessor 3 has 3 elements; 2 keyframes of LINEAR weights need 2")(
+    lambda d: (d.morph_target(), d.animation(path="weights", output=d.accessor(d.view(floats(0, 1, 0)), FLOAT, "SCALAR", 3))))
+error("animation_cubic_weights_output_count",
+      "animations[0].samplers[0].output: accessor 3 has 2 elements; 2 keyframes of CUBICSPLINE weights need 6")(
+    lambda d: (d.morph_target(), d.animation(path="weights", interpolation="CUBICSPLINE",
+                                             output=d.accessor(d.view(floats(0, 1)), FLOAT, "SCALAR", 2))))
 
 # --- GLB container -------------------------------------------------------------------------------
 error("glb_short_header", "GLB header: file is 9 bytes, shorter than the 12-byte header", "glb")(
