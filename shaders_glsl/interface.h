@@ -31,11 +31,14 @@ VKPHONG_CONST BINDING_SPOT = 3;
 VKPHONG_CONST SET_SHADOW = 2;
 VKPHONG_CONST BINDING_SHADOW = 0;     // ShadowBlock
 VKPHONG_CONST BINDING_SHADOW_MAPS = 1; // depth array: layer SHADOW_VIEW_DIRECTIONAL, SHADOW_VIEW_SPOT
+VKPHONG_CONST BINDING_POINT_SHADOW_MAPS = 2; // cube array of linear distance: cube i is point light i
 
 // Shadow views: ShadowBlock.views[i], and the layer each one renders (gl_InstanceIndex of its draws).
 VKPHONG_CONST SHADOW_VIEW_DIRECTIONAL = 0;
 VKPHONG_CONST SHADOW_VIEW_SPOT = 1;
 VKPHONG_CONST SHADOW_VIEWS = 2;
+// A point light's cube face f renders with gl_InstanceIndex SHADOW_VIEWS + 6 * light + f.
+VKPHONG_CONST CUBE_FACES = 6;
 
 // Set 1: per material.
 VKPHONG_CONST SET_MATERIAL = 1;
@@ -69,6 +72,7 @@ VKPHONG_CONST SPEC_SHADOWS = 7;      // LIGHT_* bits: the lights whose shadow ma
 // SPEC_LIGHT_KINDS bits
 VKPHONG_CONST LIGHT_DIRECTIONAL = 1;
 VKPHONG_CONST LIGHT_SPOT = 2;
+VKPHONG_CONST LIGHT_POINT = 4; // SPEC_SHADOWS only: the point lights cast (SPEC_POINT_LIGHTS says how many are lit)
 
 // SPEC_SHADING
 VKPHONG_CONST SHADING_PHONG = 0;
@@ -81,7 +85,7 @@ VKPHONG_CONST DEBUG_UV = 3;
 VKPHONG_CONST DEBUG_DIFFUSE = 4;
 VKPHONG_CONST DEBUG_SPECULAR = 5;
 VKPHONG_CONST DEBUG_LIGHTING = 6;
-VKPHONG_CONST DEBUG_SHADOW = 7;   // the shadow visibility term: r directional, g spot
+VKPHONG_CONST DEBUG_SHADOW = 7;   // the shadow visibility term: r directional, g spot, all three times the points'
 VKPHONG_CONST DEBUG_VIEW_COUNT = 8; // DEBUG_NONE included
 
 // SPEC_MATERIAL bits
@@ -169,6 +173,9 @@ struct ShadowBlock {
     ShadowView views[SHADOW_VIEWS];
     vec4 pcf;    // x PCF tap spacing in texels (the filter radius), y normal offset in texels,
                  // z 1 / map size
+    vec4 points[MAX_POINT_LIGHTS]; // xyz a casting point light's position, w 1 / its map's far
+                                   // distance (a cube texel holds distance * w)
+    vec4 point_map; // x 1 / cube face size, y slope bias in texels (scene::shadow_slope_bias)
 };
 
 // Push constants for lit geometry: the model matrix and its normal matrix.
@@ -195,7 +202,7 @@ static_assert(sizeof(MaterialBlock) == 80 + TEXTURE_SLOTS * 2 * 16);
 static_assert(sizeof(DrawPush) == 112 && sizeof(DrawPush) <= 128); // 128: guaranteed push-constant space
 static_assert(sizeof(CubePush) == 80);
 static_assert(sizeof(ShadowView) == 80);
-static_assert(sizeof(ShadowBlock) == SHADOW_VIEWS * 80 + 16);
+static_assert(sizeof(ShadowBlock) == SHADOW_VIEWS * 80 + 16 + MAX_POINT_LIGHTS * 16 + 16);
 } // namespace gpu
 #endif
 #endif

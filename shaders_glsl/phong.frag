@@ -15,6 +15,7 @@ const bool PACKED_NORMAL = (MATERIAL & MATERIAL_NORMAL_IN_SPECULAR_MAP) != 0u;
 layout(location = 0) out vec4 out_color;
 
 layout(set = SET_SHADOW, binding = BINDING_SHADOW_MAPS) uniform sampler2DArrayShadow shadow_maps;
+layout(set = SET_SHADOW, binding = BINDING_POINT_SHADOW_MAPS) uniform samplerCubeArrayShadow point_shadow_maps;
 
 // The share of a light's 3x3 PCF taps (each a bilinear 2x2 comparison) that see the fragment:
 // 1 lit, 0 in shadow. The fragment first moves along its world normal by a few texels of the map
@@ -32,6 +33,32 @@ float shadow_visibility(uint view, vec3 world_normal, float light_distance) {
     for (int y = -1; y <= 1; ++y)
         for (int x = -1; x <= 1; ++x)
             lit += texture(shadow_maps, vec4(uv + vec2(x, y) * spacing, float(view), min(ndc.z, 1.0)));
+    return lit / 9.0;
+}
+
+// The share of point light `light`'s 3x3 PCF taps (each a bilinear 2x2 comparison of distances)
+// that see the fragment. The taps lie in the plane across the direction to the light, a filter
+// radius of face texels apart, a texel being 2 d / face size wide at distance d (90-degree faces).
+// The normal offset moves the fragment as for the other maps; the slope bias, which the other
+// maps get from the depth pass's hardware bias, is subtracted here: the distance the receiver's
+// own surface covers across the taps, from the angle between its normal and the light.
+float point_visibility(uint light, vec3 world_normal) {
+    vec4 p = shadow.points[light];
+    float texel = 2.0 * length(in_world_pos - p.xyz) * shadow.point_map.x;
+    vec3 r = in_world_pos + world_normal * (shadow.pcf.y * texel) - p.xyz;
+    float d = length(r);
+    vec3 dir = r / d;
+    float cos_theta = clamp(-dot(world_normal, dir), 0.1, 1.0);
+    float tan_theta = sqrt(1.0 - cos_theta * cos_theta) / cos_theta;
+    float reference = (d - texel * (1.0 + shadow.point_map.y * tan_theta)) * p.w;
+    vec3 across = normalize(cross(dir, abs(dir.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+    vec3 across2 = cross(dir, across);
+    float spacing = shadow.pcf.x * texel;
+    float lit = 0.0;
+    for (int y = -1; y <= 1; ++y)
+        for (int x = -1; x <= 1; ++x)
+            lit += texture(point_shadow_maps, vec4(r + (float(x) * across + float(y) * across2) * spacing, float(light)),
+                           reference);
     return lit / 9.0;
 }
 
@@ -127,6 +154,7 @@ void main() {
     }
     float directional_lit = 1.0;
     float spot_lit = 1.0;
+    float points_lit = 1.0; // the product over the point lights: the debug view's darkening
     vec3 color = vec3(0.0);
     if ((LIGHT_KINDS & LIGHT_DIRECTIONAL) != 0u) {
         if ((SHADOWS & LIGHT_DIRECTIONAL) != 0u)
@@ -138,7 +166,12 @@ void main() {
         vec3 to_light = point_pos_ts[i] - ts.frag_pos;
         float d = length(to_light);
         PointLight p = points.lights[i];
-        color += attenuation(p.attenuation, d) * phong(s, to_light / d, p.ambient.rgb, p.diffuse.rgb, p.specular.rgb, 1.0);
+        float point_lit = 1.0;
+        if ((SHADOWS & LIGHT_POINT) != 0u) {
+            point_lit = point_visibility(i, world_normal);
+            points_lit *= point_lit;
+        }
+        color += attenuation(p.attenuation, d) * phong(s, to_light / d, p.ambient.rgb, p.diffuse.rgb, p.specular.rgb, point_lit);
     }
     if ((LIGHT_KINDS & LIGHT_SPOT) != 0u) {
         vec3 to_light = ts.spot_pos - ts.frag_pos;
@@ -171,7 +204,8 @@ void main() {
         color = s.kd;
     else if (debug_view == DEBUG_SPECULAR)
         color = s.ks;
-    else if (debug_view == DEBUG_SHADOW) // r directional, g spot, b both: 1 where the light reaches
-        color = srgb_to_linear(vec3(directional_lit, spot_lit, directional_lit * spot_lit));
+    else if (debug_view == DEBUG_SHADOW) // r directional, g spot, b both: 1 where the light reaches;
+        // all three times the point lights' visibility, so a point light's shadow is grey to black
+        color = srgb_to_linear(vec3(directional_lit, spot_lit, directional_lit * spot_lit) * points_lit);
     out_color = vec4(color, kd.a);
 }

@@ -18,13 +18,39 @@ layout(location = 7) out mat3 out_tbn; // world-space T, B, N: debug views and s
 layout(location = 10) out vec3 point_pos_ts[MAX_POINT_LIGHTS];
 layout(location = 26) out vec3 out_world_pos; // shadow lookups
 
+// Clip coordinates of r (from the light) on cube face `face`: x, y and depth along the face's
+// axes as the Vulkan spec's cube map table picks them (sc, tc, ma), so that the face's texel
+// (s, t) is where a lookup in direction r lands. Depth runs from a near plane at far / 1000 to
+// the far plane (1 / inv_far); only clipping uses it, shadow_distance.frag writes the distance.
+vec4 cube_face_clip(vec3 r, uint face, float inv_far) {
+    vec3 a; // sc, tc, ma
+    switch (face) {
+    case 0: a = vec3(-r.z, -r.y, r.x); break;  // +X
+    case 1: a = vec3(r.z, -r.y, -r.x); break;  // -X
+    case 2: a = vec3(r.x, r.z, r.y); break;    // +Y
+    case 3: a = vec3(r.x, -r.z, -r.y); break;  // -Y
+    case 4: a = vec3(r.x, -r.y, r.z); break;   // +Z
+    default: a = vec3(-r.x, -r.y, -r.z); break; // -Z
+    }
+    const float near_fraction = 1e-3;
+    return vec4(a.x, a.y, (a.z * inv_far - near_fraction) / (1.0 - near_fraction) / inv_far, a.z);
+}
+
 void main() {
     vec4 world = draw.model * vec4(in_position, 1.0);
     out_uv = vec4(in_uv0, in_uv1);
     out_color = in_color;
     if (SHADOW_PASS) {
-        // The draw's first instance names the shadow view (render/shadow_maps.cpp).
-        gl_Position = shadow.views[gl_InstanceIndex].view_projection * world;
+        // The draw's first instance names the shadow view or cube face (render/shadow_maps.cpp).
+        if (gl_InstanceIndex < SHADOW_VIEWS) {
+            gl_Position = shadow.views[gl_InstanceIndex].view_projection * world;
+        } else {
+            uint cube = uint(gl_InstanceIndex) - SHADOW_VIEWS;
+            vec4 light = shadow.points[cube / CUBE_FACES];
+            vec3 r = world.xyz - light.xyz;
+            out_world_pos = r * light.w; // shadow_distance.frag writes its length
+            gl_Position = cube_face_clip(r, cube % CUBE_FACES, light.w);
+        }
         return;
     }
     gl_Position = camera.projection * camera.view * world;

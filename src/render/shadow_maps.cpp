@@ -9,6 +9,7 @@
 // SPIR-V compiled at build time from shaders_glsl/ (glslangValidator --vn).
 #include "phong.vert.h"
 #include "shadow_depth.frag.h"
+#include "shadow_distance.frag.h"
 
 namespace render {
 namespace {
@@ -19,7 +20,7 @@ constexpr VkShaderStageFlags BOTH_STAGES = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADE
 vk::OwnedDescriptorPool create_pool(VkDevice device) {
     const VkDescriptorPoolSize sizes[] = {
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu::FRAMES_IN_FLIGHT},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * gpu::FRAMES_IN_FLIGHT},
     };
     VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     info.maxSets = 2 * gpu::FRAMES_IN_FLIGHT;
@@ -31,7 +32,8 @@ vk::OwnedDescriptorPool create_pool(VkDevice device) {
 }
 
 // Hardware comparison with bilinear filtering: each lookup is already a 2x2 PCF. Outside the map
-// the border's depth 1 compares as lit.
+// the border's depth 1 compares as lit. Cube maps ignore the address modes (their edges filter
+// across faces).
 vk::OwnedSampler create_compare_sampler(VkDevice device) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = VK_FILTER_LINEAR;
@@ -57,6 +59,8 @@ ShadowSetLayouts create_shadow_set_layouts(VkDevice device) {
         device, {
                     {gpu::BINDING_SHADOW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, BOTH_STAGES},
                     {gpu::BINDING_SHADOW_MAPS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                    {gpu::BINDING_POINT_SHADOW_MAPS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                     VK_SHADER_STAGE_FRAGMENT_BIT},
                 });
     layouts.depth =
         vk::create_set_layout(device, {{gpu::BINDING_SHADOW, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, BOTH_STAGES}});
@@ -76,55 +80,65 @@ ShadowMaps::ShadowMaps(const vk::Context& context, vk::PipelineCache& cache, con
             .uniform_buffer(gpu::BINDING_SHADOW, slot.block.handle(), 0, sizeof(gpu::ShadowBlock))
             .write(context.device(), slot.depth_set);
     }
-    // Until shadows are first needed, a 1x1 map keeps set 2 complete for pipelines that cast none.
-    create_maps(1);
+    // Until shadows are first needed, 1x1 maps keep set 2 complete for pipelines that cast none.
+    maps_ = create_layers(1, gpu::SHADOW_VIEWS, false);
+    cubes_ = create_layers(1, gpu::CUBE_FACES, true);
+    write_lit_sets();
 }
 
-void ShadowMaps::create_maps(uint32_t size) {
-    layer_views_ = {};
-    maps_ = vk::Image(context_, {{size, size},
-                                 MAP_FORMAT,
-                                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                                 VK_IMAGE_ASPECT_DEPTH_BIT,
-                                 1,
-                                 VK_SAMPLE_COUNT_1_BIT,
-                                 gpu::SHADOW_VIEWS});
-    for (uint32_t layer = 0; layer < gpu::SHADOW_VIEWS; ++layer) {
+ShadowMaps::Layers ShadowMaps::create_layers(uint32_t size, uint32_t layers, bool cube) const {
+    Layers out;
+    vk::ImageDesc desc{{size, size},
+                       MAP_FORMAT,
+                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                       VK_IMAGE_ASPECT_DEPTH_BIT,
+                       1,
+                       VK_SAMPLE_COUNT_1_BIT,
+                       layers};
+    desc.cube = cube;
+    out.image = vk::Image(context_, desc);
+    for (uint32_t layer = 0; layer < layers; ++layer) {
         VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        info.image = maps_.handle();
+        info.image = out.image.handle();
         info.viewType = VK_IMAGE_VIEW_TYPE_2D;
         info.format = MAP_FORMAT;
         info.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, layer, 1};
         VkImageView view = VK_NULL_HANDLE;
         VK_CHECK(vkCreateImageView(context_.device(), &info, nullptr, &view));
-        layer_views_[layer] = {context_.device(), view};
+        out.attachments.emplace_back(context_.device(), view);
     }
+    return out;
+}
+
+void ShadowMaps::write_lit_sets() {
     for (Slot& slot : slots_) {
         vk::DescriptorWriter()
             .uniform_buffer(gpu::BINDING_SHADOW, slot.block.handle(), 0, sizeof(gpu::ShadowBlock))
-            .sampled_image(gpu::BINDING_SHADOW_MAPS, maps_.view(), sampler_.get())
+            .sampled_image(gpu::BINDING_SHADOW_MAPS, maps_.image.view(), sampler_.get())
+            .sampled_image(gpu::BINDING_POINT_SHADOW_MAPS, cubes_.image.view(), sampler_.get())
             .write(context_.device(), slot.lit_set);
     }
-    maps_readable_ = false;
-    rendered_ = {};
 }
 
-VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material) {
+VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material, bool distance) {
     const bool mask = material.alpha_mode == scene::AlphaMode::Mask;
-    const DepthKey key{mask, mask ? material.features : 0u};
+    const DepthKey key{mask, mask ? material.features : 0u, distance};
     auto it = pipelines_.find(key);
     if (it != pipelines_.end())
         return it->second.get();
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = spv_phong_vert;
-    desc.fragment_spirv = spv_shadow_depth_frag;
+    if (distance)
+        desc.fragment_spirv = spv_shadow_distance_frag;
+    else
+        desc.fragment_spirv = spv_shadow_depth_frag;
     desc.constants = {{gpu::SPEC_SHADOW_PASS, 1u}, {gpu::SPEC_ALPHA_MASK, mask ? 1u : 0u},
                       {gpu::SPEC_MATERIAL, key.material}, {gpu::SPEC_POINT_LIGHTS, 0u}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_vertex_attributes();
     desc.layout = depth_layout_;
     desc.depth_format = MAP_FORMAT;
-    desc.depth_bias = true;
+    desc.depth_bias = !distance; // a written depth takes no hardware bias: phong.frag biases the distance
     return pipelines_.emplace(key, vk::create_graphics_pipeline(context_, cache_.handle(), desc)).first->second.get();
 }
 
@@ -140,76 +154,110 @@ void ShadowMaps::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet fram
     std::memcpy(slots_[slot].block.mapped(), &state.shadow, sizeof(state.shadow));
     if (state.features.shadows != 0) {
         const uint32_t size = state.shadow_config->map_size;
-        if (maps_.desc().extent.width != size) {
+        if (maps_.image.desc().extent.width != size) {
             wait_idle(); // frames in flight still sample the old maps through set 2
-            create_maps(size);
+            maps_ = create_layers(size, gpu::SHADOW_VIEWS, false);
+            rendered_ = {};
+            write_lit_sets();
         }
         const uint32_t casting[gpu::SHADOW_VIEWS] = {gpu::LIGHT_DIRECTIONAL, gpu::LIGHT_SPOT};
+        const float slope_bias = scene::shadow_slope_bias(*state.shadow_config);
         for (uint32_t view = 0; view < gpu::SHADOW_VIEWS; ++view) {
-            const Rendered inputs{state.shadow.views[view], (state.features.shadows & casting[view]) != 0,
-                                  scene::shadow_slope_bias(*state.shadow_config)};
-            if (!rendered_[view] || !(*rendered_[view] == inputs))
-                render(cmd, slot, frame_set, view, inputs, model, gpu_model, draws);
+            const Rendered inputs{state.shadow.views[view], (state.features.shadows & casting[view]) != 0, slope_bias};
+            if (!rendered_[view] || !(*rendered_[view] == inputs)) {
+                render(cmd, slot, frame_set, {&maps_, view, 1, view, inputs.casts, false, slope_bias}, model,
+                       gpu_model, draws);
+                rendered_[view] = inputs;
+            }
         }
-        maps_readable_ = true; // every layer has been rendered or cleared
+        maps_.readable = true; // every layer has been rendered or cleared
     }
-    if (!maps_readable_) {
-        // Never rendered (no light casts yet): the lit pipelines' set 2 still needs a readable map.
-        vk::transition(cmd, maps_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
+    if ((state.features.shadows & gpu::LIGHT_POINT) != 0)
+        record_cubes(cmd, slot, frame_set, state, model, gpu_model, draws, wait_idle);
+    for (Layers* layers : {&maps_, &cubes_}) {
+        if (layers->readable)
+            continue;
+        // Never rendered (no light casts yet): the lit pipelines' set 2 still needs readable maps.
+        vk::transition(cmd, layers->image.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
                        {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                         VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-        maps_readable_ = true;
+        layers->readable = true;
     }
 }
 
-void ShadowMaps::render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view,
-                        const Rendered& inputs, const scene::Model& model, const GpuModel& gpu_model,
-                        const DrawList& draws) {
-    // The layer is cleared, so a light that casts nothing reads as lit. The source stage orders
+void ShadowMaps::record_cubes(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set,
+                              const scene::FrameState& state, const scene::Model& model, const GpuModel& gpu_model,
+                              const DrawList& draws, const std::function<void()>& wait_idle) {
+    const uint32_t lights = state.features.point_lights;
+    const uint32_t face = scene::point_face_size(*state.shadow_config, lights);
+    if (cubes_.image.desc().extent.width != face || cubes_.image.desc().layers != lights * gpu::CUBE_FACES) {
+        wait_idle();
+        cubes_ = create_layers(face, lights * gpu::CUBE_FACES, true);
+        rendered_points_ = {};
+        write_lit_sets();
+    }
+    for (uint32_t light = 0; light < lights; ++light) {
+        const glm::vec4& inputs = state.shadow.points[light];
+        if (rendered_points_[light] == inputs)
+            continue;
+        const uint32_t first = light * gpu::CUBE_FACES;
+        render(cmd, slot, frame_set, {&cubes_, first, gpu::CUBE_FACES, gpu::SHADOW_VIEWS + first, true, true, 0.0f},
+               model, gpu_model, draws);
+        rendered_points_[light] = inputs;
+    }
+    cubes_.readable = true;
+}
+
+void ShadowMaps::render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const Pass& pass,
+                        const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws) {
+    // The layers are cleared, so a light that casts nothing reads as lit. The source stage orders
     // the writes after the fragment shaders of earlier frames that sampled the map.
-    vk::transition(cmd, maps_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
+    const VkImage image = pass.target->image.handle();
+    vk::transition(cmd, image, VK_IMAGE_ASPECT_DEPTH_BIT,
                    {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT},
-                   0, 1, view, 1);
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = layer_views_[view].get();
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, maps_.desc().extent};
-    rendering.layerCount = 1;
-    rendering.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &rendering);
-    if (inputs.casts) {
-        record_casters(cmd, slot, frame_set, view, inputs.slope_bias, model, gpu_model, draws);
-        ++render_count_;
+                   0, 1, pass.first, pass.count);
+    for (uint32_t i = 0; i < pass.count; ++i) {
+        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        depth.imageView = pass.target->attachments[pass.first + i].get();
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        depth.clearValue.depthStencil = {1.0f, 0};
+        VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        rendering.renderArea = {{0, 0}, pass.target->image.desc().extent};
+        rendering.layerCount = 1;
+        rendering.pDepthAttachment = &depth;
+        vkCmdBeginRendering(cmd, &rendering);
+        if (pass.casts)
+            record_casters(cmd, slot, frame_set, pass, pass.first_instance + i, model, gpu_model, draws);
+        vkCmdEndRendering(cmd);
     }
-    vkCmdEndRendering(cmd);
-    vk::transition(cmd, maps_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
+    if (pass.casts)
+        ++render_count_;
+    vk::transition(cmd, image, VK_IMAGE_ASPECT_DEPTH_BIT,
                    {VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
-                   0, 1, view, 1);
-    rendered_[view] = inputs;
+                   0, 1, pass.first, pass.count);
 }
 
-void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view,
-                                float slope_bias, const scene::Model& model, const GpuModel& gpu_model,
+void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const Pass& pass,
+                                uint32_t instance, const scene::Model& model, const GpuModel& gpu_model,
                                 const DrawList& draws) {
-    const VkExtent2D extent = maps_.desc().extent;
+    const VkExtent2D extent = pass.target->image.desc().extent;
     VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
     VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     // D32_SFLOAT: the constant term is in units of the depth's own precision; the slope term in
     // texels of depth slope is what keeps lit surfaces from shadowing themselves.
-    vkCmdSetDepthBias(cmd, 1.0f, 0.0f, slope_bias);
+    if (!pass.distance)
+        vkCmdSetDepthBias(cmd, 1.0f, 0.0f, pass.slope_bias);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_FRAME, 1, &frame_set, 0,
                             nullptr);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_SHADOW, 1,
@@ -223,7 +271,7 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
     // double-sided one from both faces.
     for (const PreparedDraw& prepared : draws.opaque()) {
         const GpuMaterial& material = gpu_model.materials()[prepared.material];
-        VkPipeline pipeline = depth_pipeline(material);
+        VkPipeline pipeline = depth_pipeline(material, pass.distance);
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;
@@ -231,11 +279,14 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_MATERIAL, 1,
                                 &material.set, 0, nullptr);
         vkCmdSetCullMode(cmd, material.double_sided() ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-        vkCmdSetFrontFace(cmd, prepared.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        // A cube face's axes (phong.vert, cube_face_clip) are a mirror image of a camera's: its
+        // front faces wind the other way, as a mirrored node's do.
+        const bool clockwise = prepared.mirrored != pass.distance;
+        vkCmdSetFrontFace(cmd, clockwise ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         vkCmdPushConstants(cmd, depth_layout_, BOTH_STAGES, 0, sizeof(prepared.push), &prepared.push);
         const scene::Primitive& primitive = model.primitives[prepared.primitive];
-        // The instance index names the shadow view phong.vert projects into.
-        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, primitive.vertex_offset, view);
+        // The instance index names the shadow view or cube face phong.vert projects into.
+        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, primitive.vertex_offset, instance);
     }
 }
 

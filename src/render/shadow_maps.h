@@ -1,15 +1,18 @@
 // render::ShadowMaps: the shadow maps of the directional and the spot light (one depth array
-// image, a layer each), the depth passes that fill them, and set 2, through which the lit pass
-// reads them. The depth passes draw with phong.vert itself (SPEC_SHADOW_PASS), so whatever moves a
+// image, a layer each), the point lights' cube maps of distance (one cube array image, a cube per
+// casting light, each face a depth pass of its own), the depth passes that fill them, and set 2,
+// through which the lit pass reads them. The depth passes draw with phong.vert itself (SPEC_SHADOW_PASS), so whatever moves a
 // vertex in the lit pass moves it in the maps too. Maps are re-rendered only when their views,
 // the lights that cast or the casters changed, each map on its own (the directional one stays
-// while an orbiting camera moves the flashlight); a still scene renders them once.
+// while an orbiting camera moves the flashlight; a point light's cube while it stands still); a
+// still scene renders them once.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "interface.h"
 #include "render/draw_list.h"
@@ -38,7 +41,13 @@ public:
                VkPipelineLayout depth_layout);
 
     // The casters changed (another model, moved nodes): the next frame re-renders the maps.
-    void invalidate() { rendered_ = {}; }
+    void invalidate() {
+        rendered_ = {};
+        rendered_points_ = {};
+    }
+
+    // The shaders were reloaded: the depth pipelines are re-made from them as they are needed.
+    void drop_pipelines() { pipelines_.clear(); }
 
     // Writes slot `slot`'s shadow block and, when something changed, records the depth passes of
     // the maps `state` needs, leaving the image ready for the lit pass's fragment shaders.
@@ -67,18 +76,43 @@ private:
         float slope_bias = 0;
         bool operator==(const Rendered& other) const;
     };
-    // The depth pipeline of a caster's material: masked ones sample the diffuse alpha.
+    // The depth pipeline of a caster's material: masked ones sample the diffuse alpha; a point
+    // light's faces write the distance (shadow_distance.frag).
     struct DepthKey {
         bool mask = false;
         uint32_t material = 0; // gpu::MATERIAL_* bits, for masked materials only
+        bool distance = false;
         auto operator<=>(const DepthKey&) const = default;
     };
-    void create_maps(uint32_t size);
-    VkPipeline depth_pipeline(const GpuMaterial& material);
-    void render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view, const Rendered& inputs,
+    // A depth image with an attachment view per layer; the image's own view is what set 2 samples.
+    struct Layers {
+        vk::Image image;
+        std::vector<vk::OwnedImageView> attachments;
+        bool readable = false; // out of UNDEFINED: in SHADER_READ_ONLY_OPTIMAL between frames
+    };
+    // One depth pass into layers [first, first + count) of `target`, a layer each, drawing with
+    // gl_InstanceIndex first_instance + i, and nothing but the clear unless `casts`.
+    struct Pass {
+        Layers* target;
+        uint32_t first;
+        uint32_t count;
+        uint32_t first_instance;
+        bool casts;
+        bool distance;
+        float slope_bias;
+    };
+    Layers create_layers(uint32_t size, uint32_t layers, bool cube) const;
+    void write_lit_sets();
+    VkPipeline depth_pipeline(const GpuMaterial& material, bool distance);
+    // The cubes of the casting point lights that moved (all of them after a resize).
+    void record_cubes(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
+                      const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws,
+                      const std::function<void()>& wait_idle);
+    void render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const Pass& pass,
                 const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws);
-    void record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view,
-                        float slope_bias, const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws);
+    void record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const Pass& pass,
+                        uint32_t instance, const scene::Model& model, const GpuModel& gpu_model,
+                        const DrawList& draws);
 
     const vk::Context& context_;
     vk::PipelineCache& cache_;
@@ -86,10 +120,11 @@ private:
     vk::OwnedDescriptorPool pool_;
     std::array<Slot, gpu::FRAMES_IN_FLIGHT> slots_;
     vk::OwnedSampler sampler_; // depth comparison, bilinear, border: lit
-    vk::Image maps_;           // one layer per gpu::SHADOW_VIEW_*
-    std::array<vk::OwnedImageView, gpu::SHADOW_VIEWS> layer_views_;
-    bool maps_readable_ = false; // out of UNDEFINED: in SHADER_READ_ONLY_OPTIMAL between frames
+    Layers maps_;  // one layer per gpu::SHADOW_VIEW_*
+    Layers cubes_; // gpu::CUBE_FACES layers per casting point light
     std::array<std::optional<Rendered>, gpu::SHADOW_VIEWS> rendered_; // per layer
+    // Per point light: the position and 1 / far distance its cube was rendered from.
+    std::array<std::optional<glm::vec4>, gpu::MAX_POINT_LIGHTS> rendered_points_;
     std::map<DepthKey, vk::OwnedPipeline> pipelines_;
     uint64_t render_count_ = 0;
 };

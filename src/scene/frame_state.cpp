@@ -112,10 +112,13 @@ FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect
     if (config.shadows) {
         const ShadowConfig& shadows = *config.shadows;
         frame.features.shadows = (frame.features.directional && shadows.directional ? gpu::LIGHT_DIRECTIONAL : 0u) |
-                                 (frame.features.spot && shadows.spot ? gpu::LIGHT_SPOT : 0u);
+                                 (frame.features.spot && shadows.spot ? gpu::LIGHT_SPOT : 0u) |
+                                 (frame.features.point_lights > 0 && shadows.point ? gpu::LIGHT_POINT : 0u);
         const float outer = config.spot ? config.spot->outer_cutoff_deg : 0.0f;
+        const uint32_t casting_points = shadows.point ? frame.features.point_lights : 0u;
         frame.shadow = shadow_block(shadows, config.caster_bounds, glm::vec3(frame.directional.direction),
-                                    glm::vec3(frame.spot.position), glm::vec3(frame.spot.direction), outer);
+                                    glm::vec3(frame.spot.position), glm::vec3(frame.spot.direction), outer,
+                                    frame.points, casting_points);
         frame.shadow_config = shadows;
     }
     return frame;

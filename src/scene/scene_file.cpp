@@ -255,19 +255,25 @@ SpotConfig parse_spot(const json& value, const Location& at) {
 
 ShadowConfig parse_shadows(const json& value, const Location& at) {
     const ObjectReader object(value, at,
-                              {"directional", "spot", "map_size", "filter_radius", "bias", "normal_offset"});
+                              {"directional", "spot", "point", "map_size", "point_map_size", "filter_radius", "bias",
+                               "normal_offset"});
     ShadowConfig shadows;
     object.read("directional", shadows.directional);
     object.read("spot", shadows.spot);
-    float size = float(shadows.map_size);
-    if (object.read("map_size", size)) {
-        // Checked before anything is allocated: the map is size x size texels per light.
-        object.at("map_size").require(size == std::floor(size) && size >= float(MIN_SHADOW_MAP_SIZE) &&
-                                          size <= float(MAX_SHADOW_MAP_SIZE),
-                                      "must be a whole number from " + std::to_string(MIN_SHADOW_MAP_SIZE) +
-                                          " to " + std::to_string(MAX_SHADOW_MAP_SIZE));
-        shadows.map_size = uint32_t(size);
-    }
+    object.read("point", shadows.point);
+    // Checked before anything is allocated: a map is size x size texels per light (or cube face).
+    auto read_size = [&](const char* key, uint32_t& out, uint32_t largest) {
+        float size = float(out);
+        if (object.read(key, size)) {
+            object.at(key).require(size == std::floor(size) && size >= float(MIN_SHADOW_MAP_SIZE) &&
+                                       size <= float(largest),
+                                   "must be a whole number from " + std::to_string(MIN_SHADOW_MAP_SIZE) + " to " +
+                                       std::to_string(largest));
+            out = uint32_t(size);
+        }
+    };
+    read_size("map_size", shadows.map_size, MAX_SHADOW_MAP_SIZE);
+    read_size("point_map_size", shadows.point_map_size, MAX_POINT_SHADOW_MAP_SIZE);
     if (object.read("filter_radius", shadows.filter_radius, non_negative)) {
         object.at("filter_radius").require(shadows.filter_radius <= MAX_SHADOW_FILTER_RADIUS, "must be <= 8");
     }

@@ -92,7 +92,8 @@ std::string write_scene_json(const SceneConfig& config, const std::filesystem::p
         const ShadowConfig& shadows = *config.shadows;
         out["shadows"] = {{"directional", shadows.directional}, {"spot", shadows.spot},
                           {"map_size", shadows.map_size},       {"filter_radius", shadows.filter_radius},
-                          {"bias", shadows.bias},               {"normal_offset", shadows.normal_offset}};
+                          {"bias", shadows.bias},               {"normal_offset", shadows.normal_offset},
+                          {"point", shadows.point},             {"point_map_size", shadows.point_map_size}};
     }
     // Vectors on one line each: [x, y, z].
     static const std::regex vector(R"(\[\s+(-?[0-9.e+-]+),\s+(-?[0-9.e+-]+),\s+(-?[0-9.e+-]+)\s+\])");

@@ -63,18 +63,33 @@ gpu::ShadowView spot_view(const Bounds& bounds, const glm::vec3& position, const
 
 } // namespace
 
+uint32_t point_face_size(const ShadowConfig& config, uint32_t casting) {
+    uint32_t size = config.point_map_size;
+    for (uint32_t lights = 4; lights < casting && size > MIN_SHADOW_MAP_SIZE; lights *= 2)
+        size /= 2;
+    return std::max(size, MIN_SHADOW_MAP_SIZE);
+}
+
 float shadow_slope_bias(const ShadowConfig& config) {
     return config.bias + 1.5f * config.filter_radius + 1.0f;
 }
 
 gpu::ShadowBlock shadow_block(const ShadowConfig& config, const Bounds& bounds, const glm::vec3& directional,
                               const glm::vec3& spot_position, const glm::vec3& spot_direction,
-                              float spot_outer_deg) {
+                              float spot_outer_deg, const gpu::PointLightsBlock& points, uint32_t point_count) {
     gpu::ShadowBlock block{};
     block.views[gpu::SHADOW_VIEW_DIRECTIONAL] = directional_view(bounds, directional, config.map_size);
     block.views[gpu::SHADOW_VIEW_SPOT] =
         spot_view(bounds, spot_position, spot_direction, spot_outer_deg, config.map_size);
     block.pcf = glm::vec4(config.filter_radius, config.normal_offset, 1.0f / float(config.map_size), 0.0f);
+    for (uint32_t i = 0; i < point_count; ++i) {
+        // The far distance reaches the far side of the casters' bounding sphere (with 1% to spare).
+        const glm::vec3 position(points.lights[i].position);
+        const float far_plane = 1.01f * (glm::length(bounds.center() - position) + std::max(bounds.radius(), 1e-6f));
+        block.points[i] = glm::vec4(position, 1.0f / far_plane);
+    }
+    block.point_map =
+        glm::vec4(1.0f / float(point_face_size(config, point_count)), shadow_slope_bias(config), 0.0f, 0.0f);
     return block;
 }
 

@@ -1,6 +1,7 @@
 // Shadow settings (the scene file's "shadows" block, --shadows) and the shadow views they give at
-// one frame: the directional light's orthographic map fitted to the scene's bounds and the spot
-// light's perspective map over its outer cone (docs/lighting.md, Shadows).
+// one frame: the directional light's orthographic map fitted to the scene's bounds, the spot
+// light's perspective map over its outer cone and the point lights' cube maps of distance
+// (docs/lighting.md, Shadows).
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -19,20 +20,30 @@ struct ShadowConfig {
     float filter_radius = 1.0f; // PCF: texels between the 3x3 taps (each tap a bilinear 2x2)
     float bias = 1.0f;          // slope-scaled depth bias in texels, beyond the filter's own reach
     float normal_offset = 1.0f; // the receiver moves this many texels along its normal
+    // Off unless asked for: a shadows block written before point shadows renders as it did.
+    bool point = false;             // the lit point lights cast shadows (a cube map each)
+    uint32_t point_map_size = 512;  // texels per side of a cube face, for up to 4 casting lights
 };
 
 inline constexpr uint32_t MIN_SHADOW_MAP_SIZE = 16;
 inline constexpr uint32_t MAX_SHADOW_MAP_SIZE = 8192;
 inline constexpr float MAX_SHADOW_FILTER_RADIUS = 8.0f;
+inline constexpr uint32_t MAX_POINT_SHADOW_MAP_SIZE = 1024; // 4 lights: 4 x 6 x 1024^2 x 4 bytes, 96 MiB
+
+// The face size of `casting` point lights' cube maps: point_map_size for up to 4 lights, halved
+// for 5 to 8 and quartered for 9 to 16 (never below MIN_SHADOW_MAP_SIZE), so the maps never take
+// more memory or fill time than four lights' at the configured size.
+uint32_t point_face_size(const ShadowConfig& config, uint32_t casting);
 
 // The slope factor of the depth pass's hardware bias: the farthest PCF tap (1.5 filter radii,
 // diagonal, plus the bilinear footprint) must still find a lit surface in front of itself.
 float shadow_slope_bias(const ShadowConfig& config);
 
 // The shadow views of one frame. `bounds` are the casters' world bounds; `directional` is the
-// light's travel direction (unit) and `spot_*` the spot light's placement and outer cone.
+// light's travel direction (unit) and `spot_*` the spot light's placement and outer cone;
+// lights [0, point_count) of `points` get cube maps reaching past the farthest caster.
 gpu::ShadowBlock shadow_block(const ShadowConfig& config, const Bounds& bounds, const glm::vec3& directional,
                               const glm::vec3& spot_position, const glm::vec3& spot_direction,
-                              float spot_outer_deg);
+                              float spot_outer_deg, const gpu::PointLightsBlock& points, uint32_t point_count);
 
 } // namespace scene

@@ -207,6 +207,7 @@ void Context::create_device(const ContextOptions& options) {
     VkPhysicalDeviceFeatures supported{};
     vkGetPhysicalDeviceFeatures(physical_device_, &supported);
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
+    features.features.imageCubeArray = supported.imageCubeArray; // the point lights' shadow maps
     features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
     pipeline_statistics = supported.pipelineStatisticsQuery == VK_TRUE;
 

@@ -90,6 +90,8 @@ void Image::create() {
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    if (desc.cube)
+        info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
     VK_CHECK(vkCreateImage(device, &info, nullptr, &image_));
     VkMemoryRequirements requirements;
     vkGetImageMemoryRequirements(device, image_, &requirements);
@@ -99,7 +101,9 @@ void Image::create() {
 
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image_;
-    view_info.viewType = desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+    view_info.viewType = desc.cube        ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY
+                         : desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                           : VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
     view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
     VK_CHECK(vkCreateImageView(device, &view_info, nullptr, &view_));

@@ -31,5 +31,6 @@ vkphong_bad_scene_test(too_many_points "points: at most 16 point lights")
 vkphong_bad_scene_test(bad_shadow_map_size "shadows.map_size: must be a whole number from 16 to 8192")
 vkphong_bad_scene_test(bad_shadow_key "shadows.soft: unknown key")
 vkphong_bad_scene_test(bad_shadow_filter "shadows.filter_radius: must be <= 8")
+vkphong_bad_scene_test(bad_point_shadow_map_size "shadows.point_map_size: must be a whole number from 16 to 1024")
 # No such file in data/scenes_bad: the unreadable-file path.
 vkphong_bad_scene_test(missing "cannot open file")

@@ -5,6 +5,9 @@ embedded buffer and no textures, so every shadow edge they cast can be computed 
   floor.gltf        a 20 x 20 floor at y = 0, facing +Y (the acne tests)
   floor_quad.gltf   the floor and a 1 x 1 quad at y = 1.5 above its centre, facing +Y
   floor_pole.gltf   the floor and a 0.2 x 2 x 0.2 pole standing on its centre
+  point_box.gltf    a 6 x 6 x 6 room centred on the origin (walls facing in) and six 0.5-wide
+                    cubes 1.2 from its centre, one on each axis: a point light at the centre
+                    casts one shadow on each wall
 
 Python 3 standard library only. Run from anywhere: the files land beside this script.
 """
@@ -43,6 +46,29 @@ def box(half_x, height, half_z):
         face_vertices, face_indices = quad(corners, normal)
         indices += [len(vertices) + i for i in face_indices]
         vertices += face_vertices
+    return vertices, indices
+
+
+def cube(center, half, inward=False):
+    """An axis-aligned cube's six faces, facing out (or in: the walls of a room)."""
+    vertices, indices = [], []
+    for axis in range(3):
+        for sign in (1, -1):
+            normal = [0, 0, 0]
+            normal[axis] = sign
+            # u, v span the face so that u x v = normal: counter-clockwise seen from outside.
+            u, v = [0, 0, 0], [0, 0, 0]
+            u[(axis + 1) % 3] = sign
+            v[(axis + 2) % 3] = 1
+            corners = []
+            for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                corners.append(tuple(center[i] + half * (normal[i] + a * u[i] + b * v[i]) for i in range(3)))
+            if inward:
+                corners.reverse()
+                normal = [-n for n in normal]
+            face_vertices, face_indices = quad(corners, tuple(normal))
+            indices += [len(vertices) + i for i in face_indices]
+            vertices += face_vertices
     return vertices, indices
 
 
@@ -99,3 +125,9 @@ floor = ("floor", horizontal_quad(10.0, 0.0))
 write_gltf("floor.gltf", [floor])
 write_gltf("floor_quad.gltf", [floor, ("quad", horizontal_quad(0.5, 1.5))])
 write_gltf("floor_pole.gltf", [floor, ("pole", box(0.1, 2.0, 0.1))])
+occluders = []
+for axis in range(3):
+    for sign, side in ((1, "+"), (-1, "-")):
+        center = tuple(1.2 * sign if i == axis else 0.0 for i in range(3))
+        occluders.append(("occluder_" + "xyz"[axis] + side, cube(center, 0.25)))
+write_gltf("point_box.gltf", [("room", cube((0, 0, 0), 3.0, inward=True))] + occluders)

@@ -3,12 +3,15 @@
 // sees, whether the caster lies between that point and the light. Pixels farther than 2 px from
 // a shadow edge must be fully lit or fully shadowed in the `shadow` debug view; fully lit pixels
 // must equal the unshadowed render byte for byte, shadowed ones the ambient term alone.
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -174,6 +177,67 @@ TEST(Shadows, SpotShadowOfAPoleIsWhereThePoleHidesTheLight) {
     };
     auto ambient_only = [](const scene::SceneConfig&) { return glm::dvec3(0.0); }; // the spot's ambient is 0
     EXPECT_GT(check_shadow("pole_spot.json", 1, classify, ambient_only), 300);
+}
+
+// A point light at the centre of a room (walls facing in, half size 3) and six cubes (half size
+// 0.25) 1.2 from it along the axes: each wall gets the central projection of one cube. Two
+// cameras outside opposite corners see the room's inside through the near walls (culled: they
+// face away from the camera), three walls each, so all six shadows are checked.
+TEST(Shadows, PointLightCastsOneShadowOnEachWallOfARoom) {
+    constexpr double ROOM = 3.0, CUBE = 0.25, CUBE_OFFSET = 1.2;
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> cubes;
+    for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {1.0, -1.0}) {
+            glm::dvec3 center(0.0);
+            center[axis] = sign * CUBE_OFFSET;
+            cubes.emplace_back(center - CUBE, center + CUBE);
+        }
+    auto hits_cube = [&](glm::dvec3 from, glm::dvec3 to) {
+        return std::any_of(cubes.begin(), cubes.end(),
+                           [&](const auto& c) { return segment_hits_box(from, to, c.first, c.second); });
+    };
+    std::array<int, 6> shadowed_on_wall{}; // per wall (+X, -X, +Y, -Y, +Z, -Z): decided shadow pixels
+    for (const char* scene_file : {"point_box_a.json", "point_box_b.json"}) {
+        const scene::SceneConfig config = scene::parse_scene_file(MODELS / scene_file);
+        const glm::dvec3 light(config.points.at(0).position);
+        // The wall a pixel's ray meets from inside (where it leaves the room), if no cube is in the way.
+        auto wall_point = [&](double x, double y) -> std::optional<glm::dvec3> {
+            const lighting::Ray ray = lighting::pixel_ray(config.camera, SIZE, SIZE, x, y);
+            double leave = 1e30;
+            for (int i = 0; i < 3; ++i)
+                leave = std::min(leave, (std::copysign(ROOM, ray.direction[i]) - ray.origin[i]) / ray.direction[i]);
+            const glm::dvec3 point = ray.origin + ray.direction * leave;
+            const bool in_room = std::abs(point.x) <= ROOM + 1e-9 && std::abs(point.y) <= ROOM + 1e-9 &&
+                                 std::abs(point.z) <= ROOM + 1e-9;
+            if (leave <= 0.0 || !in_room || hits_cube(ray.origin, point))
+                return std::nullopt;
+            return point;
+        };
+        auto classify = [&](double x, double y) {
+            const auto point = wall_point(x, y);
+            if (!point)
+                return Seen::Skip;
+            return hits_cube(*point, light) ? Seen::Shadow : Seen::Lit;
+        };
+        auto ambient_only = [](const scene::SceneConfig& c) {
+            scene::SceneConfig dark = c;
+            dark.points[0].diffuse = glm::vec3(0.0f);
+            // On the floor (away from the light: its direction must exist); constant attenuation.
+            return lighting::shade(dark, {glm::dvec3(0, -ROOM, 0), glm::dvec3(0, 1, 0), glm::dvec3(1.0),
+                                          glm::dvec3(0.04), 1.0});
+        };
+        check_shadow(scene_file, 0, classify, ambient_only);
+        for (uint32_t y = 0; y < SIZE; ++y)
+            for (uint32_t x = 0; x < SIZE; ++x)
+                if (decided(classify, x, y) == Seen::Shadow) {
+                    const glm::dvec3 p = *wall_point(x + 0.5, y + 0.5);
+                    const glm::dvec3 a = glm::abs(p);
+                    const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+                    ++shadowed_on_wall[size_t(axis * 2 + (p[axis] < 0.0 ? 1 : 0))];
+                }
+    }
+    for (size_t wall = 0; wall < 6; ++wall)
+        EXPECT_GT(shadowed_on_wall[wall], 200) << "wall " << wall << " shows too little of its shadow";
 }
 
 // A plane facing the lights casts on nothing but itself: no pixel may lose any light, straight on

@@ -53,6 +53,8 @@ const std::map<std::string, size_t>& expected_offsets() {
         {"shadow.views.view_projection", views + offsetof(ShadowView, view_projection)},
         {"shadow.views.texel", views + offsetof(ShadowView, texel)},
         {"shadow.pcf", offsetof(ShadowBlock, pcf)},
+        {"shadow.points", offsetof(ShadowBlock, points)},
+        {"shadow.point_map", offsetof(ShadowBlock, point_map)},
         {"draw.model", offsetof(DrawPush, model)},
         {"draw.normal_matrix", offsetof(DrawPush, normal_matrix)},
         {"cube.model", offsetof(CubePush, model)},
