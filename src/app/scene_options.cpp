@@ -52,8 +52,9 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_option("--debug", options.debug,
                        "debug view: normals | tangents | uv | diffuse | specular | lighting | shadow");
     command.add_option("--shadows", options.shadows,
-                       "on | off: shadow maps for the directional and spot lights (default: as the scene "
-                       "file's shadows block says; the built-in scene has one)")
+                       "on | off: shadow maps for the directional and spot lights, and the point lights' "
+                       "cube maps where the block's point is true (default: as the scene file's shadows "
+                       "block says; the built-in scene has one)")
         ->check(CLI::IsMember({"on", "off"}));
     command.add_option("--camera", options.camera, "view through the model's glTF camera N");
     command.add_option("--animation", options.animation,

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -384,16 +385,21 @@ void Viewer::reload_shaders() {
         std::cerr << "shader reload needs --shader-dir (e.g. the checkout's shaders_glsl)\n";
         return;
     }
-    CompiledShader vertex = compile_shader(std::filesystem::path(options_.shader_dir) / "phong.vert");
-    CompiledShader fragment = compile_shader(std::filesystem::path(options_.shader_dir) / "phong.frag");
-    for (const CompiledShader* shader : {&vertex, &fragment}) {
-        if (!shader->ok) {
-            std::cerr << shader->log << "shader reload failed; keeping the running shaders\n";
+    const std::filesystem::path dir(options_.shader_dir);
+    render::ReloadedShaders shaders;
+    // The lit pass's and the shadow depth passes' shaders: all compile or none is replaced.
+    for (auto [name, spirv] : {std::pair{"phong.vert", &shaders.vertex}, std::pair{"phong.frag", &shaders.fragment},
+                               std::pair{"shadow_depth.frag", &shaders.shadow_depth},
+                               std::pair{"shadow_distance.frag", &shaders.shadow_distance}}) {
+        CompiledShader shader = compile_shader(dir / name);
+        if (!shader.ok) {
+            std::cerr << shader.log << "shader reload failed; keeping the running shaders\n";
             return;
         }
+        *spirv = std::move(shader.spirv);
     }
     try {
-        renderer_.reload_lit_shaders(std::move(vertex.spirv), std::move(fragment.spirv));
+        renderer_.reload_shaders(shaders);
         std::cerr << "shaders reloaded from " << options_.shader_dir << "\n";
     } catch (const vk::VulkanError& e) {
         std::cerr << e.what() << "\nshader reload failed; keeping the running shaders\n";

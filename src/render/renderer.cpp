@@ -106,14 +106,16 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model,
     gpu_model_ = &gpu_model;
     draws_.emplace(model, gpu_model);
     shadow_maps_.invalidate();
+    placed_pose_.clear();
     for (const scene::Draw& draw : model.draws) {
         uint32_t material = model.primitives[draw.primitive].material;
         lit_pipelines_.get(LitVariant(gpu_model.materials()[material], expected));
     }
 }
 
-void Renderer::reload_lit_shaders(std::vector<uint32_t> vertex_spirv, std::vector<uint32_t> fragment_spirv) {
-    lit_pipelines_.reload(std::move(vertex_spirv), std::move(fragment_spirv), [this] { wait_idle(); });
+void Renderer::reload_shaders(const ReloadedShaders& shaders) {
+    shadow_maps_.reload(shaders, [this] { wait_idle(); });
+    lit_pipelines_.reload(shaders.vertex, shaders.fragment, [this] { wait_idle(); });
 }
 
 DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& target,
@@ -124,10 +126,11 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     std::memcpy(mapped + block_offsets_[1], &state.directional, sizeof(state.directional));
     std::memcpy(mapped + block_offsets_[2], &state.points, sizeof(state.points));
     std::memcpy(mapped + block_offsets_[3], &state.spot, sizeof(state.spot));
-    if (state.pose) {
-        // Before the shadow passes, which draw the same placed draws. An animated model's casters
-        // may have moved, so its maps are drawn again every frame.
+    if (state.pose && state.pose->node_world != placed_pose_) {
+        // Before the shadow passes, which draw the same placed draws. The casters moved, so the
+        // maps are drawn again.
         draws_->place(*state.pose, *model_);
+        placed_pose_ = state.pose->node_world;
         shadow_maps_.invalidate();
     }
     shadow_maps_.record(cmd, slot, frame.set, state, *model_, *gpu_model_, *draws_, [this] { wait_idle(); });

@@ -57,9 +57,10 @@ public:
     // create theirs on first use, once each.
     void set_model(const scene::Model& model, const GpuModel& gpu_model, const scene::FrameFeatures& expected);
 
-    // Replaces the lit pipelines' shaders (the viewer's hot reload). The pipelines in use are
-    // rebuilt at once; if that fails the old shaders and pipelines stay and VulkanError is thrown.
-    void reload_lit_shaders(std::vector<uint32_t> vertex_spirv, std::vector<uint32_t> fragment_spirv);
+    // Replaces the lit pipelines' shaders and the shadow depth passes' (the viewer's hot reload:
+    // phong.vert serves both). The pipelines in use are rebuilt at once; if that fails the old
+    // shaders and pipelines stay and VulkanError is thrown.
+    void reload_shaders(const ReloadedShaders& shaders);
 
     // Waits until frame slot `slot` is free, then begins its command buffer.
     VkCommandBuffer begin_frame(uint32_t slot) { return frames_.begin(slot); }
@@ -101,6 +102,9 @@ private:
     const scene::Model* model_ = nullptr;
     const GpuModel* gpu_model_ = nullptr;
     std::optional<DrawList> draws_;
+    // The node world matrices the draws (and so the shadow maps) were last placed with: an
+    // animated model whose pose did not change (a paused viewer) keeps its maps.
+    std::vector<glm::mat4> placed_pose_;
 };
 
 } // namespace render

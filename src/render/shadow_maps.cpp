@@ -1,6 +1,8 @@
 #include "render/shadow_maps.h"
 
 #include <cstring>
+#include <span>
+#include <utility>
 
 #include "render/lit_pipelines.h"
 #include "vk/check.h"
@@ -126,12 +128,19 @@ VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material, bool distance
     auto it = pipelines_.find(key);
     if (it != pipelines_.end())
         return it->second.get();
+    return pipelines_.emplace(key, create_pipeline(key)).first->second.get();
+}
+
+vk::OwnedPipeline ShadowMaps::create_pipeline(const DepthKey& key) const {
+    const bool distance = key.distance, mask = key.mask;
     vk::GraphicsPipelineDesc desc;
-    desc.vertex_spirv = spv_phong_vert;
+    desc.vertex_spirv = shaders_.vertex.empty() ? std::span<const uint32_t>(spv_phong_vert) : shaders_.vertex;
     if (distance)
-        desc.fragment_spirv = spv_shadow_distance_frag;
+        desc.fragment_spirv = shaders_.shadow_distance.empty() ? std::span<const uint32_t>(spv_shadow_distance_frag)
+                                                               : shaders_.shadow_distance;
     else
-        desc.fragment_spirv = spv_shadow_depth_frag;
+        desc.fragment_spirv = shaders_.shadow_depth.empty() ? std::span<const uint32_t>(spv_shadow_depth_frag)
+                                                            : shaders_.shadow_depth;
     desc.constants = {{gpu::SPEC_SHADOW_PASS, 1u}, {gpu::SPEC_ALPHA_MASK, mask ? 1u : 0u},
                       {gpu::SPEC_MATERIAL, key.material}, {gpu::SPEC_POINT_LIGHTS, 0u}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -139,7 +148,21 @@ VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material, bool distance
     desc.layout = depth_layout_;
     desc.depth_format = MAP_FORMAT;
     desc.depth_bias = !distance; // a written depth takes no hardware bias: phong.frag biases the distance
-    return pipelines_.emplace(key, vk::create_graphics_pipeline(context_, cache_.handle(), desc)).first->second.get();
+    return vk::create_graphics_pipeline(context_, cache_.handle(), desc);
+}
+
+void ShadowMaps::reload(const ReloadedShaders& shaders, const std::function<void()>& wait_unused) {
+    ReloadedShaders previous = std::exchange(shaders_, shaders);
+    std::map<DepthKey, vk::OwnedPipeline> rebuilt;
+    try {
+        for (const auto& [key, old] : pipelines_)
+            rebuilt.emplace(key, create_pipeline(key));
+    } catch (...) {
+        shaders_ = std::move(previous); // back to the shaders that worked
+        throw;
+    }
+    wait_unused();
+    pipelines_ = std::move(rebuilt);
 }
 
 bool ShadowMaps::Rendered::operator==(const Rendered& other) const {

@@ -26,6 +26,14 @@
 
 namespace render {
 
+// SPIR-V the viewer's hot reload compiled from the shader directory.
+struct ReloadedShaders {
+    std::vector<uint32_t> vertex;          // phong.vert: the lit pass and the depth passes
+    std::vector<uint32_t> fragment;        // phong.frag
+    std::vector<uint32_t> shadow_depth;    // shadow_depth.frag
+    std::vector<uint32_t> shadow_distance; // shadow_distance.frag
+};
+
 // Set 2's two layouts: the lit pipelines' (the shadow block and the maps) and the depth passes'
 // (the block alone: the maps are their attachments).
 struct ShadowSetLayouts {
@@ -46,8 +54,10 @@ public:
         rendered_points_ = {};
     }
 
-    // The shaders were reloaded: the depth pipelines are re-made from them as they are needed.
-    void drop_pipelines() { pipelines_.clear(); }
+    // Rebuilds every existing depth pipeline from new SPIR-V (the viewer's hot reload). On failure
+    // nothing changes and VulkanError propagates; on success `wait_unused` is called before the old
+    // pipelines are destroyed.
+    void reload(const ReloadedShaders& shaders, const std::function<void()>& wait_unused);
 
     // Writes slot `slot`'s shadow block and, when something changed, records the depth passes of
     // the maps `state` needs, leaving the image ready for the lit pass's fragment shaders.
@@ -104,6 +114,7 @@ private:
     Layers create_layers(uint32_t size, uint32_t layers, bool cube) const;
     void write_lit_sets();
     VkPipeline depth_pipeline(const GpuMaterial& material, bool distance);
+    vk::OwnedPipeline create_pipeline(const DepthKey& key) const;
     // The cubes of the casting point lights that moved (all of them after a resize).
     void record_cubes(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,
                       const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws,
@@ -126,6 +137,7 @@ private:
     // Per point light: the position and 1 / far distance its cube was rendered from.
     std::array<std::optional<glm::vec4>, gpu::MAX_POINT_LIGHTS> rendered_points_;
     std::map<DepthKey, vk::OwnedPipeline> pipelines_;
+    ReloadedShaders shaders_; // empty: the shaders embedded at build time
     uint64_t render_count_ = 0;
 };
 

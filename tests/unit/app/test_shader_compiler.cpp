@@ -21,7 +21,8 @@ protected:
 };
 
 TEST_F(ShaderCompiler, CompilesTheProjectShadersWithTheirIncludes) {
-    for (const char* name : {"phong.vert", "phong.frag", "light_cube.vert", "light_cube.frag"}) {
+    for (const char* name : {"phong.vert", "phong.frag", "light_cube.vert", "light_cube.frag", "shadow_depth.frag",
+                             "shadow_distance.frag"}) {
         app::CompiledShader shader = app::compile_shader(shader_dir / name);
         ASSERT_TRUE(shader.ok) << name << ": " << shader.log;
         ASSERT_FALSE(shader.spirv.empty());

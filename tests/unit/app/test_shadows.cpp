@@ -7,11 +7,14 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -263,9 +266,12 @@ TEST(Shadows, NoAcneAtGrazingIncidence) {
 }
 
 // A still scene renders its maps once; a moving light re-renders its own map every frame.
-uint64_t map_renders(const std::string& scene_file, const std::initializer_list<double>& times) {
+uint64_t map_renders(const std::string& scene_file, const std::initializer_list<double>& times,
+                     const std::string& model = "") {
     app::SceneOptions options;
     options.scene_file = scene_file;
+    options.model = model;
+    options.shadows = model.empty() ? "" : "on";
     options.size = "64x64";
     app::LoadedScene loaded = app::load_scene(options);
     std::atomic<uint32_t> messages{0};
@@ -290,6 +296,25 @@ TEST(Shadows, MovingFlashlightRerendersOnlyItsOwnMap) {
     // The built-in scene: its flashlight follows the orbiting camera (3 renders); the directional
     // map does not depend on the camera (1).
     EXPECT_EQ(map_renders("", {0.0, 1.0, 2.0}), 4u);
+}
+
+TEST(Shadows, AnimatedModelRerendersItsMapsOnlyWhenThePoseChanges) {
+    // The directional and the spot light cast (the spot is fixed: front.json's camera does not move).
+    const std::string data = std::string(VKPHONG_SOURCE_DIR) + "/tests/data/animation/";
+    // A paused clock draws the same pose again: the maps stay.
+    EXPECT_EQ(map_renders(data + "front.json", {0.5, 0.5, 0.5}, data + "translate_linear.gltf"), 2u);
+    // A running clock moves the quad: both maps again each frame.
+    EXPECT_EQ(map_renders(data + "front.json", {0.25, 0.5, 0.75}, data + "translate_linear.gltf"), 6u);
+}
+
+TEST(Shadows, OrbitingPointLightRerendersItsCubeEachFrame) {
+    // The built-in scene with point shadows: the directional map once, the flashlight's and the
+    // orbiting point light's cube every frame.
+    const auto file = std::filesystem::temp_directory_path() / ("vkphong-point-shadows-" + std::to_string(getpid()) + ".json");
+    std::ofstream(file) << R"({ "version": 1, "shadows": { "point": true, "point_map_size": 64 } })";
+    EXPECT_EQ(map_renders(file.string(), {0.0, 1.0, 2.0}), 7u);
+    EXPECT_EQ(map_renders(file.string(), {1.0, 1.0, 1.0}), 3u); // a still frame renders each once
+    std::filesystem::remove(file);
 }
 
 } // namespace
