@@ -25,6 +25,10 @@ VKPHONG_CONST BINDING_CAMERA = 0;
 VKPHONG_CONST BINDING_DIRECTIONAL = 1;
 VKPHONG_CONST BINDING_POINTS = 2;
 VKPHONG_CONST BINDING_SPOT = 3;
+// Skinning (shaders_glsl/skinning.glsl, render/joint_buffer.h): storage buffers read only by the
+// skinned pipelines. The joint matrices are this frame's; the skin vertices are the model's.
+VKPHONG_CONST BINDING_JOINTS = 4;        // mat4 per joint, every skin's (scene::Skin::first_matrix)
+VKPHONG_CONST BINDING_SKIN_VERTICES = 5; // scene::SkinVertex per vertex, indexed by gl_VertexIndex
 
 // Set 2: shadows (src/render/shadow_maps.h). The lit pipelines see all three bindings; the depth
 // passes that fill the maps see only the block.
@@ -65,6 +69,7 @@ VKPHONG_CONST SPEC_LIGHT_KINDS = 4;  // LIGHT_* bits: the directional light and 
 VKPHONG_CONST SPEC_MATERIAL = 5;     // MATERIAL_* bits of the draw's material
 VKPHONG_CONST SPEC_SHADOW_PASS = 6;  // bool: phong.vert projects into a shadow view (the depth pass)
 VKPHONG_CONST SPEC_SHADOWS = 7;      // LIGHT_* bits: the lights whose shadow maps the lit pass reads
+VKPHONG_CONST SPEC_SKIN_INFLUENCES = 8; // 0 (not skinned), 4 or 8: joints per vertex phong.vert blends
 
 // SPEC_LIGHT_KINDS bits
 VKPHONG_CONST LIGHT_DIRECTIONAL = 1;
@@ -174,7 +179,8 @@ struct ShadowBlock {
 // Push constants for lit geometry: the model matrix and its normal matrix.
 struct DrawPush {
     mat4 model;
-    vec4 normal_matrix[3]; // columns of transpose(inverse(mat3(model))); [0].w = sign of det(model)
+    vec4 normal_matrix[3]; // columns of transpose(inverse(mat3(model))); [0].w = sign of det(model);
+                           // [1].w = a skinned draw's first joint matrix (exact as a float)
 };
 
 // Push constants for the unlit light cubes.

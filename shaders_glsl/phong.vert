@@ -3,6 +3,7 @@
 #include "interface.h"
 #include "frame.glsl"
 #include "shadow.glsl"
+#include "skinning.glsl"
 
 layout(location = ATTR_POSITION) in vec3 in_position;
 layout(location = ATTR_NORMAL) in vec3 in_normal;
@@ -19,7 +20,11 @@ layout(location = 10) out vec3 point_pos_ts[MAX_POINT_LIGHTS];
 layout(location = 26) out vec3 out_world_pos; // shadow lookups
 
 void main() {
-    vec4 world = draw.model * vec4(in_position, 1.0);
+    vec3 position = in_position;
+    vec3 normal = in_normal;
+    vec4 tangent = in_tangent;
+    skin_vertex(position, normal, tangent);
+    vec4 world = draw.model * vec4(position, 1.0);
     out_uv = vec4(in_uv0, in_uv1);
     out_color = in_color;
     if (SHADOW_PASS) {
@@ -31,12 +36,12 @@ void main() {
     out_world_pos = world.xyz;
 
     mat3 normal_matrix = mat3(draw.normal_matrix[0].xyz, draw.normal_matrix[1].xyz, draw.normal_matrix[2].xyz);
-    vec3 n = normalize(normal_matrix * in_normal);
-    vec3 t = normalize(mat3(draw.model) * in_tangent.xyz);
+    vec3 n = normalize(normal_matrix * normal);
+    vec3 t = normalize(mat3(draw.model) * tangent.xyz);
     t = normalize(t - dot(t, n) * n); // Gram-Schmidt: T may have been skewed by a non-uniform scale
     // glTF: bitangent = cross(N, T) * w. A mirroring model matrix flips the cross product, so
     // its determinant's sign (normal_matrix[0].w) restores the file's handedness.
-    vec3 b = cross(n, t) * (in_tangent.w * draw.normal_matrix[0].w);
+    vec3 b = cross(n, t) * (tangent.w * draw.normal_matrix[0].w);
     mat3 tbn = mat3(t, b, n);
     mat3 to_tangent = transpose(tbn); // orthonormal basis: the transpose is the inverse
 

@@ -16,14 +16,28 @@ gpu::DrawPush draw_push(const glm::mat4& world) {
     return push;
 }
 
+// A skinned draw: identity model matrix (the joint matrices are in world space) and the index of
+// its skin's first joint matrix for skinning.glsl.
+gpu::DrawPush skin_push(const scene::Skin& skin) {
+    gpu::DrawPush push = draw_push(glm::mat4(1.0f));
+    push.normal_matrix[1].w = float(skin.first_matrix);
+    return push;
+}
+
 } // namespace
 
 DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
     const std::vector<GpuMaterial>& materials = gpu_model.materials();
     for (const scene::Draw& draw : model.draws) {
         const scene::Primitive& primitive = model.primitives[draw.primitive];
-        PreparedDraw prepared{draw_push(draw.world), draw.primitive, primitive.material, draw.node, draw.mirrored,
-                              glm::vec3(draw.world * glm::vec4(primitive.bounds.center(), 1.0f))};
+        const bool skinned = draw.skin >= 0;
+        PreparedDraw prepared{skinned ? skin_push(model.rig.skins[size_t(draw.skin)]) : draw_push(draw.world),
+                              draw.primitive,
+                              primitive.material,
+                              draw.node,
+                              draw.mirrored,
+                              glm::vec3(draw.world * glm::vec4(primitive.bounds.center(), 1.0f)),
+                              skinned ? primitive.skin_influences : 0u};
         (materials[primitive.material].alpha_mode == scene::AlphaMode::Blend ? blended_ : opaque_)
             .push_back(prepared);
     }
@@ -38,6 +52,8 @@ DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
 void DrawList::place(const scene::Pose& pose, const scene::Model& model) {
     for (std::vector<PreparedDraw>* list : {&opaque_, &blended_}) {
         for (PreparedDraw& prepared : *list) {
+            if (prepared.skin_influences > 0)
+                continue;
             const glm::mat4& world = pose.node_world[prepared.node];
             prepared.push = draw_push(world);
             prepared.mirrored = glm::determinant(glm::mat3(world)) < 0.0f;

@@ -25,6 +25,7 @@ struct PreparedDraw {
     uint32_t node;      // the glTF node placing it (scene::Draw::node)
     bool mirrored;      // the world matrix flips the winding
     glm::vec3 center;   // world-space centre of the primitive's bounds, for sorting blended draws
+    uint32_t skin_influences; // 0: placed by `push.model`; 4 or 8: by its skin's joints (skinning.glsl)
 };
 
 class DrawList {
@@ -34,6 +35,7 @@ public:
     const std::vector<PreparedDraw>& opaque() const { return opaque_; }
     // Places every draw by its node's world matrix in `pose` (an animated frame). The rest pose
     // is what the constructor prepared; a draw posed once stays posed until the next call.
+    // Skinned draws stay as they are: the pose's joint matrices place their vertices.
     void place(const scene::Pose& pose, const scene::Model& model);
     // The blended draws, farthest centre from `eye` first (sorted in place: no allocation).
     std::span<const PreparedDraw> blended_back_to_front(const glm::vec3& eye);

@@ -44,11 +44,11 @@ std::vector<VkVertexInputAttributeDescription> lit_vertex_attributes() {
     };
 }
 
-LitVariant::LitVariant(const GpuMaterial& gpu_material, const scene::FrameFeatures& frame)
+LitVariant::LitVariant(const GpuMaterial& gpu_material, const scene::FrameFeatures& frame, uint32_t skin)
     : alpha_mode(gpu_material.alpha_mode), material(gpu_material.features), point_lights(frame.point_lights),
       light_kinds((frame.directional ? gpu::LIGHT_DIRECTIONAL : 0u) | (frame.spot ? gpu::LIGHT_SPOT : 0u)),
       shading(frame.shading == scene::Shading::Blinn ? gpu::SHADING_BLINN : gpu::SHADING_PHONG),
-      debug_view(debug_view_code(frame.debug)), shadows(frame.shadows) {}
+      debug_view(debug_view_code(frame.debug)), shadows(frame.shadows), skin_influences(skin) {}
 
 LitPipelines::LitPipelines(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,
                            VkFormat color_format, VkFormat depth_format, VkSampleCountFlagBits samples)
@@ -77,7 +77,8 @@ vk::OwnedPipeline LitPipelines::create(const LitVariant& variant) const {
                       {gpu::SPEC_SHADING, variant.shading},
                       {gpu::SPEC_LIGHT_KINDS, variant.light_kinds},
                       {gpu::SPEC_MATERIAL, variant.material},
-                      {gpu::SPEC_SHADOWS, variant.shadows}};
+                      {gpu::SPEC_SHADOWS, variant.shadows},
+                      {gpu::SPEC_SKIN_INFLUENCES, variant.skin_influences}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_vertex_attributes();
     desc.layout = layout_;

@@ -25,8 +25,9 @@ struct LitVariant {
     uint32_t shading = gpu::SHADING_PHONG;
     uint32_t debug_view = gpu::DEBUG_NONE;
     uint32_t shadows = 0; // gpu::LIGHT_* bits: SPEC_SHADOWS
+    uint32_t skin_influences = 0; // SPEC_SKIN_INFLUENCES: the draw's (PreparedDraw::skin_influences)
 
-    LitVariant(const GpuMaterial& material, const scene::FrameFeatures& frame);
+    LitVariant(const GpuMaterial& material, const scene::FrameFeatures& frame, uint32_t skin_influences = 0);
     auto operator<=>(const LitVariant&) const = default;
 };
 

@@ -29,11 +29,12 @@ vk::OwnedPipelineLayout create_pipeline_layout(VkDevice device, std::initializer
 }
 
 vk::OwnedDescriptorPool create_uniform_pool(VkDevice device) {
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * gpu::FRAMES_IN_FLIGHT};
+    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * gpu::FRAMES_IN_FLIGHT},
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT}};
     VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     info.maxSets = gpu::FRAMES_IN_FLIGHT;
-    info.poolSizeCount = 1;
-    info.pPoolSizes = &size;
+    info.poolSizeCount = 2;
+    info.pPoolSizes = sizes;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
     return {device, pool};
@@ -53,6 +54,8 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
                                               {gpu::BINDING_DIRECTIONAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, BOTH_STAGES},
                                               {gpu::BINDING_POINTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, BOTH_STAGES},
                                               {gpu::BINDING_SPOT, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, BOTH_STAGES},
+                                              {gpu::BINDING_JOINTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+                                              {gpu::BINDING_SKIN_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
                                           })),
       material_layout_(vk::create_set_layout(
           context.device(), {
@@ -74,7 +77,7 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
       pool_(create_uniform_pool(context.device())),
       lit_pipelines_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
       light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
-      shadow_maps_(context, cache, shadow_layouts_, depth_layout_.get()), frames_(context) {
+      shadow_maps_(context, cache, shadow_layouts_, depth_layout_.get()), joints_(context, nullptr), frames_(context) {
     static_assert(sizeof(gpu::DrawPush) >= sizeof(gpu::CubePush));
     VkDeviceSize alignment = context.properties.limits.minUniformBufferOffsetAlignment;
     VkDeviceSize total = 0;
@@ -91,8 +94,9 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
         writer.uniform_buffer(gpu::BINDING_CAMERA, buffer, block_offsets_[0], BLOCK_SIZES[0])
             .uniform_buffer(gpu::BINDING_DIRECTIONAL, buffer, block_offsets_[1], BLOCK_SIZES[1])
             .uniform_buffer(gpu::BINDING_POINTS, buffer, block_offsets_[2], BLOCK_SIZES[2])
-            .uniform_buffer(gpu::BINDING_SPOT, buffer, block_offsets_[3], BLOCK_SIZES[3])
-            .write(context.device(), frame.set);
+            .uniform_buffer(gpu::BINDING_SPOT, buffer, block_offsets_[3], BLOCK_SIZES[3]);
+        joints_.point(writer, uint32_t(&frame - uniforms_.data()));
+        writer.write(context.device(), frame.set);
     }
 }
 
@@ -106,9 +110,23 @@ void Renderer::set_model(const scene::Model& model, const GpuModel& gpu_model,
     gpu_model_ = &gpu_model;
     draws_.emplace(model, gpu_model);
     shadow_maps_.invalidate();
-    for (const scene::Draw& draw : model.draws) {
-        uint32_t material = model.primitives[draw.primitive].material;
-        lit_pipelines_.get(LitVariant(gpu_model.materials()[material], expected));
+    for (const PreparedDraw& prepared : draws_->opaque())
+        lit_pipelines_.get(LitVariant(gpu_model.materials()[prepared.material], expected, prepared.skin_influences));
+    for (const PreparedDraw& prepared : draws_->blended_back_to_front(glm::vec3(0.0f)))
+        lit_pipelines_.get(LitVariant(gpu_model.materials()[prepared.material], expected, prepared.skin_influences));
+    // Set 0's skin bindings are re-pointed at the new model's buffers: no frame may be in flight.
+    wait_idle();
+    joints_ = JointBuffer(context_, &model);
+    vk::DescriptorWriter writer;
+    for (uint32_t slot = 0; slot < gpu::FRAMES_IN_FLIGHT; ++slot) {
+        joints_.point(writer, slot);
+        writer.write(context_.device(), uniforms_[slot].set);
+    }
+    rest_joints_.clear();
+    if (model.rig.joint_matrix_count > 0) {
+        scene::Pose rest;
+        scene::evaluate_pose(model.rig, {}, 0.0, rest);
+        rest_joints_ = std::move(rest.joint_matrices);
     }
 }
 
@@ -124,6 +142,8 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     std::memcpy(mapped + block_offsets_[1], &state.directional, sizeof(state.directional));
     std::memcpy(mapped + block_offsets_[2], &state.points, sizeof(state.points));
     std::memcpy(mapped + block_offsets_[3], &state.spot, sizeof(state.spot));
+    if (model_->rig.joint_matrix_count > 0)
+        joints_.write(slot, state.pose ? state.pose->joint_matrices : rest_joints_);
     if (state.pose) {
         // Before the shadow passes, which draw the same placed draws. An animated model's casters
         // may have moved, so its maps are drawn again every frame.
@@ -207,7 +227,7 @@ void Renderer::record_model(VkCommandBuffer cmd, const scene::FrameState& state,
     uint32_t bound_material = UINT32_MAX;
     auto draw = [&](const PreparedDraw& prepared) {
         const GpuMaterial& material = gpu_model_->materials()[prepared.material];
-        VkPipeline pipeline = lit_pipelines_.get(LitVariant(material, state.features));
+        VkPipeline pipeline = lit_pipelines_.get(LitVariant(material, state.features, prepared.skin_influences));
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;

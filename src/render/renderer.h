@@ -12,6 +12,7 @@
 #include "render/draw_list.h"
 #include "render/frame_ring.h"
 #include "render/gpu_model.h"
+#include "render/joint_buffer.h"
 #include "render/light_cubes.h"
 #include "render/lit_pipelines.h"
 #include "render/shadow_maps.h"
@@ -96,11 +97,13 @@ private:
     LitPipelines lit_pipelines_;
     LightCubes light_cubes_;
     ShadowMaps shadow_maps_;
+    JointBuffer joints_; // set 0's skin bindings
     FrameRing frames_; // last: destroyed first, after waiting for the device
 
     const scene::Model* model_ = nullptr;
     const GpuModel* gpu_model_ = nullptr;
     std::optional<DrawList> draws_;
+    std::vector<glm::mat4> rest_joints_; // the joint matrices of frames without a pose
 };
 
 } // namespace render

@@ -109,9 +109,9 @@ void ShadowMaps::create_maps(uint32_t size) {
     rendered_ = {};
 }
 
-VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material) {
+VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material, uint32_t skin_influences) {
     const bool mask = material.alpha_mode == scene::AlphaMode::Mask;
-    const DepthKey key{mask, mask ? material.features : 0u};
+    const DepthKey key{mask, mask ? material.features : 0u, skin_influences};
     auto it = pipelines_.find(key);
     if (it != pipelines_.end())
         return it->second.get();
@@ -119,7 +119,8 @@ VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material) {
     desc.vertex_spirv = spv_phong_vert;
     desc.fragment_spirv = spv_shadow_depth_frag;
     desc.constants = {{gpu::SPEC_SHADOW_PASS, 1u}, {gpu::SPEC_ALPHA_MASK, mask ? 1u : 0u},
-                      {gpu::SPEC_MATERIAL, key.material}, {gpu::SPEC_POINT_LIGHTS, 0u}};
+                      {gpu::SPEC_MATERIAL, key.material}, {gpu::SPEC_POINT_LIGHTS, 0u},
+                      {gpu::SPEC_SKIN_INFLUENCES, skin_influences}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_vertex_attributes();
     desc.layout = depth_layout_;
@@ -223,7 +224,7 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
     // double-sided one from both faces.
     for (const PreparedDraw& prepared : draws.opaque()) {
         const GpuMaterial& material = gpu_model.materials()[prepared.material];
-        VkPipeline pipeline = depth_pipeline(material);
+        VkPipeline pipeline = depth_pipeline(material, prepared.skin_influences);
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;

@@ -71,10 +71,11 @@ private:
     struct DepthKey {
         bool mask = false;
         uint32_t material = 0; // gpu::MATERIAL_* bits, for masked materials only
+        uint32_t skin_influences = 0; // SPEC_SKIN_INFLUENCES: skinned casters follow their joints
         auto operator<=>(const DepthKey&) const = default;
     };
     void create_maps(uint32_t size);
-    VkPipeline depth_pipeline(const GpuMaterial& material);
+    VkPipeline depth_pipeline(const GpuMaterial& material, uint32_t skin_influences);
     void render(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view, const Rendered& inputs,
                 const scene::Model& model, const GpuModel& gpu_model, const DrawList& draws);
     void record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, uint32_t view,

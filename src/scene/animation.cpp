@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/input_error.h"
+#include "scene/skinning.h"
 
 namespace scene {
 namespace {
@@ -193,6 +194,7 @@ void evaluate_pose(const Rig& rig, const std::vector<uint32_t>& selected, double
         const glm::mat4 m = local_matrix(local[index]);
         pose.node_world[index] = parent >= 0 ? pose.node_world[size_t(parent)] * m : m;
     }
+    joint_matrices(rig, pose.node_world, pose.joint_matrices);
 }
 
 } // namespace scene

@@ -47,11 +47,22 @@ struct NodeRest {
     int32_t parent = -1;
 };
 
-// A glTF skin as `info` reports it. Skinned meshes are not deformed yet: they draw in the pose
-// their node's transform gives, as before animation was supported.
+// Bounds of the bind-space vertices a joint moves (weight above zero); `used` false: none.
+struct JointBounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    bool used = false;
+};
+
+// A glTF skin (the spec's "Skins"): the skinned vertices are drawn in the space the joints give,
+// each joint's matrix being world(joint) * inverse_bind[j]; the skinned node's own transform is
+// ignored, as the spec says. scene/skinning.h computes the matrices.
 struct Skin {
-    std::string name;            // glTF name, else "skin N"
-    std::vector<uint32_t> joints; // node indices
+    std::string name;                     // glTF name, else "skin N"
+    std::vector<uint32_t> joints;         // node indices
+    std::vector<glm::mat4> inverse_bind;  // one per joint; identity when the file has none
+    uint32_t first_matrix = 0;            // where its joints start in Pose::joint_matrices
+    std::vector<JointBounds> joint_bounds; // per joint, over the vertices drawn with this skin
 };
 
 // What animates a model: every node's rest transform in an order where parents come before their
@@ -61,12 +72,14 @@ struct Rig {
     std::vector<uint32_t> parents_first; // node indices, each after its parent
     std::vector<Animation> animations;
     std::vector<Skin> skins;
+    uint32_t joint_matrix_count = 0; // all skins' joints together
 };
 
 // The animated state of one frame, consumed by the renderer in one place: the world matrix of
 // every node (indexed like Rig::nodes and scene::Draw::node).
 struct Pose {
     std::vector<glm::mat4> node_world;
+    std::vector<glm::mat4> joint_matrices; // every skin's, at Skin::first_matrix (scene/skinning.h)
     std::vector<NodeRest> local; // scratch: this frame's local transforms, kept for its allocation
 };
 
@@ -79,7 +92,8 @@ void sample(const AnimationSampler& sampler, float t, bool rotation, float* out)
 glm::mat4 local_matrix(const NodeRest& node);
 
 // Evaluates the chosen animations at `seconds` on the scene clock, each looping over its own
-// duration (negative times loop backwards from the end), and writes every node's world matrix.
+// duration (negative times loop backwards from the end), and writes every node's world matrix
+// and every skin's joint matrices.
 // `pose` keeps its allocation between calls. Later animations in `selected` win where two
 // animate the same property.
 void evaluate_pose(const Rig& rig, const std::vector<uint32_t>& selected, double seconds, Pose& pose);

@@ -51,14 +51,6 @@ void build_animations(const Context& ctx, const tinygltf::Model& model, Model& o
         }
         out.rig.animations.push_back(std::move(animation));
     }
-    for (size_t i = 0; i < model.skins.size(); ++i) {
-        const tinygltf::Skin& skin = model.skins[i];
-        Skin out_skin{skin.name.empty() ? "skin " + std::to_string(i) : skin.name, {}};
-        for (int joint : skin.joints) {
-            out_skin.joints.push_back(uint32_t(joint));
-        }
-        out.rig.skins.push_back(std::move(out_skin));
-    }
 }
 
 } // namespace scene::gltf

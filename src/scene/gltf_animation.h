@@ -8,7 +8,7 @@
 
 namespace scene::gltf {
 
-// Fills out.rig.animations and out.rig.skins; channels without a target node are left out (the
+// Fills out.rig.animations (gltf_skin.h fills the skins); channels without a target node are left out (the
 // spec lets an extension target something else).
 void build_animations(const Context& ctx, const tinygltf::Model& model, Model& out);
 

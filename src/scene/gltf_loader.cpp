@@ -19,6 +19,7 @@
 #include "scene/gltf_meshopt.h"
 #include "scene/gltf_nodes.h"
 #include "scene/gltf_rules.h"
+#include "scene/gltf_skin.h"
 #include "scene/gltf_schema.h"
 #include "scene/gltf_source.h"
 #include "scene/json_nesting.h"
@@ -155,6 +156,7 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     std::vector<std::vector<uint32_t>> meshes = gltf::build_meshes(ctx, model, options, out, t.tangents_ms);
     gltf::build_scene(ctx, model, meshes, out);
     gltf::build_animations(ctx, model, out);
+    gltf::build_skins(ctx, model, options.limits, out);
     t.validate_ms = ms_since(start) - t.tangents_ms;
 
     start = Clock::now();

@@ -11,6 +11,7 @@ struct LoadLimits {
     uint64_t max_image_pixels = 16384ull * 16384ull; // per image
     uint64_t max_total_bytes = 2ull << 30;           // buffers + decoded images together
     uint32_t max_nodes = 1u << 20;
+    uint32_t max_joints = 1024; // per skin: the joint matrices are uploaded every frame
 };
 
 struct LoadOptions {

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "scene/gltf_accessor.h"
+#include "scene/gltf_skin.h"
 #include "scene/primitive_append.h"
 #include "scene/tangents.h"
 
@@ -114,6 +115,8 @@ public:
                   [&](size_t i, const float* p) {
                       vertices[i].color = {p[0], p[1], p[2], color_rgb ? 1.0f : p[3]};
                   });
+        uint32_t influences = 0;
+        std::vector<SkinVertex> skin = read_skin_vertices(ctx_, model_, prim, count, attr_path, influences);
 
         std::vector<uint32_t> sequence = read_indices(prim, count, path);
         std::vector<uint32_t> indices =
@@ -127,6 +130,9 @@ public:
                       });
             repair_normals(vertices, indices, attr_path + ".NORMAL");
         } else {
+            if (!skin.empty()) {
+                skin = skin_vertices_at(skin, indices); // flat_normals gives each corner its own vertex
+            }
             flat_normals(vertices, indices);
         }
 
@@ -155,7 +161,9 @@ public:
             out.tangents_generated = true;
         }
         make_tangents_usable(vertices);
-        return append(std::move(out), vertices, indices, path);
+        uint32_t index = append(std::move(out), vertices, indices, path);
+        append_skin_vertices(out_, index, skin, influences);
+        return index;
     }
 
     uint32_t material_index(int gltf_material) {

@@ -5,6 +5,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "scene/skinning.h"
+
 namespace scene::gltf {
 
 namespace {
@@ -149,23 +151,6 @@ void add_camera(const tinygltf::Model& model, const tinygltf::Node& node, const 
     out.cameras.push_back(camera);
 }
 
-void compute_bounds(Model& out) {
-    bool any = false;
-    glm::vec3 lo(0.0f);
-    glm::vec3 hi(0.0f);
-    for (const Draw& draw : out.draws) {
-        const Primitive& prim = out.primitives[draw.primitive];
-        for (uint32_t v = 0; v < prim.vertex_count; ++v) {
-            glm::vec3 p = glm::vec3(draw.world *
-                                    glm::vec4(out.vertices[size_t(prim.vertex_offset) + v].position, 1.0f));
-            lo = any ? glm::min(lo, p) : p;
-            hi = any ? glm::max(hi, p) : p;
-            any = true;
-        }
-    }
-    out.bounds = {lo, hi};
-}
-
 } // namespace
 
 void build_scene(const Context& ctx, const tinygltf::Model& model,
@@ -199,7 +184,7 @@ void build_scene(const Context& ctx, const tinygltf::Model& model,
     }
     out.node_count = uint32_t(model.nodes.size());
     out.mesh_count = uint32_t(model.meshes.size());
-    compute_bounds(out);
+    out.bounds = draw_bounds(out, {}); // skinned draws are bounded again once their skins are read
 }
 
 } // namespace scene::gltf

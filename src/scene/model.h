@@ -22,6 +22,15 @@ struct Vertex {
     glm::vec4 color{1.0f}; // COLOR_0, multiplies the diffuse
 };
 
+// The skin attributes of one vertex (JOINTS_0/1, WEIGHTS_0/1), in the layout skinning.glsl
+// reads from its storage buffer: joints as 16-bit pairs (the low half first), weights as floats
+// summing to one. Influences past the primitive's Primitive::skin_influences are zero.
+struct SkinVertex {
+    uint16_t joints[8] = {};
+    float weights[8] = {};
+};
+static_assert(sizeof(SkinVertex) == 48);
+
 enum class Filter { Nearest, Linear };
 enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
 
@@ -112,6 +121,7 @@ struct Primitive {
     Bounds bounds;         // object space, over the vertices the indices use
     bool tangents_generated = false; // false: read from TANGENT (or not needed)
     bool tangents_from_file = false; // TANGENT was read (and not replaced by generated ones)
+    uint32_t skin_influences = 0;    // 0, 4 (JOINTS_0) or 8 (JOINTS_0 and _1): Model::skin_vertices
     std::string mesh_name;
 };
 
@@ -121,6 +131,7 @@ struct Draw {
     glm::mat4 world{1.0f};
     bool mirrored = false; // negative determinant: winding flipped (counter-clockwise becomes clockwise)
     uint32_t node = 0;
+    int32_t skin = -1; // Rig::skins index: drawn by its joints, `world` is then the identity
 };
 
 enum class LightType { Directional, Point, Spot };
@@ -160,6 +171,8 @@ struct Model {
     std::string path; // as given
     SourceInfo source;
     std::vector<Vertex> vertices;
+    // Parallel to `vertices` up to the last skinned primitive's; empty without skin attributes.
+    std::vector<SkinVertex> skin_vertices;
     std::vector<uint32_t> indices;
     std::vector<Primitive> primitives;
     std::vector<Draw> draws;

@@ -8,6 +8,7 @@
 #include "base/input_error.h"
 #include "interface.h"
 #include "scene/scene_config.h"
+#include "scene/skinning.h"
 
 namespace scene {
 namespace {
@@ -145,14 +146,11 @@ Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animatio
         evaluate_pose(model.rig, animations, t, pose);
         for (const Draw& draw : model.draws) {
             const Bounds& box = model.primitives[draw.primitive].bounds;
-            for (int corner = 0; corner < 8; ++corner) {
-                const glm::vec3 local(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y,
-                                      corner & 4 ? box.max.z : box.min.z);
-                const glm::vec3 p = glm::vec3(pose.node_world[draw.node] * glm::vec4(local, 1.0f));
-                lo = glm::min(lo, p);
-                hi = glm::max(hi, p);
-            }
+            if (draw.skin < 0)
+                extend_by_box(pose.node_world[draw.node], box.min, box.max, lo, hi);
         }
+        for (const Skin& skin : model.rig.skins)
+            extend_by_skin(skin, pose.joint_matrices, lo, hi);
     }
     return {lo, hi};
 }

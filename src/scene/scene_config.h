@@ -120,7 +120,9 @@ void fit_to_model(SceneConfig& config, const Model& model, const Bounds* framed 
 
 // What the default camera frames for a model whose `animations` play: the rest pose's bounds
 // with nothing playing; else every draw's primitive box placed by the pose at ANIMATION_FRAMING_SAMPLES
-// times spread evenly over the longest clip, so a walking figure stays in the frame.
+// times spread evenly over the longest clip, so a walking figure stays in the frame. Skinned draws
+// are bounded by each joint's box of influenced vertices placed by its joint matrix (a conservative
+// bound: scene/skinning.h, extend_by_skin).
 constexpr uint32_t ANIMATION_FRAMING_SAMPLES = 64;
 Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animations);
 

@@ -32,6 +32,12 @@ DescriptorWriter& DescriptorWriter::uniform_buffer(uint32_t binding, VkBuffer bu
     return *this;
 }
 
+DescriptorWriter& DescriptorWriter::storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                                   VkDeviceSize range) {
+    entries_.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {buffer, offset, range}, {}});
+    return *this;
+}
+
 DescriptorWriter& DescriptorWriter::sampled_image(uint32_t binding, VkImageView view, VkSampler sampler) {
     entries_.push_back({binding,
                         VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -48,7 +54,7 @@ void DescriptorWriter::write(VkDevice device, VkDescriptorSet set) {
         w.dstBinding = e.binding;
         w.descriptorCount = 1;
         w.descriptorType = e.type;
-        if (e.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)
+        if (e.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER || e.type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)
             w.pBufferInfo = &e.buffer;
         else
             w.pImageInfo = &e.image;

@@ -25,6 +25,8 @@ class DescriptorWriter {
 public:
     DescriptorWriter& uniform_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
                                      VkDeviceSize range);
+    DescriptorWriter& storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                     VkDeviceSize range);
     DescriptorWriter& sampled_image(uint32_t binding, VkImageView view, VkSampler sampler);
     void write(VkDevice device, VkDescriptorSet set);
 

@@ -71,8 +71,12 @@ std::string test_name(const testing::TestParamInfo<CorpusCase>& info) {
 }
 
 // Skipping POINTS/LINES is reported as a warning but is not a fallback: `load` cases may have it.
+// Nor are the skin weights' tolerant behaviours (scene/gltf_skin.h): influences past the eighth
+// dropped and the rest renormalised (quad_skin.glb has 12 influences, all at rest in its bind pose).
 bool is_fallback_warning(const std::string& warning) {
-    return warning.find("POINTS/LINES primitive(s)") == std::string::npos;
+    return warning.find("POINTS/LINES primitive(s)") == std::string::npos &&
+           warning.find("influences (WEIGHTS_2 and above) are ignored") == std::string::npos &&
+           warning.find("weights do not sum to one; renormalised") == std::string::npos;
 }
 
 class Corpus : public testing::TestWithParam<CorpusCase> {};

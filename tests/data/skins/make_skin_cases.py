@@ -1,0 +1,184 @@
+#!/usr/bin/env python3
+"""Writes the skinning test models, each with an answer a test can compute by hand
+(tests/unit/scene/test_skinning.cpp, tests/unit/app/test_skin_render.cpp):
+
+- strip.gltf: a 1 x 0.1 strip along x in the z = 0 plane, facing +Z, in two halves with their own
+  vertices: x in [-0.5, 0] (red, COLOR_0, weight 1 on joint 0) and x in [0, 0.5] (green, weight 1 on
+  joint 1). Joint 0 is node 1 at (-0.5, 0, 0); joint 1 its child, node 2, at (0.5, 0, 0) local,
+  i.e. the world origin. Animation "bend" turns joint 1 about +Z from 0 to 90 degrees over 1 s
+  (LINEAR) and holds it there until the clip ends at 2 s: at t = 1 the green half stands on the origin along +y, its centre at (0, 0.25, 0);
+  at t = 0.5 (45 degrees) its centre is at (0.25 cos 45, 0.25 sin 45, 0). The skinned mesh node
+  (node 0) is translated by (5, 5, 5): the spec says that transform is ignored, so a renderer
+  that applies it draws nothing in the test's view. The weights are stored as normalised unsigned
+  bytes, the joints as unsigned bytes.
+- strip_normal_map.gltf: the same strip, white, with TANGENT (1, 0, 0, 1) and a 1 x 1 normal map
+  of tangent-space normal (0.6, 0, 0.8) (the texel (204, 128, 230) decodes to it within 1/255). At
+  rest both halves' world normal is (0.6, 0, 0.8); at t = 1 the green half's tangent has turned to
+  +y with the bone, so its normal is (0, 0.6, 0.8): the debug normals view shows it as
+  (128, 204, 230) instead of (204, 128, 230). A renderer that skins the normal but not the tangent
+  keeps (204, 128, 230). Weights are floats, joints unsigned shorts, and JOINTS_1 / WEIGHTS_1 (all
+  zero) give it 8 influences.
+- bad_*.gltf: strip.gltf broken one way each, for the loader's error lines (test_skinning.cpp).
+
+Standard library only. Run once; the outputs are committed. The output is deterministic."""
+import base64
+import copy
+import json
+import math
+import struct
+import zlib
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+UBYTE, USHORT, FLOAT = 5121, 5123, 5126
+ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
+HALF_HEIGHT = 0.05
+
+
+def floats(*values):
+    return struct.pack("<%df" % len(values), *values)
+
+
+def png_1x1(rgb):
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff)
+    header = struct.pack(">IIBBBBB", 1, 1, 8, 2, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(bytes([0, *rgb])))
+            + chunk(b"IEND", b""))
+
+
+class Doc:
+    def __init__(self):
+        self.bin = bytearray()
+        self.json = {
+            "asset": {"version": "2.0", "generator": "tests/data/skins/make_skin_cases.py"},
+            "scene": 0,
+            "scenes": [{"nodes": [0, 1]}],
+            "nodes": [],
+            "meshes": [],
+            "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1], "metallicFactor": 0}}],
+            "skins": [],
+            "buffers": [{}],
+            "bufferViews": [],
+            "accessors": [],
+            "animations": [],
+        }
+
+    def accessor(self, data, component_type, type_, count, target=None, **extra):
+        self.bin.extend(b"\0" * (-len(self.bin) % 4))
+        view = {"buffer": 0, "byteOffset": len(self.bin), "byteLength": len(data)}
+        if target is not None:
+            view["target"] = target
+        self.bin.extend(data)
+        self.json["bufferViews"].append(view)
+        acc = {"bufferView": len(self.json["bufferViews"]) - 1, "componentType": component_type,
+               "type": type_, "count": count}
+        acc.update(extra)
+        self.json["accessors"].append(acc)
+        return len(self.json["accessors"]) - 1
+
+    def write(self, name):
+        self.json["buffers"][0] = {
+            "byteLength": len(self.bin),
+            "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.bin)).decode(),
+        }
+        (HERE / name).write_text(json.dumps(self.json, indent=1) + "\n")
+
+
+def strip(normal_map):
+    doc = Doc()
+    positions, colors, joints = [], [], []
+    for joint, (x0, x1) in enumerate(((-0.5, 0.0), (0.0, 0.5))):
+        positions += [(x0, -HALF_HEIGHT, 0), (x1, -HALF_HEIGHT, 0), (x1, HALF_HEIGHT, 0), (x0, HALF_HEIGHT, 0)]
+        colors += [(1, 0, 0, 1) if joint == 0 else (0, 1, 0, 1)] * 4
+        joints += [joint] * 4
+    n = len(positions)
+    attributes = {
+        "POSITION": doc.accessor(floats(*[c for p in positions for c in p]), FLOAT, "VEC3", n, ARRAY_BUFFER,
+                                 min=[-0.5, -HALF_HEIGHT, 0], max=[0.5, HALF_HEIGHT, 0]),
+        "NORMAL": doc.accessor(floats(*[0, 0, 1] * n), FLOAT, "VEC3", n, ARRAY_BUFFER),
+    }
+    if normal_map:
+        attributes["TANGENT"] = doc.accessor(floats(*[1, 0, 0, 1] * n), FLOAT, "VEC4", n, ARRAY_BUFFER)
+        attributes["TEXCOORD_0"] = doc.accessor(floats(*[0.5, 0.5] * n), FLOAT, "VEC2", n, ARRAY_BUFFER)
+        attributes["JOINTS_0"] = doc.accessor(struct.pack("<%dH" % (4 * n), *[c for j in joints for c in (j, 0, 0, 0)]),
+                                              USHORT, "VEC4", n, ARRAY_BUFFER)
+        attributes["WEIGHTS_0"] = doc.accessor(floats(*[1, 0, 0, 0] * n), FLOAT, "VEC4", n, ARRAY_BUFFER)
+        attributes["JOINTS_1"] = doc.accessor(struct.pack("<%dH" % (4 * n), *[0] * (4 * n)), USHORT, "VEC4", n,
+                                              ARRAY_BUFFER)
+        attributes["WEIGHTS_1"] = doc.accessor(floats(*[0] * (4 * n)), FLOAT, "VEC4", n, ARRAY_BUFFER)
+        image = png_1x1((204, 128, 230))
+        doc.json["images"] = [{"uri": "data:image/png;base64," + base64.b64encode(image).decode()}]
+        doc.json["textures"] = [{"source": 0}]
+        doc.json["materials"][0]["normalTexture"] = {"index": 0}
+    else:
+        attributes["COLOR_0"] = doc.accessor(floats(*[c for col in colors for c in col]), FLOAT, "VEC4", n,
+                                             ARRAY_BUFFER)
+        attributes["JOINTS_0"] = doc.accessor(bytes(c for j in joints for c in (j, 0, 0, 0)), UBYTE, "VEC4", n,
+                                              ARRAY_BUFFER)
+        attributes["WEIGHTS_0"] = doc.accessor(bytes([255, 0, 0, 0] * n), UBYTE, "VEC4", n, ARRAY_BUFFER,
+                                               normalized=True)
+    indices = [q * 4 + i for q in range(2) for i in (0, 1, 2, 0, 2, 3)]
+    idx = doc.accessor(struct.pack("<%dH" % len(indices), *indices), USHORT, "SCALAR", len(indices),
+                       ELEMENT_ARRAY_BUFFER)
+    doc.json["meshes"].append({"primitives": [{"attributes": attributes, "indices": idx, "material": 0}]})
+    doc.json["nodes"] = [
+        {"name": "strip", "mesh": 0, "skin": 0, "translation": [5, 5, 5]},
+        {"name": "root", "translation": [-0.5, 0, 0], "children": [2]},
+        {"name": "bone", "translation": [0.5, 0, 0]},
+    ]
+    # Inverse bind matrices (column-major): the inverse of each joint's world matrix at rest.
+    ibm = doc.accessor(floats(*[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.5, 0, 0, 1],
+                              *[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]), FLOAT, "MAT4", 2)
+    doc.json["skins"].append({"name": "strip skin", "joints": [1, 2], "inverseBindMatrices": ibm, "skeleton": 1})
+    times = doc.accessor(floats(0, 1, 2), FLOAT, "SCALAR", 3, min=[0], max=[2])
+    half = math.radians(90) / 2
+    bent = (0, 0, math.sin(half), math.cos(half))
+    turns = doc.accessor(floats(0, 0, 0, 1, *bent, *bent), FLOAT, "VEC4", 3)
+    doc.json["animations"].append({
+        "name": "bend",
+        "samplers": [{"input": times, "output": turns, "interpolation": "LINEAR"}],
+        "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}],
+    })
+    return doc
+
+
+def broken(name, edit):
+    doc = strip(False)
+    edit(doc)
+    doc.write(name)
+
+
+def set_bytes(doc, accessor, data):
+    view = doc.json["bufferViews"][doc.json["accessors"][accessor]["bufferView"]]
+    doc.bin[view["byteOffset"]:view["byteOffset"] + len(data)] = data
+
+
+def main():
+    strip(False).write("strip.gltf")
+    strip(True).write("strip_normal_map.gltf")
+    attributes = lambda doc: doc.json["meshes"][0]["primitives"][0]["attributes"]
+    # Vertex 4 names joint 2 of a 2-joint skin.
+    broken("bad_joint_index.gltf",
+           lambda doc: set_bytes(doc, attributes(doc)["JOINTS_0"], bytes([1, 0, 0, 0] * 4 + [2, 0, 0, 0])))
+
+    def negative_weight(doc):
+        # Float weights: vertex 0 has (1.5, -0.5).
+        weights = bytearray(floats(*[1, 0, 0, 0] * 8))
+        weights[0:8] = floats(1.5, -0.5)
+        attributes(doc)["WEIGHTS_0"] = doc.accessor(bytes(weights), FLOAT, "VEC4", 8, ARRAY_BUFFER)
+    broken("bad_negative_weight.gltf", negative_weight)
+
+    def nan_weight(doc):
+        weights = bytearray(floats(*[1, 0, 0, 0] * 8))
+        weights[16:20] = struct.pack("<I", 0x7fc00000)  # vertex 1's first weight
+        attributes(doc)["WEIGHTS_0"] = doc.accessor(bytes(weights), FLOAT, "VEC4", 8, ARRAY_BUFFER)
+    broken("bad_nan_weight.gltf", nan_weight)
+    # The weights of vertex 0 sum to 0.5: renormalised, with a warning (not an error).
+    broken("weights_half.gltf",
+           lambda doc: set_bytes(doc, attributes(doc)["WEIGHTS_0"], bytes([128, 0, 0, 0])))
+    broken("bad_short_inverse_bind.gltf", lambda doc: doc.json["accessors"][-3].update(count=1))
+
+
+if __name__ == "__main__":
+    main()
