@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "interface.h"
+#include "scene/model.h"
 
 namespace {
 
@@ -57,6 +58,10 @@ const std::map<std::string, size_t>& expected_offsets() {
         {"draw.normal_matrix", offsetof(DrawPush, normal_matrix)},
         {"cube.model", offsetof(CubePush, model)},
         {"cube.color", offsetof(CubePush, color)},
+        // The skinning storage buffers (std430): scene::SkinVertex and the joint matrices.
+        {"skin_vertices.joints", offsetof(scene::SkinVertex, joints)},
+        {"skin_vertices.weights", offsetof(scene::SkinVertex, weights)},
+        {"joint_matrices", 0},
     };
     return offsets;
 }
@@ -65,7 +70,8 @@ const std::map<std::string, size_t> block_sizes = {
     {"CameraUbo", sizeof(CameraBlock)},      {"DirectionalUbo", sizeof(DirectionalBlock)},
     {"PointsUbo", sizeof(PointLightsBlock)}, {"SpotUbo", sizeof(SpotBlock)},
     {"MaterialUbo", sizeof(MaterialBlock)},  {"DrawPushBlock", sizeof(DrawPush)},
-    {"CubePushBlock", sizeof(CubePush)},    {"ShadowUbo", sizeof(ShadowBlock)}};
+    {"CubePushBlock", sizeof(CubePush)},    {"ShadowUbo", sizeof(ShadowBlock)},
+    {"SkinVertices", sizeof(scene::SkinVertex)}, {"JointMatrices", sizeof(glm::mat4)}};
 
 std::string reflect(const std::string& shader) {
     std::string command = std::string(VKPHONG_GLSLANG) + " -V --target-env vulkan1.3 -q -o /dev/null -I" +
