@@ -16,6 +16,16 @@ gpu::DrawPush draw_push(const glm::mat4& world) {
     return push;
 }
 
+// A skinned draw: identity model matrix (the joint matrices are in world space), the index of its
+// skin's first joint matrix and what to add to gl_VertexIndex to find its skin vertices, for
+// skinning.glsl.
+gpu::DrawPush skin_push(const scene::Skin& skin, int32_t skin_vertex_base) {
+    gpu::DrawPush push = draw_push(glm::mat4(1.0f));
+    push.normal_matrix[1].w = float(skin.first_matrix);
+    push.normal_matrix[2].w = float(skin_vertex_base);
+    return push;
+}
+
 } // namespace
 
 int32_t bind_vertices(VkCommandBuffer cmd, const VertexSource& source, VertexSource& bound) {
@@ -31,14 +41,19 @@ DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
     int32_t morphed = 0; // numbered in model.draws order, as MorphBuffers numbers them
     for (const scene::Draw& draw : model.draws) {
         const scene::Primitive& primitive = model.primitives[draw.primitive];
-        PreparedDraw prepared{draw_push(draw.world),
+        const bool skinned = draw.skin >= 0;
+        // A morphed draw reads its blend from vertex 0 of its own buffer (vertexOffset 0), so its
+        // skin vertices start at the primitive's own offset instead of at gl_VertexIndex's base.
+        const int32_t skin_base = primitive.morph >= 0 ? primitive.vertex_offset : 0;
+        PreparedDraw prepared{skinned ? skin_push(model.rig.skins[size_t(draw.skin)], skin_base) : draw_push(draw.world),
                               draw.primitive,
                               primitive.material,
                               draw.node,
                               draw.mirrored,
                               glm::vec3(draw.world * glm::vec4(primitive.bounds.center(), 1.0f)),
                               {gpu_model.vertices().handle(), 0, primitive.vertex_offset},
-                              primitive.morph >= 0 ? morphed++ : -1};
+                              primitive.morph >= 0 ? morphed++ : -1,
+                              skinned ? primitive.skin_influences : 0u};
         (materials[primitive.material].alpha_mode == scene::AlphaMode::Blend ? blended_ : opaque_)
             .push_back(prepared);
     }
@@ -53,6 +68,8 @@ DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
 void DrawList::place(const scene::Pose& pose, const scene::Model& model) {
     for (std::vector<PreparedDraw>* list : {&opaque_, &blended_}) {
         for (PreparedDraw& prepared : *list) {
+            if (prepared.skin_influences > 0)
+                continue;
             const glm::mat4& world = pose.node_world[prepared.node];
             prepared.push = draw_push(world);
             prepared.mirrored = glm::determinant(glm::mat3(world)) < 0.0f;

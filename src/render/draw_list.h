@@ -38,6 +38,7 @@ struct PreparedDraw {
     glm::vec3 center;   // world-space centre of the primitive's bounds, for sorting blended draws
     VertexSource vertices;
     int32_t morphed;    // its place among the model's morphed draws (render/morph_buffers.h), or -1
+    uint32_t skin_influences; // 0: placed by `push.model`; 4 or 8: by its skin's joints (skinning.glsl)
 };
 
 class DrawList {
@@ -47,6 +48,7 @@ public:
     const std::vector<PreparedDraw>& opaque() const { return opaque_; }
     // Places every draw by its node's world matrix in `pose` (an animated frame). The rest pose
     // is what the constructor prepared; a draw posed once stays posed until the next call.
+    // Skinned draws stay as they are: the pose's joint matrices place their vertices.
     void place(const scene::Pose& pose, const scene::Model& model);
     // Points every morphed draw at its blend in `sources` (indexed by PreparedDraw::morphed).
     void use_morphed_vertices(std::span<const VertexSource> sources);

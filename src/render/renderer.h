@@ -13,6 +13,7 @@
 #include "render/draw_list.h"
 #include "render/frame_ring.h"
 #include "render/gpu_model.h"
+#include "render/joint_buffer.h"
 #include "render/light_cubes.h"
 #include "render/lit_pipelines.h"
 #include "render/morph_buffers.h"
@@ -105,15 +106,18 @@ private:
     LitPipelines lit_pipelines_;
     LightCubes light_cubes_;
     ShadowMaps shadow_maps_;
+    JointBuffer joints_; // set 0's skin bindings
     FrameRing frames_; // last: destroyed first, after waiting for the device
 
     const scene::Model* model_ = nullptr;
     const GpuModel* gpu_model_ = nullptr;
     std::optional<DrawList> draws_;
     std::optional<MorphBuffers> morphs_; // the blended vertices of morphed draws
-    // The node world matrices the draws (and so the shadow maps) were last placed with: an
-    // animated model whose pose did not change (a paused viewer) keeps its maps.
+    // The node world matrices and morph weights the draws (and so the shadow maps) were last
+    // placed with: an animated model whose pose did not change (a paused viewer) keeps its maps.
     std::vector<glm::mat4> placed_pose_;
+    std::vector<float> placed_weights_;
+    std::vector<glm::mat4> rest_joints_; // the joint matrices of frames without a pose
 };
 
 } // namespace render

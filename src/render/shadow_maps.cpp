@@ -122,9 +122,9 @@ void ShadowMaps::write_lit_sets() {
     }
 }
 
-VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material, bool distance) {
+VkPipeline ShadowMaps::depth_pipeline(const GpuMaterial& material, bool distance, uint32_t skin_influences) {
     const bool mask = material.alpha_mode == scene::AlphaMode::Mask;
-    const DepthKey key{mask, mask ? material.features : 0u, distance};
+    const DepthKey key{mask, mask ? material.features : 0u, distance, skin_influences};
     auto it = pipelines_.find(key);
     if (it != pipelines_.end())
         return it->second.get();
@@ -142,7 +142,8 @@ vk::OwnedPipeline ShadowMaps::create_pipeline(const DepthKey& key) const {
         desc.fragment_spirv = shaders_.shadow_depth.empty() ? std::span<const uint32_t>(spv_shadow_depth_frag)
                                                             : shaders_.shadow_depth;
     desc.constants = {{gpu::SPEC_SHADOW_PASS, 1u}, {gpu::SPEC_ALPHA_MASK, mask ? 1u : 0u},
-                      {gpu::SPEC_MATERIAL, key.material}, {gpu::SPEC_POINT_LIGHTS, 0u}};
+                      {gpu::SPEC_MATERIAL, key.material}, {gpu::SPEC_POINT_LIGHTS, 0u},
+                      {gpu::SPEC_SKIN_INFLUENCES, key.skin_influences}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_vertex_attributes();
     desc.layout = depth_layout_;
@@ -292,7 +293,7 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
     // double-sided one from both faces.
     for (const PreparedDraw& prepared : draws.opaque()) {
         const GpuMaterial& material = gpu_model.materials()[prepared.material];
-        VkPipeline pipeline = depth_pipeline(material, pass.distance);
+        VkPipeline pipeline = depth_pipeline(material, pass.distance, prepared.skin_influences);
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;

@@ -92,6 +92,7 @@ private:
         bool mask = false;
         uint32_t material = 0; // gpu::MATERIAL_* bits, for masked materials only
         bool distance = false;
+        uint32_t skin_influences = 0; // SPEC_SKIN_INFLUENCES: skinned casters follow their joints
         auto operator<=>(const DepthKey&) const = default;
     };
     // A depth image with an attachment view per layer; the image's own view is what set 2 samples.
@@ -113,7 +114,7 @@ private:
     };
     Layers create_layers(uint32_t size, uint32_t layers, bool cube) const;
     void write_lit_sets();
-    VkPipeline depth_pipeline(const GpuMaterial& material, bool distance);
+    VkPipeline depth_pipeline(const GpuMaterial& material, bool distance, uint32_t skin_influences);
     vk::OwnedPipeline create_pipeline(const DepthKey& key) const;
     // The cubes of the casting point lights that moved (all of them after a resize).
     void record_cubes(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frame_set, const scene::FrameState& state,

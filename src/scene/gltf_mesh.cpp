@@ -6,6 +6,7 @@
 
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_morph.h"
+#include "scene/gltf_skin.h"
 #include "scene/primitive_append.h"
 #include "scene/tangents.h"
 
@@ -115,6 +116,8 @@ public:
                   [&](size_t i, const float* p) {
                       vertices[i].color = {p[0], p[1], p[2], color_rgb ? 1.0f : p[3]};
                   });
+        uint32_t influences = 0;
+        std::vector<SkinVertex> skin = read_skin_vertices(ctx_, model_, prim, count, attr_path, influences);
 
         std::vector<uint32_t> sequence = read_indices(prim, count, path);
         std::vector<uint32_t> indices =
@@ -132,6 +135,9 @@ public:
         } else {
             if (morph) {
                 remap_morph_targets(*morph, indices); // flat_normals gives vertex i the old indices[i]
+            }
+            if (!skin.empty()) {
+                skin = skin_vertices_at(skin, indices); // flat_normals gives each corner its own vertex
             }
             flat_normals(vertices, indices);
         }
@@ -168,7 +174,9 @@ public:
             out.morph = int32_t(out_.morphs.size());
             out_.morphs.push_back(std::move(*morph));
         }
-        return append(std::move(out), vertices, indices, path);
+        uint32_t index = append(std::move(out), vertices, indices, path);
+        append_skin_vertices(out_, index, skin, influences);
+        return index;
     }
 
     uint32_t material_index(int gltf_material) {

@@ -8,6 +8,7 @@
 #include "base/input_error.h"
 #include "interface.h"
 #include "scene/scene_config.h"
+#include "scene/skinning.h"
 
 namespace scene {
 namespace {
@@ -145,6 +146,8 @@ Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animatio
         evaluate_pose(model.rig, animations, t, pose);
         for (const Draw& draw : model.draws) {
             const Primitive& primitive = model.primitives[draw.primitive];
+            if (draw.skin >= 0)
+                continue; // bounded by its joints below
             Bounds box = primitive.bounds;
             if (primitive.morph >= 0) {
                 // The morphed shape lies inside the base box grown by each target's weighted deltas.
@@ -152,14 +155,10 @@ Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animatio
                 box = morphed_bounds(box, model.morphs[size_t(primitive.morph)],
                                      {pose.weights.data() + node.weights_offset, node.weight_count});
             }
-            for (int corner = 0; corner < 8; ++corner) {
-                const glm::vec3 local(corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y,
-                                      corner & 4 ? box.max.z : box.min.z);
-                const glm::vec3 p = glm::vec3(pose.node_world[draw.node] * glm::vec4(local, 1.0f));
-                lo = glm::min(lo, p);
-                hi = glm::max(hi, p);
-            }
+            extend_by_box(pose.node_world[draw.node], box.min, box.max, lo, hi);
         }
+        for (const Skin& skin : model.rig.skins)
+            extend_by_skin(skin, pose.joint_matrices, lo, hi);
     }
     return {lo, hi};
 }
