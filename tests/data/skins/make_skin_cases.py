@@ -18,6 +18,12 @@
   (128, 204, 230) instead of (204, 128, 230). A renderer that skins the normal but not the tangent
   keeps (204, 128, 230). Weights are floats, joints unsigned shorts, and JOINTS_1 / WEIGHTS_1 (all
   zero) give it 8 influences.
+- strip_morphed.gltf: strip.gltf with each half a primitive of its own (red first, so the green
+  half's vertices do not start at the model's vertex 0) and one morph target, at weight 1 from
+  mesh.weights: it moves the green half's vertices by +0.1 along x (the red half's deltas are
+  zero). Morphing comes before skinning, so the green half spans x in [0.1, 0.6] at rest, centre
+  (0.35, 0, 0), and at t = 1 stands along +y with its centre at (0, 0.35, 0); skinning the
+  base shape and then adding the delta would put it at (0.1, 0.25, 0).
 - bad_*.gltf: strip.gltf broken one way each, for the loader's error lines (test_skinning.cpp).
 
 Standard library only. Run once; the outputs are committed. The output is deterministic."""
@@ -143,6 +149,32 @@ def strip(normal_map):
     return doc
 
 
+def strip_morphed():
+    doc = strip(False)
+    primitive = doc.json["meshes"][0]["primitives"][0]
+    whole = primitive["attributes"]
+    halves = []
+    for half in range(2):
+        attributes = {}
+        for name, accessor in whole.items():
+            acc = copy.deepcopy(doc.json["accessors"][accessor])
+            view = doc.json["bufferViews"][acc["bufferView"]]
+            stride = view["byteLength"] // acc["count"]
+            data = bytes(doc.bin[view["byteOffset"] + half * 4 * stride:view["byteOffset"] + (half + 1) * 4 * stride])
+            extra = {k: v for k, v in acc.items() if k in ("normalized",)}
+            if name == "POSITION":
+                extra = {"min": [-0.5 + 0.5 * half, -HALF_HEIGHT, 0], "max": [0.5 * half, HALF_HEIGHT, 0]}
+            attributes[name] = doc.accessor(data, acc["componentType"], acc["type"], 4, ARRAY_BUFFER, **extra)
+        delta = 0.1 if half == 1 else 0.0
+        target = doc.accessor(floats(*[delta, 0, 0] * 4), FLOAT, "VEC3", 4, ARRAY_BUFFER,
+                              min=[delta, 0, 0], max=[delta, 0, 0])
+        indices = doc.accessor(struct.pack("<6H", 0, 1, 2, 0, 2, 3), USHORT, "SCALAR", 6, ELEMENT_ARRAY_BUFFER)
+        halves.append({"attributes": attributes, "indices": indices, "material": 0,
+                       "targets": [{"POSITION": target}]})
+    doc.json["meshes"][0] = {"primitives": halves, "weights": [1.0]}
+    return doc
+
+
 def broken(name, edit):
     doc = strip(False)
     edit(doc)
@@ -157,6 +189,7 @@ def set_bytes(doc, accessor, data):
 def main():
     strip(False).write("strip.gltf")
     strip(True).write("strip_normal_map.gltf")
+    strip_morphed().write("strip_morphed.gltf")
     attributes = lambda doc: doc.json["meshes"][0]["primitives"][0]["attributes"]
     # Vertex 4 names joint 2 of a 2-joint skin.
     broken("bad_joint_index.gltf",

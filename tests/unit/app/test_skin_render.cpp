@@ -1,7 +1,8 @@
 // Skinned models drawn headless (tests/data/skins, made by make_skin_cases.py): the strip's
 // green half, bent 90 degrees by its bone at t = 1, is where the joint matrix puts it (pixel
 // centroid within 1 px of the projected position), and a normal-mapped strip's lighting turns
-// with the bone (the debug normals view, where the tangent must turn with it too).
+// with the bone (the debug normals view, where the tangent must turn with it too); a morphed
+// strip is blended before it is skinned.
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -94,6 +95,14 @@ TEST_F(SkinnedStrip, BoneBends90DegreesAtOneSecond) {
     const float a = glm::radians(45.0f);
     expect_green_half_at(0.5, {0.25f * std::cos(a), 0.25f * std::sin(a), 0});
     expect_green_half_at(1.0, {0, 0.25f, 0});
+}
+
+TEST_F(SkinnedStrip, MorphTargetsBlendBeforeSkinning) {
+    // The green half is the second primitive (its skin vertices do not start at vertex 0) and its
+    // morph target moves it 0.1 along the bone before the bone turns it.
+    open("strip_morphed.gltf", "diffuse");
+    expect_green_half_at(0.0, {0.35f, 0, 0});
+    expect_green_half_at(1.0, {0, 0.35f, 0});
 }
 
 TEST_F(SkinnedStrip, NormalMappedLightingTurnsWithTheBone) {
