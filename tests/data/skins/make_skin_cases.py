@@ -26,8 +26,16 @@
   base shape and then adding the delta would put it at (0.1, 0.25, 0).
 - bad_*.gltf: strip.gltf broken one way each, for the loader's error lines (test_skinning.cpp).
 
+`make_skin_cases.py --bench-grid FILE [--unskinned]` writes, instead, the benchmark model of
+BENCHMARKS.md ("Skinning"), not committed (a .gltf and its .bin): a 224 x 224 grid of 50,176
+vertices in the z = 0 plane, facing +Z, skinned to a chain of 64 joints along x (each vertex
+weighted between its two nearest joints), every joint but the root swinging 0 -> 4 -> 0 degrees
+about +Z over 2 s (LINEAR), so the grid curls. With --unskinned the same grid and the same
+animated joint nodes, but no skin: what the same frame costs without skinning.
+
 Standard library only. Run once; the outputs are committed. The output is deterministic."""
 import base64
+import sys
 import copy
 import json
 import math
@@ -175,6 +183,60 @@ def strip_morphed():
     return doc
 
 
+def bench_grid(path, skinned):
+    side, joints = 224, 64
+    doc = Doc()
+    doc.json["scenes"] = [{"nodes": [0, 1]}]
+    grid = [((i % side) / (side - 1) - 0.5, (i // side) / (side - 1) - 0.5) for i in range(side * side)]
+    n = len(grid)
+    attributes = {
+        "POSITION": doc.accessor(floats(*[c for x, y in grid for c in (x, y, 0)]), FLOAT, "VEC3", n, ARRAY_BUFFER,
+                                 min=[-0.5, -0.5, 0], max=[0.5, 0.5, 0]),
+        "NORMAL": doc.accessor(floats(*[0, 0, 1] * n), FLOAT, "VEC3", n, ARRAY_BUFFER),
+    }
+    spacing = 1.0 / (joints - 1)
+    if skinned:
+        influence_joints, influence_weights = [], []
+        for x, _ in grid:
+            f = (x + 0.5) / spacing
+            j = min(int(f), joints - 2)
+            w = f - j
+            influence_joints += [j, j + 1, 0, 0]
+            influence_weights += [1 - w, w, 0, 0]
+        attributes["JOINTS_0"] = doc.accessor(bytes(influence_joints), UBYTE, "VEC4", n, ARRAY_BUFFER)
+        attributes["WEIGHTS_0"] = doc.accessor(floats(*influence_weights), FLOAT, "VEC4", n, ARRAY_BUFFER)
+    quads = [(y * side + x) for y in range(side - 1) for x in range(side - 1)]
+    idx = doc.accessor(struct.pack("<%dI" % (6 * len(quads)), *[
+        v for q in quads for v in (q, q + 1, q + side + 1, q, q + side + 1, q + side)]), 5125, "SCALAR",
+        6 * len(quads), ELEMENT_ARRAY_BUFFER)
+    doc.json["meshes"].append({"primitives": [{"attributes": attributes, "indices": idx, "material": 0}]})
+    mesh_node = {"name": "grid", "mesh": 0}
+    if skinned:
+        mesh_node["skin"] = 0
+    # Node 1 is the root joint at x = -0.5; node 1 + j is joint j, its parent's child `spacing` along x.
+    doc.json["nodes"] = [mesh_node] + [
+        {"name": "joint %d" % j, "translation": [-0.5 if j == 0 else spacing, 0, 0],
+         **({"children": [2 + j]} if j + 1 < joints else {})} for j in range(joints)]
+    if skinned:
+        ibm = doc.accessor(floats(*[c for j in range(joints) for c in
+                                    (1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.5 - j * spacing, 0, 0, 1)]),
+                           FLOAT, "MAT4", joints)
+        doc.json["skins"].append({"joints": list(range(1, 1 + joints)), "inverseBindMatrices": ibm})
+    else:
+        del doc.json["skins"]
+    times = doc.accessor(floats(0, 1, 2), FLOAT, "SCALAR", 3, min=[0], max=[2])
+    half = math.radians(4) / 2
+    swing = doc.accessor(floats(0, 0, 0, 1, 0, 0, math.sin(half), math.cos(half), 0, 0, 0, 1), FLOAT, "VEC4", 3)
+    doc.json["animations"].append({
+        "name": "curl",
+        "samplers": [{"input": times, "output": swing, "interpolation": "LINEAR"}],
+        "channels": [{"sampler": 0, "target": {"node": 1 + j, "path": "rotation"}} for j in range(1, joints)],
+    })
+    doc.json["buffers"][0] = {"byteLength": len(doc.bin), "uri": Path(path).with_suffix(".bin").name}
+    Path(path).with_suffix(".bin").write_bytes(bytes(doc.bin))
+    Path(path).write_text(json.dumps(doc.json) + "\n")
+
+
 def broken(name, edit):
     doc = strip(False)
     edit(doc)
@@ -214,4 +276,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:2] == ["--bench-grid"]:
+        bench_grid(sys.argv[2], "--unskinned" not in sys.argv[3:])
+    else:
+        main()
