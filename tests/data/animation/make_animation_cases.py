@@ -83,12 +83,12 @@ class Doc:
             "channels": [{"sampler": 0, "target": {"node": node, "path": path}}],
         })
 
-    def write(self):
+    def write(self, folder=HERE):
         self.json["buffers"][0] = {
             "byteLength": len(self.bin),
             "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.bin)).decode(),
         }
-        (HERE / self.name).write_text(json.dumps(self.json, indent=1) + "\n")
+        (folder / self.name).write_text(json.dumps(self.json, indent=1) + "\n")
 
 
 def floats(*values):

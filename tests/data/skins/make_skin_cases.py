@@ -35,22 +35,21 @@ animated joint nodes, but no skin: what the same frame costs without skinning.
 
 Standard library only. Run once; the outputs are committed. The output is deterministic."""
 import base64
-import sys
 import copy
 import json
 import math
 import struct
+import sys
 import zlib
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-UBYTE, USHORT, FLOAT = 5121, 5123, 5126
-ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
+sys.path.insert(0, str(HERE.parent / "animation"))
+from make_animation_cases import ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER, FLOAT, USHORT, floats  # noqa: E402
+from make_animation_cases import Doc as AnimationDoc  # noqa: E402
+
+UBYTE = 5121
 HALF_HEIGHT = 0.05
-
-
-def floats(*values):
-    return struct.pack("<%df" % len(values), *values)
 
 
 def png_1x1(rgb):
@@ -61,42 +60,18 @@ def png_1x1(rgb):
             + chunk(b"IEND", b""))
 
 
-class Doc:
-    def __init__(self):
-        self.bin = bytearray()
-        self.json = {
-            "asset": {"version": "2.0", "generator": "tests/data/skins/make_skin_cases.py"},
-            "scene": 0,
-            "scenes": [{"nodes": [0, 1]}],
-            "nodes": [],
-            "meshes": [],
-            "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1], "metallicFactor": 0}}],
-            "skins": [],
-            "buffers": [{}],
-            "bufferViews": [],
-            "accessors": [],
-            "animations": [],
-        }
+class Doc(AnimationDoc):
+    """make_animation_cases' document with a list of skins and the strip's two root nodes."""
 
-    def accessor(self, data, component_type, type_, count, target=None, **extra):
-        self.bin.extend(b"\0" * (-len(self.bin) % 4))
-        view = {"buffer": 0, "byteOffset": len(self.bin), "byteLength": len(data)}
-        if target is not None:
-            view["target"] = target
-        self.bin.extend(data)
-        self.json["bufferViews"].append(view)
-        acc = {"bufferView": len(self.json["bufferViews"]) - 1, "componentType": component_type,
-               "type": type_, "count": count}
-        acc.update(extra)
-        self.json["accessors"].append(acc)
-        return len(self.json["accessors"]) - 1
+    def __init__(self):
+        super().__init__(None)
+        self.json["asset"]["generator"] = "tests/data/skins/make_skin_cases.py"
+        self.json["scenes"] = [{"nodes": [0, 1]}]
+        self.json["skins"] = []
 
     def write(self, name):
-        self.json["buffers"][0] = {
-            "byteLength": len(self.bin),
-            "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.bin)).decode(),
-        }
-        (HERE / name).write_text(json.dumps(self.json, indent=1) + "\n")
+        self.name = name
+        super().write(HERE)
 
 
 def strip(normal_map):
