@@ -69,7 +69,7 @@ seeds() {
         ;;
     gltf_glb:meshopt) compressed_files '*_meshopt*.glb' ;;
     gltf_glb:webp) compressed_files '*_webp.glb' ;;
-    gltf_json) corpus_files '*.gltf' && find "$root/assets/default_scene" "$root/tests/data/animation" -name '*.gltf' ;;
+    gltf_json) corpus_files '*.gltf' && find "$root/assets/default_scene" "$root/tests/data/animation" "$root/tests/data/skins" -name '*.gltf' ;;
     scene_file) ls "$root"/tests/data/scenes_bad/*.json "$root/assets/default_scene/default_scene.json" ;;
     png) ls "$root"/tests/data/diff/*.png "$root"/assets/default_scene/*.png ;;
     obj) ls "$root"/tests/data/obj_models/*.fuzz ;;
