@@ -1,8 +1,10 @@
 #include <malloc.h>
 
 #include "app/cli.h"
+#include "base/huge_pages.h"
 
 int main(int argc, char** argv) {
+    base::reexec_with_huge_pages(argv); // returns only when it has nothing to do
     // Decoded images and their mip chains (megabytes each) are freed as soon as they are uploaded.
     // glibc's default threshold rises after the first such free, after which big blocks come from
     // heap arenas that keep freed pages; a fixed threshold keeps them in mappings that go back

@@ -11,6 +11,7 @@
 #include "app/scene_options.h"
 #include "app/shard.h"
 #include "app/startup.h"
+#include "base/huge_pages.h"
 #include "base/stop_signal.h"
 
 namespace app {
@@ -54,6 +55,7 @@ int run_render(const RenderOptions& render) {
     if (options.verbose) {
         stages.print(std::cerr);
         print_upload_split(std::cerr, upload_split);
+        std::cerr << base::heap_pages_description() << '\n';
     }
     return exit_code_after_validation();
 }

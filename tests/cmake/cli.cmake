@@ -51,8 +51,42 @@ vkphong_cli_failure(missing_model_and_device 2 "missing.gltf"
 # the overlap of load and device.
 add_test(NAME cli.verbose_stages
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
-          "-DEXPECT_STDERR=^Vulkan devices:\n.*using .*\nstage load: 0[.][0-9] to [0-9.]+ ms [(]wall [0-9.]+ ms, CPU [0-9.]+ ms[)]\n.*stage device: .*stage session: .*stage first_frame: .*stages load and device overlapped [0-9.]+ ms\nupload images: fill staging [0-9.]+ ms [(]CPU [0-9.]+ ms[)], buffer-to-image copies [0-9.]+ ms [(]CPU [0-9.]+ ms[)]\n$"
+          "-DEXPECT_STDERR=^Vulkan devices:\n.*using .*\nstage load: 0[.][0-9] to [0-9.]+ ms [(]wall [0-9.]+ ms, CPU [0-9.]+ ms[)]\n.*stage device: .*stage session: .*stage first_frame: .*stages load and device overlapped [0-9.]+ ms\nupload images: fill staging [0-9.]+ ms [(]CPU [0-9.]+ ms[)], buffer-to-image copies [0-9.]+ ms [(]CPU [0-9.]+ ms[)]\nheap pages: [^\n]+\n$"
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 64x64 -v --validation -o ${CLI_OUT}/verbose_stages.png)
+
+# Huge pages for the heap (base/huge_pages.h): where the kernel's THP mode is "madvise", vkphong
+# re-executes itself with glibc.malloc.hugetlb=1, and -v's last line shows the tunable the process
+# ran with; a value the user put in GLIBC_TUNABLES stays. Sanitizer builds use their own allocator
+# and do not re-execute.
+set(thp_modes "")
+if(EXISTS /sys/kernel/mm/transparent_hugepage/enabled)
+  file(READ /sys/kernel/mm/transparent_hugepage/enabled thp_modes LIMIT 200)
+endif()
+string(REGEX MATCH "\\[([a-z]+)\\]" thp_mode "${thp_modes}")
+set(thp_mode "${CMAKE_MATCH_1}")
+if(thp_mode STREQUAL "madvise" AND NOT VKPHONG_SANITIZE)
+  set(heap_tunable_default "1")
+else()
+  set(heap_tunable_default "unset")
+endif()
+if(VKPHONG_SANITIZE)
+  set(heap_allocator " (not glibc's allocator)")
+endif()
+if(thp_mode)
+  set(heap_kernel "[${thp_mode}]")
+else()
+  set(heap_kernel "unavailable")
+endif()
+add_test(NAME cli.heap_huge_pages
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, glibc.malloc.hugetlb=${heap_tunable_default}${heap_allocator}\n"
+          -P ${VKPHONG_EXPECT} -- ${CMAKE_COMMAND} -E env --unset=GLIBC_TUNABLES --
+          ${VKPHONG_EXE} render --size 32x32 -v -o ${CLI_OUT}/heap_huge_pages.png)
+add_test(NAME cli.heap_pages_user_choice
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, glibc.malloc.hugetlb=0${heap_allocator}\n"
+          -P ${VKPHONG_EXPECT} -- ${CMAKE_COMMAND} -E env GLIBC_TUNABLES=glibc.malloc.hugetlb=0 --
+          ${VKPHONG_EXE} render --size 32x32 -v -o ${CLI_OUT}/heap_pages_user_choice.png)
 
 add_test(NAME cli.version
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+\n$"

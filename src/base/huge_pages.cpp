@@ -1,0 +1,81 @@
+#include "base/huge_pages.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <string_view>
+
+#include <unistd.h>
+
+namespace base {
+
+namespace {
+
+constexpr std::string_view tunable = "glibc.malloc.hugetlb";
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool allocator_is_glibc = false;
+#elif defined(__GLIBC__)
+constexpr bool allocator_is_glibc = true;
+#else
+constexpr bool allocator_is_glibc = false;
+#endif
+
+// The kernel's THP mode, the bracketed word of "always [madvise] never"; empty without THP.
+std::string kernel_thp_mode() {
+    std::ifstream file("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string line;
+    std::getline(file, line);
+    const size_t open = line.find('[');
+    const size_t close = line.find(']', open);
+    if (open == std::string::npos || close == std::string::npos)
+        return {};
+    return line.substr(open + 1, close - open - 1);
+}
+
+// The value GLIBC_TUNABLES ("name=value:name=value") gives the tunable, if it names it.
+std::optional<std::string> tunable_value() {
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    if (tunables == nullptr)
+        return std::nullopt;
+    std::string_view rest = tunables;
+    while (!rest.empty()) {
+        const size_t colon = rest.find(':');
+        const std::string_view entry = rest.substr(0, colon);
+        if (entry.size() > tunable.size() && entry.substr(0, tunable.size()) == tunable &&
+            entry[tunable.size()] == '=')
+            return std::string(entry.substr(tunable.size() + 1));
+        rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+void reexec_with_huge_pages(char** argv) {
+    if (!allocator_is_glibc || kernel_thp_mode() != "madvise" || tunable_value())
+        return;
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    std::string value = std::string(tunable) + "=1";
+    if (tunables != nullptr && *tunables != '\0')
+        value = std::string(tunables) + ":" + value;
+    if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
+        return;
+    execv("/proc/self/exe", argv);
+    // Only reached when the exec failed: run on as we are, without the variable we set.
+    if (tunables != nullptr)
+        setenv("GLIBC_TUNABLES", tunables, 1);
+    else
+        unsetenv("GLIBC_TUNABLES");
+}
+
+std::string heap_pages_description() {
+    const std::string mode = kernel_thp_mode();
+    std::string line = "heap pages: kernel transparent huge pages " + (mode.empty() ? "unavailable" : "[" + mode + "]");
+    line += ", " + std::string(tunable) + "=" + tunable_value().value_or("unset");
+    if (!allocator_is_glibc)
+        line += " (not glibc's allocator)";
+    return line;
+}
+
+} // namespace base
