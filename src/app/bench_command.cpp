@@ -15,6 +15,7 @@
 #include "app/scene_options.h"
 #include "app/startup.h"
 #include "app/viewer.h"
+#include "base/huge_pages.h"
 
 namespace app {
 namespace {
@@ -191,6 +192,7 @@ int run_bench(const BenchOptions& options) {
         bench_headless(options, started, stages, result);
     }
     result["stages"] = stages.json();
+    result["heap_pages"] = base::heap_pages_setting();
     result["peak_rss_mib"] = peak_rss_mib();
     std::cout << result.dump(2) << "\n";
     return exit_code_after_validation();

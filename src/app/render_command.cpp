@@ -55,7 +55,7 @@ int run_render(const RenderOptions& render) {
     if (options.verbose) {
         stages.print(std::cerr);
         print_upload_split(std::cerr, upload_split);
-        std::cerr << base::heap_pages_description() << '\n';
+        std::cerr << "heap pages: " << base::heap_pages_setting() << '\n';
     }
     return exit_code_after_validation();
 }

@@ -69,9 +69,9 @@ void reexec_with_huge_pages(char** argv) {
         unsetenv("GLIBC_TUNABLES");
 }
 
-std::string heap_pages_description() {
+std::string heap_pages_setting() {
     const std::string mode = kernel_thp_mode();
-    std::string line = "heap pages: kernel transparent huge pages " + (mode.empty() ? "unavailable" : "[" + mode + "]");
+    std::string line = "kernel transparent huge pages " + (mode.empty() ? "unavailable" : "[" + mode + "]");
     line += ", " + std::string(tunable) + "=" + tunable_value().value_or("unset");
     if (!allocator_is_glibc)
         line += " (not glibc's allocator)";

@@ -18,8 +18,8 @@ namespace base {
 // failed; the program then runs on with 4 KiB pages. Call first in main, before any thread starts.
 void reexec_with_huge_pages(char** argv);
 
-// One line for -v on how the heap gets its pages, e.g. "heap pages: transparent huge pages
-// (kernel mode madvise, glibc.malloc.hugetlb=1)".
-std::string heap_pages_description();
+// How this process's heap gets its pages, for -v and bench: "kernel transparent huge pages
+// [madvise], glibc.malloc.hugetlb=1" (the kernel's mode, then the tunable or "unset").
+std::string heap_pages_setting();
 
 } // namespace base
