@@ -99,6 +99,13 @@ public:
                               " differs from POSITION's " + std::to_string(count));
             }
         }
+        // What this primitive allocates, charged before it is: a tiny file can name one big
+        // accessor (or one without a bufferView, all zeros) from any number of primitives.
+        const bool strip_or_fan = prim.mode > MODE_TRIANGLES; // 5 and 6: up to three indices per index
+        const uint64_t index_count =
+            (prim.indices >= 0 ? model_.accessors[size_t(prim.indices)].count : count) * (strip_or_fan ? 3 : 1);
+        charge_geometry(uint64_t(count) * sizeof(Vertex) + index_count * sizeof(uint32_t), path,
+                        std::to_string(count) + " vertices and " + std::to_string(index_count) + " indices");
         std::vector<Vertex> vertices(count);
         read_into(position, attr_path + ".POSITION", {TINYGLTF_TYPE_VEC3}, POSITION_RULES,
                   [&](size_t i, const float* p) {
@@ -139,6 +146,8 @@ public:
             if (!skin.empty()) {
                 skin = skin_vertices_at(skin, indices); // flat_normals gives each corner its own vertex
             }
+            charge_geometry(uint64_t(indices.size()) * sizeof(Vertex), path,
+                            std::to_string(indices.size()) + " flat-shaded corners");
             flat_normals(vertices, indices);
         }
 
@@ -194,6 +203,14 @@ public:
     }
 
 private:
+    void charge_geometry(uint64_t bytes, const std::string& path, const std::string& what) {
+        if (bytes > geometry_budget_) {
+            ctx_.fail(path, what + " take the model's vertices and indices over the limit of " +
+                                std::to_string(options_.limits.max_total_bytes) + " bytes");
+        }
+        geometry_budget_ -= bytes;
+    }
+
     template <class Store>
     void read_into(int accessor, const std::string& path, std::initializer_list<int> types,
                    std::initializer_list<ComponentRule> rules, Store store) {
@@ -308,6 +325,7 @@ private:
     Model& out_;
     std::optional<uint32_t> default_material_;
     uint64_t morph_budget_ = options_.limits.max_total_bytes; // what all morph deltas may take
+    uint64_t geometry_budget_ = options_.limits.max_total_bytes; // what all vertices and indices may take
 };
 
 } // namespace

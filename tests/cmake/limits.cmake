@@ -24,6 +24,10 @@ endfunction()
 # 4e9 VEC3 floats (48 GB) over a 36-byte buffer.
 vkphong_model_limit_test(accessor_count ${LIMITS_DATA}/huge_accessor_count.gltf
   "error: huge_accessor_count.gltf: accessors[0]: needs 48000000000 bytes")
+# 30 million zero positions (an accessor without a bufferView): 360 MB of accessor data, within
+# max_total_bytes, but 2.16 GB as vertices; refused before the vertices are allocated.
+vkphong_model_limit_test(zero_accessor_vertices ${LIMITS_DATA}/huge_zero_accessor.gltf
+  "error: huge_zero_accessor.gltf: meshes[0].primitives[0]: 30000000 vertices and 30000000 indices take the model's vertices and indices over the limit of 2147483648 bytes")
 # A 65-byte grayscale PNG whose header says 32768x32768: over max_image_pixels (16384^2), refused
 # from the header before any pixel memory is allocated.
 vkphong_model_limit_test(image_pixels ${LIMITS_DATA}/huge_gray_image.gltf

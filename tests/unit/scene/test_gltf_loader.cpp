@@ -352,6 +352,39 @@ TEST_F(GltfLoader, NodeLimit) {
     EXPECT_EQ(error_of(write(doc), options), "m.gltf: nodes: 3 nodes, over the limit of 2");
 }
 
+// The vertices and indices the loader builds are charged to max_total_bytes before they are
+// allocated, across primitives: a small file can name one accessor from any number of them.
+// Each primitive here is 3 vertices (72 bytes each) and 3 indices (4 bytes each): 228 bytes.
+TEST_F(GltfLoader, GeometryLimitCountsEveryPrimitiveThatSharesAnAccessor) {
+    Doc doc;
+    json attributes = {
+        {"POSITION", doc.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, FLOAT, "VEC3", 3)},
+        {"NORMAL", doc.accessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, FLOAT, "VEC3", 3)}};
+    json prim = {{"attributes", attributes}};
+    doc.gltf["meshes"] = {{{"primitives", {prim, prim, prim}}}};
+    doc.gltf["nodes"] = {{{"mesh", 0}}};
+    std::filesystem::path file = write(doc);
+    scene::LoadOptions options;
+    options.limits.max_total_bytes = 3 * 228;
+    EXPECT_EQ(scene::load_gltf(file, options).primitives.size(), 3u);
+    options.limits.max_total_bytes = 3 * 228 - 1;
+    EXPECT_EQ(error_of(file, options), "m.gltf: meshes[0].primitives[2]: 3 vertices and 3 indices take the "
+                                       "model's vertices and indices over the limit of 683 bytes");
+}
+
+// Without NORMAL each triangle corner becomes a vertex of its own (flat normals): charged too.
+TEST_F(GltfLoader, GeometryLimitCountsFlatShadedCorners) {
+    Doc doc;
+    doc.gltf["nodes"] = {{{"mesh", doc.triangle_mesh()}}};
+    std::filesystem::path file = write(doc);
+    scene::LoadOptions options;
+    options.limits.max_total_bytes = 228 + 3 * 72;
+    EXPECT_EQ(scene::load_gltf(file, options).primitives.size(), 1u);
+    options.limits.max_total_bytes = 228 + 3 * 72 - 1;
+    EXPECT_EQ(error_of(file, options), "m.gltf: meshes[0].primitives[0]: 3 flat-shaded corners take the "
+                                       "model's vertices and indices over the limit of 443 bytes");
+}
+
 TEST(TextureTransform, RowsAreTranslateRotateScale) {
     glm::vec3 r0;
     glm::vec3 r1;
