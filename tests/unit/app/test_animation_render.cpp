@@ -1,87 +1,29 @@
 // Animated models drawn headless: at each tested time the quad of tests/data/animation (made by
 // make_animation_cases.py) is where the interpolated transform puts it, its pixel centroid within
 // 1 px of the projected position worked out by hand.
-#include <atomic>
 #include <cmath>
-#include <memory>
 #include <string>
 
-#include <gtest/gtest.h>
-
-#include "app/headless.h"
-#include "scene/frame_state.h"
+#include "front_view.h"
 
 namespace {
 
-constexpr uint32_t WIDTH = 320;
-constexpr uint32_t HEIGHT = 180;
-const std::string DATA = std::string(VKPHONG_SOURCE_DIR) + "/tests/data/animation/";
-
-struct Centroid {
-    double x = 0, y = 0;
-    size_t pixels = 0;
-};
-
-class AnimatedQuad : public testing::Test {
+class AnimatedQuad : public test::FrontView {
 protected:
     void open(const std::string& model, const std::string& animation = "") {
         app::SceneOptions options;
-        options.model = DATA + model;
-        options.scene_file = DATA + "front.json"; // fixed camera at (0, 0, 4), black background
-        options.size = std::to_string(WIDTH) + "x" + std::to_string(HEIGHT);
+        options.model = "animation/" + model;
         options.debug = "diffuse"; // the white quad, whatever the lights
         options.animation = animation;
-        scene_ = app::load_scene(options);
-        vk::ContextOptions context = app::context_options(options);
-        context.validation_messages = &messages_;
-        session_ = std::make_unique<app::HeadlessSession>(scene_, context);
-    }
-    void TearDown() override {
-        session_.reset();
-        EXPECT_EQ(messages_.load(), 0u) << "the validation layer reported messages (see stderr)";
+        FrontView::open(options);
     }
 
-    // The centre of the quad's pixels at `seconds` (pixel centres at +0.5).
-    Centroid drawn_at(double seconds) {
-        session_->draw(seconds, true);
-        image::Rgba8Image image;
-        session_->read_pixels(image);
-        Centroid c;
-        for (uint32_t y = 0; y < image.height; ++y) {
-            for (uint32_t x = 0; x < image.width; ++x) {
-                if (image.pixels[(size_t(y) * image.width + x) * 4] > 128) {
-                    c.x += x + 0.5;
-                    c.y += y + 0.5;
-                    ++c.pixels;
-                }
-            }
-        }
-        if (c.pixels > 0) {
-            c.x /= double(c.pixels);
-            c.y /= double(c.pixels);
-        }
-        return c;
-    }
-
-    // Where a world-space point lands in the image (Vulkan's clip space: y down).
-    Centroid projected(glm::vec3 world) const {
-        scene::FrameState frame =
-            scene::evaluate_frame(scene_.config, 0.0f, float(WIDTH) / float(HEIGHT), scene_.debug);
-        glm::vec4 clip = frame.camera.projection * frame.camera.view * glm::vec4(world, 1.0f);
-        return {(clip.x / clip.w * 0.5 + 0.5) * WIDTH, (clip.y / clip.w * 0.5 + 0.5) * HEIGHT, 1};
-    }
-
+    // The quad's pixels at `seconds` are centred on `world`.
     void expect_quad_at(double seconds, glm::vec3 world) {
-        Centroid drawn = drawn_at(seconds);
-        Centroid expected = projected(world);
-        ASSERT_GE(drawn.pixels, 50u) << "t = " << seconds << ": the quad is not in the image";
-        EXPECT_NEAR(drawn.x, expected.x, 1.0) << "t = " << seconds;
-        EXPECT_NEAR(drawn.y, expected.y, 1.0) << "t = " << seconds;
+        expect_pixels_centred_at(
+            drawn_at(seconds), [](const uint8_t* p) { return p[0] > 128; }, world,
+            "the quad at t = " + std::to_string(seconds));
     }
-
-    std::atomic<uint32_t> messages_{0};
-    app::LoadedScene scene_;
-    std::unique_ptr<app::HeadlessSession> session_;
 };
 
 TEST_F(AnimatedQuad, LinearTranslation) {

@@ -3,78 +3,28 @@
 // centroid within 1 px of the projected position), and a normal-mapped strip's lighting turns
 // with the bone (the debug normals view, where the tangent must turn with it too); a morphed
 // strip is blended before it is skinned.
-#include <atomic>
+#include <array>
 #include <cmath>
-#include <memory>
 #include <string>
 
-#include <gtest/gtest.h>
-
-#include "app/headless.h"
-#include "scene/frame_state.h"
+#include "front_view.h"
 
 namespace {
 
-constexpr uint32_t WIDTH = 320;
-constexpr uint32_t HEIGHT = 180;
-const std::string DATA = std::string(VKPHONG_SOURCE_DIR) + "/tests/data/";
-
-struct Pixel {
-    double x = 0, y = 0;
-};
-
-class SkinnedStrip : public testing::Test {
+class SkinnedStrip : public test::FrontView {
 protected:
     void open(const std::string& model, const std::string& debug) {
         app::SceneOptions options;
-        options.model = DATA + "skins/" + model;
-        options.scene_file = DATA + "animation/front.json"; // fixed camera at (0, 0, 4), black background
-        options.size = std::to_string(WIDTH) + "x" + std::to_string(HEIGHT);
+        options.model = "skins/" + model;
         options.debug = debug;
-        scene_ = app::load_scene(options);
-        vk::ContextOptions context = app::context_options(options);
-        context.validation_messages = &messages_;
-        session_ = std::make_unique<app::HeadlessSession>(scene_, context);
-    }
-    void TearDown() override {
-        session_.reset();
-        EXPECT_EQ(messages_.load(), 0u) << "the validation layer reported messages (see stderr)";
+        FrontView::open(options);
     }
 
-    image::Rgba8Image drawn_at(double seconds) {
-        session_->draw(seconds, true);
-        image::Rgba8Image image;
-        session_->read_pixels(image);
-        return image;
-    }
-
-    // Where a world-space point lands in the image (Vulkan's clip space: y down).
-    Pixel projected(glm::vec3 world) const {
-        scene::FrameState frame =
-            scene::evaluate_frame(scene_.config, 0.0f, float(WIDTH) / float(HEIGHT), scene_.debug);
-        glm::vec4 clip = frame.camera.projection * frame.camera.view * glm::vec4(world, 1.0f);
-        return {(clip.x / clip.w * 0.5 + 0.5) * WIDTH, (clip.y / clip.w * 0.5 + 0.5) * HEIGHT};
-    }
-
-    // The centre of the green (bone) half's pixels at `seconds` is at `world`.
+    // The green (bone) half's pixels at `seconds` are centred on `world`.
     void expect_green_half_at(double seconds, glm::vec3 world) {
-        image::Rgba8Image image = drawn_at(seconds);
-        double x = 0, y = 0;
-        size_t pixels = 0;
-        for (uint32_t py = 0; py < image.height; ++py) {
-            for (uint32_t px = 0; px < image.width; ++px) {
-                const uint8_t* p = &image.pixels[(size_t(py) * image.width + px) * 4];
-                if (p[1] > 128 && p[0] < 64) {
-                    x += px + 0.5;
-                    y += py + 0.5;
-                    ++pixels;
-                }
-            }
-        }
-        ASSERT_GE(pixels, 50u) << "t = " << seconds << ": the green half is not in the image";
-        Pixel expected = projected(world);
-        EXPECT_NEAR(x / double(pixels), expected.x, 1.0) << "t = " << seconds;
-        EXPECT_NEAR(y / double(pixels), expected.y, 1.0) << "t = " << seconds;
+        expect_pixels_centred_at(
+            drawn_at(seconds), [](const uint8_t* p) { return p[1] > 128 && p[0] < 64; }, world,
+            "the green half at t = " + std::to_string(seconds));
     }
 
     // The colour of the pixel under a world-space point.
@@ -83,10 +33,6 @@ protected:
         const uint8_t* c = &image.pixels[(size_t(p.y) * image.width + size_t(p.x)) * 4];
         return {c[0], c[1], c[2]};
     }
-
-    std::atomic<uint32_t> messages_{0};
-    app::LoadedScene scene_;
-    std::unique_ptr<app::HeadlessSession> session_;
 };
 
 TEST_F(SkinnedStrip, BoneBends90DegreesAtOneSecond) {
