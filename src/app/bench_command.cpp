@@ -180,13 +180,16 @@ int run_bench(const BenchOptions& options) {
         // Period i ends with frame i + 1's present: both lists drop the warm-up frames.
         std::vector<double>& frames = stats.frame_ms;
         frames.erase(frames.begin(), frames.begin() + std::min<size_t>(options.warmup, frames.size()));
-        std::vector<double>& gpu = stats.gpu_ms;
-        gpu.erase(gpu.begin(), gpu.begin() + std::min<size_t>(options.warmup + 1, gpu.size()));
+        // The GPU lists hold the frames that were timed, the first (start-up) one included.
+        for (std::vector<double>* gpu : {&stats.gpu_ms, &stats.panel_gpu_ms})
+            gpu->erase(gpu->begin(), gpu->begin() + std::min<size_t>(options.warmup + 1, gpu->size()));
         result["device"] = stats.device;
         result["driver"] = stats.driver;
         result["samples"] = stats.samples;
         result["panel"] = options.panel;
-        result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(gpu)}};
+        result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(stats.gpu_ms)}};
+        if (options.panel)
+            result["panel_gpu_ms"] = summarise(stats.panel_gpu_ms);
     } else if (headless) {
         bench_headless(options, started, stages, result);
     }

@@ -300,9 +300,8 @@ Panel::ImGuiSession::~ImGuiSession() {
     ImGui::DestroyContext();
 }
 
-Panel::Panel(GLFWwindow* window, const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
-             VkFormat depth_format, VkSampleCountFlagBits samples)
-    : session_(window), renderer_(context, cache, color_format, depth_format, samples) {}
+Panel::Panel(GLFWwindow* window, const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format)
+    : session_(window), renderer_(context, cache, color_format) {}
 
 Panel::~Panel() = default;
 
@@ -327,9 +326,9 @@ void Panel::build(PanelContext& context) {
     built_ = true;
 }
 
-void Panel::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent) {
+void Panel::record(VkCommandBuffer cmd, uint32_t slot, VkImage image, VkImageView view, VkExtent2D extent) {
     if (built_)
-        renderer_.record(cmd, slot, extent, *ImGui::GetDrawData());
+        renderer_.record(cmd, slot, image, view, extent, *ImGui::GetDrawData());
     built_ = false;
 }
 

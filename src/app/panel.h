@@ -58,17 +58,16 @@ void apply_panel_test_edits(PanelContext& context);
 
 class Panel : public InputSink {
 public:
-    // The pipeline is made for the frame's rendering: its colour and depth formats and samples.
-    Panel(GLFWwindow* window, const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
-          VkFormat depth_format, VkSampleCountFlagBits samples);
+    // The panel is drawn into the frame's resolved image, of `color_format`.
+    Panel(GLFWwindow* window, const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format);
     ~Panel() override;
     Panel(const Panel&) = delete;
     Panel& operator=(const Panel&) = delete;
 
     // Builds this frame's panel (ImGui's new frame, the sections, its draw data).
     void build(PanelContext& context);
-    // Records the draw data built last into the frame's rendering (render::Renderer's overlay).
-    void record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent);
+    // Records the draw data built last over the frame in `image` (PanelRenderer::record).
+    void record(VkCommandBuffer cmd, uint32_t slot, VkImage image, VkImageView view, VkExtent2D extent);
     // The panel window's rectangle in pixels, as last built: x, y, width, height.
     VkRect2D rectangle() const { return rectangle_; }
 

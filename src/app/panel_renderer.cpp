@@ -1,7 +1,10 @@
 #include "app/panel_renderer.h"
 
 #include <algorithm>
+#include <climits>
+#include <cmath>
 #include <cstring>
+#include <optional>
 
 #include <imgui.h>
 
@@ -79,10 +82,39 @@ void ensure_size(const vk::Context& context, vk::Buffer& buffer, VkDeviceSize by
                         VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
 }
 
+// A draw command's clip rectangle in the target's pixels (the same pixels as the vertices),
+// widened to whole pixels and clamped to the target; none when nothing of it is inside.
+std::optional<VkRect2D> clip_rect(const ImDrawCmd& command, ImVec2 origin, VkExtent2D extent) {
+    const float x0 = std::max(std::floor(command.ClipRect.x - origin.x), 0.0f);
+    const float y0 = std::max(std::floor(command.ClipRect.y - origin.y), 0.0f);
+    const float x1 = std::min(std::ceil(command.ClipRect.z - origin.x), float(extent.width));
+    const float y1 = std::min(std::ceil(command.ClipRect.w - origin.y), float(extent.height));
+    if (x1 <= x0 || y1 <= y0)
+        return std::nullopt;
+    return VkRect2D{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+}
+
+// The union of the draw commands' clip rectangles: all the panel can touch, the render area.
+std::optional<VkRect2D> draw_area(const ImDrawData& draw_data, VkExtent2D extent) {
+    int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = 0, y1 = 0;
+    for (int i = 0; i < draw_data.CmdListsCount; ++i) {
+        for (const ImDrawCmd& command : draw_data.CmdLists[i]->CmdBuffer) {
+            if (std::optional<VkRect2D> rect = clip_rect(command, draw_data.DisplayPos, extent)) {
+                x0 = std::min(x0, rect->offset.x);
+                y0 = std::min(y0, rect->offset.y);
+                x1 = std::max(x1, rect->offset.x + int32_t(rect->extent.width));
+                y1 = std::max(y1, rect->offset.y + int32_t(rect->extent.height));
+            }
+        }
+    }
+    if (x1 <= x0 || y1 <= y0)
+        return std::nullopt;
+    return VkRect2D{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+}
+
 } // namespace
 
-PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
-                             VkFormat depth_format, VkSampleCountFlagBits samples)
+PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format)
     : context_(context), font_(upload_font(context)), sampler_(create_linear_sampler(context.device())),
       set_layout_(vk::create_set_layout(
           context.device(), {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}})),
@@ -98,9 +130,7 @@ PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cach
                               {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)}};
     desc.layout = layout_.get();
     desc.color_format = color_format;
-    desc.depth_format = depth_format;
-    desc.samples = samples;
-    desc.depth_test = false; // the panel lies over everything
+    desc.depth_test = false; // no depth attachment: the panel lies over everything
     desc.depth_write = false;
     desc.alpha_blend = true;
     pipeline_ = vk::create_graphics_pipeline(context, cache.handle(), desc);
@@ -123,11 +153,31 @@ void PanelRenderer::upload(Geometry& geometry, const ImDrawData& draw_data) {
     }
 }
 
-void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const ImDrawData& draw_data) {
-    if (draw_data.TotalVtxCount == 0)
+void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage image, VkImageView view, VkExtent2D extent,
+                           const ImDrawData& draw_data) {
+    const std::optional<VkRect2D> area = draw_area(draw_data, extent);
+    if (draw_data.TotalVtxCount == 0 || !area)
         return;
     Geometry& geometry = geometry_[slot];
     upload(geometry, draw_data);
+
+    // The frame's rendering (and its resolve) wrote the image; the panel blends over it.
+    vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                   {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = *area;
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    vkCmdBeginRendering(cmd, &rendering);
 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
@@ -138,6 +188,7 @@ void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
                          sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    // The whole target, so vertices keep their pixel positions; the scissors keep to the area.
     VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     const ImVec2 origin = draw_data.DisplayPos;
@@ -150,21 +201,17 @@ void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent
     for (int i = 0; i < draw_data.CmdListsCount; ++i) {
         const ImDrawList& list = *draw_data.CmdLists[i];
         for (const ImDrawCmd& command : list.CmdBuffer) {
-            // Clip rectangles are in the same pixels as the vertices; clamp them to the target.
-            float x0 = std::max(command.ClipRect.x - origin.x, 0.0f);
-            float y0 = std::max(command.ClipRect.y - origin.y, 0.0f);
-            float x1 = std::min(command.ClipRect.z - origin.x, float(extent.width));
-            float y1 = std::min(command.ClipRect.w - origin.y, float(extent.height));
-            if (x1 <= x0 || y1 <= y0)
+            std::optional<VkRect2D> scissor = clip_rect(command, origin, extent);
+            if (!scissor)
                 continue;
-            VkRect2D scissor{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            vkCmdSetScissor(cmd, 0, 1, &*scissor);
             vkCmdDrawIndexed(cmd, command.ElemCount, 1, first_index + command.IdxOffset,
                              int32_t(first_vertex + command.VtxOffset), 0);
         }
         first_vertex += uint32_t(list.VtxBuffer.Size);
         first_index += uint32_t(list.IdxBuffer.Size);
     }
+    vkCmdEndRendering(cmd);
 }
 
 } // namespace app

@@ -19,17 +19,18 @@ namespace app {
 
 class PanelRenderer {
 public:
-    // Uploads the current ImGui context's font atlas; draws inside the frame's own rendering
-    // (render::Renderer's overlay), so its pipeline has that rendering's colour and depth formats
-    // and sample count. A rendering pass of its own would load and store the whole target again,
-    // which costs lavapipe 15-50 ms a frame at 1280x720 (BENCHMARKS.md, issue 16).
-    PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
-                  VkFormat depth_format, VkSampleCountFlagBits samples);
+    // Uploads the current ImGui context's font atlas; draws single-sampled, without depth, into
+    // images of `color_format` (the frame's resolved target).
+    PanelRenderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format);
 
-    // Records the draw data into the rendering begun on `cmd` (of `extent`), blended over what is
-    // drawn, without depth test. `slot` is the frame slot: its vertex buffers are reused only once
-    // the slot's previous frame is done.
-    void record(VkCommandBuffer cmd, uint32_t slot, VkExtent2D extent, const ImDrawData& draw_data);
+    // Records the draw data over the frame in `image` (of `extent`, in COLOR_ATTACHMENT_OPTIMAL
+    // after the frame's rendering and MSAA resolve), blended over what is there, in a rendering of
+    // its own whose render area is only the panel's clip rectangles (draw_area): lavapipe then
+    // touches only the tiles under the panel, not the whole target (BENCHMARKS.md, issue 16).
+    // `slot` is the frame slot: its vertex buffers are reused only once the slot's previous frame
+    // is done.
+    void record(VkCommandBuffer cmd, uint32_t slot, VkImage image, VkImageView view, VkExtent2D extent,
+                const ImDrawData& draw_data);
 
 private:
     struct Geometry {

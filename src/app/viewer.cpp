@@ -94,12 +94,13 @@ vk::ContextOptions windowed_context_options(const SceneOptions& options, GLFWwin
     return context;
 }
 
-// GPU time per frame (the panel's graph, the windowed bench): a timestamp pair per frame slot, read
-// when the slot comes round again (its fence has signalled), and for the frames still in flight at
-// the end.
+// GPU time per frame of what is recorded between begin and end (the whole frame for the panel's
+// graph and the windowed bench; the panel's own rendering for the bench): a timestamp pair per frame
+// slot, read when the slot comes round again (its fence has signalled), and for the frames still in
+// flight at the end. Each reading is also appended to `out` when there is one.
 class FrameGpuTimes {
 public:
-    FrameGpuTimes(const vk::Context& context, ViewerStats* stats) : stats_(stats) {
+    FrameGpuTimes(const vk::Context& context, std::vector<double>* out) : out_(out) {
         timer_.emplace(context, gpu::FRAMES_IN_FLIGHT);
     }
     // The most recent frame's GPU time collected; taken once.
@@ -129,11 +130,11 @@ private:
             return;
         timed_[slot] = false;
         latest_ = timer_->ms(slot);
-        if (latest_ && stats_)
-            stats_->gpu_ms.push_back(*latest_);
+        if (latest_ && out_)
+            out_->push_back(*latest_);
     }
 
-    ViewerStats* stats_;
+    std::vector<double>* out_;
     std::optional<double> latest_;
     std::optional<vk::GpuTimer> timer_;
     std::array<bool, gpu::FRAMES_IN_FLIGHT> timed_{};
@@ -189,6 +190,7 @@ private:
     render::FrameAttachments attachments_; // depth and the MSAA colour image, per swapchain size
     render::Readback screenshot_; // the copy of a captured frame
     FrameGpuTimes gpu_times_;
+    FrameGpuTimes panel_gpu_times_; // the panel's own rendering, while it is shown
     scene::Animator animator_;
     Panel panel_;
     PanelStats panel_stats_;
@@ -213,9 +215,9 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
       renderer_(context_, cache_, swapchain_.format(), sample_count(context_, scene_.samples, 4)),
       gpu_model_(std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                     scene_.config.shininess)),
-      gpu_times_(context_, stats), animator_(scene_.model.rig, scene_.animations),
-      panel_(window_.get(), context_, cache_, swapchain_.format(), render::Renderer::DEPTH_FORMAT,
-             renderer_.samples()) {
+      gpu_times_(context_, stats ? &stats->gpu_ms : nullptr),
+      panel_gpu_times_(context_, stats ? &stats->panel_gpu_ms : nullptr), animator_(scene_.model.rig, scene_.animations),
+      panel_(window_.get(), context_, cache_, swapchain_.format()) {
     renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
     for (vk::OwnedSemaphore& semaphore : image_available_)
         semaphore = vk::create_semaphore(context_.device());
@@ -424,10 +426,12 @@ bool Viewer::draw_and_present() {
                                                     float(extent.width) / float(extent.height), state_.debug);
     frame.pose = animator_.at(state_.time);
     render::Target target = attachments_.target(swapchain_.image(index), swapchain_.view(index));
-    render::Renderer::Overlay panel;
-    if (state_.panel)
-        panel = [this, extent](VkCommandBuffer panel_cmd) { panel_.record(panel_cmd, slot_, extent); };
-    renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes, panel);
+    renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes);
+    if (state_.panel) {
+        panel_gpu_times_.begin(cmd, slot_);
+        panel_.record(cmd, slot_, target.color_image, target.color_view, extent);
+        panel_gpu_times_.end(cmd, slot_);
+    }
     VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     if (capture) {
         screenshot_.record(cmd, target.color_image);
@@ -539,6 +543,7 @@ void Viewer::update_title(float dt) {
 void Viewer::finish() {
     renderer_.wait_idle();
     gpu_times_.finish(slot_);
+    panel_gpu_times_.finish(slot_);
 }
 
 } // namespace

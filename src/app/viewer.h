@@ -36,6 +36,8 @@ struct ViewerStats {
     std::vector<double> frame_ms;
     // GPU time of each frame from timestamp queries, where the queue has them (none otherwise).
     std::vector<double> gpu_ms;
+    // GPU time of the panel's own rendering in each frame that showed it (timestamps around it).
+    std::vector<double> panel_gpu_ms;
 };
 
 // Runs the viewer (app/viewer.cpp) until the window closes or `frames` are presented; returns the

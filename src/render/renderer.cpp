@@ -139,7 +139,7 @@ void Renderer::reload_shaders(const ReloadedShaders& shaders) {
 }
 
 DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& target,
-                           const scene::FrameState& state, bool light_cubes, const Overlay& overlay) {
+                           const scene::FrameState& state, bool light_cubes) {
     const FrameUniforms& frame = uniforms_[slot];
     auto* mapped = static_cast<uint8_t*>(frame.buffer.mapped());
     std::memcpy(mapped + block_offsets_[0], &state.camera, sizeof(state.camera));
@@ -224,8 +224,6 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     record_model(cmd, state, stats);
     if (light_cubes)
         light_cubes_.record(cmd, state.points, state.features.point_lights, state.light_cube_size, stats);
-    if (overlay)
-        overlay(cmd);
     vkCmdEndRendering(cmd);
     return stats;
 }

@@ -5,7 +5,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <vector>
 
@@ -67,13 +66,9 @@ public:
 
     // Waits until frame slot `slot` is free, then begins its command buffer.
     VkCommandBuffer begin_frame(uint32_t slot) { return frames_.begin(slot); }
-    // Records what is drawn over the frame inside its rendering, after the model and the light
-    // cubes and before the MSAA resolve (the viewer's panel), with pipelines made for the
-    // target's colour format, DEPTH_FORMAT and samples().
-    using Overlay = std::function<void(VkCommandBuffer)>;
     // Writes the slot's uniform blocks (one memcpy each) and records the draws into the target.
     DrawStats record(VkCommandBuffer cmd, uint32_t slot, const Target& target, const scene::FrameState& frame,
-                     bool light_cubes, const Overlay& overlay = {});
+                     bool light_cubes);
     // Ends and submits the slot's command buffer; semaphores are optional (the viewer's).
     void submit(uint32_t slot, VkSemaphore wait = VK_NULL_HANDLE, VkSemaphore signal = VK_NULL_HANDLE) {
         frames_.submit(slot, wait, signal);

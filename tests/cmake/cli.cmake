@@ -79,7 +79,10 @@ foreach(mode headless window)
     COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DMODE=${mode}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench_check.cmake)
 endforeach()
-set_tests_properties(bench.report_window PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+add_test(NAME bench.report_window_panel
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DMODE=window -DPANEL=ON
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench_check.cmake)
+set_tests_properties(bench.report_window bench.report_window_panel PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
 
 # MSAA counts: one outside 1/2/4/8 is refused by the parser; one the device lacks (lavapipe offers
 # 1 and 4) names the counts it has.

@@ -2,13 +2,18 @@
 # field the benchmark contract names is there, with values that fit the run (frame counts equal
 # --bench-frames, the scene's own triangle and draw counts, stage times that are real numbers).
 #
-#   cmake -DVKPHONG=<exe> -DMODE=headless|window -P bench_check.cmake
+# PANEL=ON (with MODE window): --panel, whose own GPU time is reported as panel_gpu_ms.
+#
+#   cmake -DVKPHONG=<exe> -DMODE=headless|window [-DPANEL=ON] -P bench_check.cmake
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
 
 set(args bench --validation --size 96x64 --bench-frames 4 --warmup 2)
 if(MODE STREQUAL "window")
   set(command xvfb-run -a "${VKPHONG}" ${args} --window)
+  if(PANEL)
+    list(APPEND command --panel)
+  endif()
 else()
   set(command "${VKPHONG}" ${args})
 endif()
@@ -57,6 +62,13 @@ endif()
 # lavapipe has timestamp queries, so every measured frame also has a GPU time.
 expect_equal(4 frame_ms gpu count)
 expect_number(0 frame_ms gpu median)
+string(JSON panel_gpu ERROR_VARIABLE no_panel_gpu GET "${report}" panel_gpu_ms)
+if(PANEL)
+  expect_equal(4 panel_gpu_ms count)
+  expect_number(0 panel_gpu_ms median)
+elseif(NOT no_panel_gpu)
+  message(FATAL_ERROR "bench without --panel reported panel_gpu_ms\n${report}")
+endif()
 if(MODE STREQUAL "headless")
   expect_equal(4 draw_calls) # three lit draws and the point light's cube
   foreach(field upload_ms first_frame_ms readback_ms png_encode_ms device_setup_ms)

@@ -1,7 +1,7 @@
 # The panel is drawn: the viewer's screenshot with it differs from one without it only inside the
 # rectangle the viewer reports for it ("panel rectangle X,Y WxH"), and there on at least 10% of the
 # pixels. Both at 640x480 and a frozen time, validation on; SAMPLES (optional) is passed as
-# --samples (the panel is drawn inside the frame's rendering, at its sample count).
+# --samples (the panel is drawn single-sampled after the resolve, either way).
 #   cmake -DVKPHONG=<exe> -DCHECK=<panel_rect_check> -DOUT=<prefix> [-DSAMPLES=N] -P panel_check.cmake
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
