@@ -100,7 +100,10 @@ vk::ContextOptions windowed_context_options(const SceneOptions& options, GLFWwin
 // flight at the end. Each reading is also appended to `out` when there is one.
 class FrameGpuTimes {
 public:
-    FrameGpuTimes(const vk::Context& context, std::vector<double>* out) : out_(out) {
+    // `begin_stage` as vk::GpuTimer::begin's.
+    FrameGpuTimes(const vk::Context& context, std::vector<double>* out,
+                  VkPipelineStageFlags2 begin_stage = VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT)
+        : out_(out), begin_stage_(begin_stage) {
         timer_.emplace(context, gpu::FRAMES_IN_FLIGHT);
     }
     // The most recent frame's GPU time collected; taken once.
@@ -110,7 +113,7 @@ public:
         if (!timer_)
             return;
         collect(slot);
-        timer_->begin(cmd, slot);
+        timer_->begin(cmd, slot, begin_stage_);
     }
     void end(VkCommandBuffer cmd, uint32_t slot) {
         if (!timer_)
@@ -135,6 +138,7 @@ private:
     }
 
     std::vector<double>* out_;
+    VkPipelineStageFlags2 begin_stage_;
     std::optional<double> latest_;
     std::optional<vk::GpuTimer> timer_;
     std::array<bool, gpu::FRAMES_IN_FLIGHT> timed_{};
@@ -216,7 +220,8 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
       gpu_model_(std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                     scene_.config.shininess)),
       gpu_times_(context_, stats ? &stats->gpu_ms : nullptr),
-      panel_gpu_times_(context_, stats ? &stats->panel_gpu_ms : nullptr), animator_(scene_.model.rig, scene_.animations),
+      panel_gpu_times_(context_, stats ? &stats->panel_gpu_ms : nullptr, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT),
+      animator_(scene_.model.rig, scene_.animations),
       panel_(window_.get(), context_, cache_, swapchain_.format()) {
     renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
     for (vk::OwnedSemaphore& semaphore : image_available_)

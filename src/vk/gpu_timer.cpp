@@ -21,11 +21,11 @@ GpuTimer::GpuTimer(const Context& context, uint32_t slots) : context_(context) {
     pool_ = {context.device(), pool};
 }
 
-void GpuTimer::begin(VkCommandBuffer cmd, uint32_t slot) const {
+void GpuTimer::begin(VkCommandBuffer cmd, uint32_t slot, VkPipelineStageFlags2 stage) const {
     if (!pool_)
         return;
     vkCmdResetQueryPool(cmd, pool_.get(), 2 * slot, 2);
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool_.get(), 2 * slot);
+    vkCmdWriteTimestamp2(cmd, stage, pool_.get(), 2 * slot);
 }
 
 void GpuTimer::end(VkCommandBuffer cmd, uint32_t slot) const {
