@@ -18,16 +18,18 @@ namespace {
 constexpr size_t GRAPH_FRAMES = 120;
 constexpr float PANEL_WIDTH = 340.0f;
 
+// An empty graph too (the GPU's first frames, a queue without timestamps), so the panel keeps its
+// height when values arrive: an auto-resizing window takes its size from the frame before.
 void plot(const char* label, const std::deque<float>& values) {
-    if (values.empty()) {
-        ImGui::TextDisabled("%s: none", label);
-        return;
-    }
     std::vector<float> samples(values.begin(), values.end());
     char overlay[64];
-    std::snprintf(overlay, sizeof(overlay), "%s %.2f ms", label, double(samples.back()));
-    ImGui::PlotLines("##plot", samples.data(), int(samples.size()), 0, overlay, 0.0f,
-                     std::max(1.0f, *std::max_element(samples.begin(), samples.end()) * 1.2f), ImVec2(0, 48));
+    if (samples.empty())
+        std::snprintf(overlay, sizeof(overlay), "%s: none", label);
+    else
+        std::snprintf(overlay, sizeof(overlay), "%s %.2f ms", label, double(samples.back()));
+    const float top = samples.empty() ? 1.0f : *std::max_element(samples.begin(), samples.end()) * 1.2f;
+    ImGui::PlotLines("##plot", samples.data(), int(samples.size()), 0, overlay, 0.0f, std::max(1.0f, top),
+                     ImVec2(0, 48));
 }
 
 void stats_section(PanelContext& c) {
@@ -307,6 +309,19 @@ Panel::~Panel() = default;
 
 void Panel::build(PanelContext& context) {
     ImGui_ImplGlfw_NewFrame();
+    if (!laid_out_) {
+        // ImGui hides an auto-resizing window on its first frame and sizes it from the frame
+        // before: one unseen layout first, so the first frame drawn shows the whole panel.
+        lay_out(context);
+        ImGui::EndFrame();
+        laid_out_ = true;
+    }
+    lay_out(context);
+    ImGui::Render();
+    built_ = true;
+}
+
+void Panel::lay_out(PanelContext& context) {
     ImGui::NewFrame();
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
     ImGui::SetNextWindowSizeConstraints(ImVec2(PANEL_WIDTH, 0), ImVec2(PANEL_WIDTH, ImGui::GetIO().DisplaySize.y - 16));
@@ -322,8 +337,6 @@ void Panel::build(PanelContext& context) {
     ImVec2 position = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
     rectangle_ = {{int32_t(position.x), int32_t(position.y)}, {uint32_t(size.x + 1.0f), uint32_t(size.y + 1.0f)}};
     ImGui::End();
-    ImGui::Render();
-    built_ = true;
 }
 
 void Panel::record(VkCommandBuffer cmd, uint32_t slot, VkImage image, VkImageView view, VkExtent2D extent) {

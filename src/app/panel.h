@@ -82,10 +82,14 @@ private:
         explicit ImGuiSession(GLFWwindow* window);
         ~ImGuiSession();
     };
+    // One ImGui frame of the panel's window and sections, up to ImGui::End.
+    void lay_out(PanelContext& context);
+
     ImGuiSession session_;
     PanelRenderer renderer_;
     VkRect2D rectangle_{};
     bool built_ = false;
+    bool laid_out_ = false; // the first build's unseen layout is done
 };
 
 } // namespace app
