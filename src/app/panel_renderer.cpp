@@ -1,8 +1,8 @@
 #include "app/panel_renderer.h"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <optional>
 
