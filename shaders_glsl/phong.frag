@@ -28,12 +28,12 @@ float shadow_visibility(uint view, vec3 world_normal, float light_distance) {
     vec2 uv = ndc.xy * 0.5 + 0.5;
     if (clip.w <= 0.0 || any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))))
         return 1.0; // outside the map: nothing there casts
-    vec2 spacing = vec2(shadow.pcf.x * shadow.pcf.z);
+    vec2 reach = vec2(0.5 * shadow.pcf.x * shadow.pcf.z);
     float lit = 0.0;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x)
-            lit += texture(shadow_maps, vec4(uv + vec2(x, y) * spacing, float(view), min(ndc.z, 1.0)));
-    return lit / 9.0;
+    for (int y = -1; y <= 1; y += 2)
+        for (int x = -1; x <= 1; x += 2)
+            lit += texture(shadow_maps, vec4(uv + vec2(x, y) * reach, float(view), min(ndc.z, 1.0)));
+    return lit * 0.25;
 }
 
 // The share of point light `light`'s 3x3 PCF taps (each a bilinear 2x2 comparison of distances)
@@ -53,13 +53,13 @@ float point_visibility(uint light, vec3 world_normal) {
     float reference = (d - texel * (1.0 + shadow.point_map.y * tan_theta)) * p.w;
     vec3 across = normalize(cross(dir, abs(dir.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
     vec3 across2 = cross(dir, across);
-    float spacing = shadow.pcf.x * texel;
+    float reach = 0.5 * shadow.pcf.x * texel;
     float lit = 0.0;
-    for (int y = -1; y <= 1; ++y)
-        for (int x = -1; x <= 1; ++x)
-            lit += texture(point_shadow_maps, vec4(r + (float(x) * across + float(y) * across2) * spacing, float(light)),
+    for (int y = -1; y <= 1; y += 2)
+        for (int x = -1; x <= 1; x += 2)
+            lit += texture(point_shadow_maps, vec4(r + (float(x) * across + float(y) * across2) * reach, float(light)),
                            reference);
-    return lit / 9.0;
+    return lit * 0.25;
 }
 
 // Phong shininess from a microfacet roughness: the Blinn-Phong exponent whose lobe matches a
@@ -180,7 +180,9 @@ void main() {
         float theta = dot(l, normalize(-ts.spot_dir));
         // epsilon = cos(inner) - cos(outer); kept above 0 so equal cutoffs give a hard edge, not NaN.
         float cone = clamp((theta - spot.cone.y) / max(spot.cone.x - spot.cone.y, 1e-6), 0.0, 1.0);
-        if ((SHADOWS & LIGHT_SPOT) != 0u)
+        // Outside the outer cone the lookups cannot change the colour (cone is 0); the shadow
+        // debug view still shows the map there.
+        if ((SHADOWS & LIGHT_SPOT) != 0u && (cone > 0.0 || debug_view == DEBUG_SHADOW))
             spot_lit = shadow_visibility(SHADOW_VIEW_SPOT, world_normal, d);
         cone *= spot_lit;
         color += attenuation(spot.attenuation, d) * phong(s, l, spot.ambient.rgb, spot.diffuse.rgb, spot.specular.rgb, cone);

@@ -1,6 +1,9 @@
 #include "render/shadow_maps.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <numbers>
 #include <span>
 #include <utility>
 
@@ -51,6 +54,33 @@ vk::OwnedSampler create_compare_sampler(VkDevice device) {
     VkSampler sampler = VK_NULL_HANDLE;
     VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
     return {device, sampler};
+}
+
+// Whether a sphere at `offset` from a point light, `radius` in size, reaches into cube face
+// `face`'s 90-degree frustum (faces in Vulkan's order +X, -X, +Y, -Y, +Z, -Z): no farther than
+// its radius outside any of the four side planes, which pass through the light at 45 degrees to
+// the face's axis. Conservative: a sphere near a frustum's edge may pass without touching it.
+bool sphere_reaches_face(const glm::vec3& offset, float radius, uint32_t face) {
+    const uint32_t axis = face / 2;
+    const float along = (face % 2 == 0 ? 1.0f : -1.0f) * offset[axis];
+    for (uint32_t other = 0; other < 3; ++other)
+        if (other != axis && along - std::abs(offset[other]) < -radius * std::numbers::sqrt2_v<float>)
+            return false;
+    return true;
+}
+
+// Whether `prepared` can cover any texel of cube face `face` of the point light at `light`, from
+// its primitive's bounds placed by its model matrix. Skinned and morphed draws move their
+// vertices away from those bounds and are always drawn.
+bool draw_reaches_face(const PreparedDraw& prepared, const scene::Primitive& primitive, const glm::vec3& light,
+                       uint32_t face) {
+    if (prepared.skin_influences != 0 || prepared.morphed >= 0)
+        return true;
+    const glm::mat4& world = prepared.push.model;
+    const float scale = std::max({glm::length(glm::vec3(world[0])), glm::length(glm::vec3(world[1])),
+                                  glm::length(glm::vec3(world[2]))});
+    const glm::vec3 center(world * glm::vec4(primitive.bounds.center(), 1.0f));
+    return sphere_reaches_face(center - light, primitive.bounds.radius() * scale, face);
 }
 
 } // namespace
@@ -226,7 +256,8 @@ void ShadowMaps::record_cubes(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSe
         if (rendered_points_[light] == inputs)
             continue;
         const uint32_t first = light * gpu::CUBE_FACES;
-        render(cmd, slot, frame_set, {&cubes_, first, gpu::CUBE_FACES, gpu::SHADOW_VIEWS + first, true, true, 0.0f},
+        render(cmd, slot, frame_set,
+               {&cubes_, first, gpu::CUBE_FACES, gpu::SHADOW_VIEWS + first, true, true, 0.0f, glm::vec3(inputs)},
                model, gpu_model, draws);
         rendered_points_[light] = inputs;
     }
@@ -292,6 +323,12 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
     // Blended surfaces are see-through and cast no shadow; opaque and masked ones do, a
     // double-sided one from both faces.
     for (const PreparedDraw& prepared : draws.opaque()) {
+        const scene::Primitive& primitive = model.primitives[prepared.primitive];
+        // A cube face draws only what its frustum can see: the other faces' casters would cost
+        // their vertices and triangle setup for nothing.
+        if (pass.distance &&
+            !draw_reaches_face(prepared, primitive, pass.light, (instance - gpu::SHADOW_VIEWS) % gpu::CUBE_FACES))
+            continue;
         const GpuMaterial& material = gpu_model.materials()[prepared.material];
         VkPipeline pipeline = depth_pipeline(material, pass.distance, prepared.skin_influences);
         if (pipeline != bound) {
@@ -306,7 +343,6 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
         const bool clockwise = prepared.mirrored != pass.distance;
         vkCmdSetFrontFace(cmd, clockwise ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         vkCmdPushConstants(cmd, depth_layout_, BOTH_STAGES, 0, sizeof(prepared.push), &prepared.push);
-        const scene::Primitive& primitive = model.primitives[prepared.primitive];
         // The instance index names the shadow view or cube face phong.vert projects into.
         vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index,
                          bind_vertices(cmd, prepared.vertices, bound_vertices), instance);

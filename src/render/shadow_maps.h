@@ -111,6 +111,7 @@ private:
         bool casts;
         bool distance;
         float slope_bias;
+        glm::vec3 light{}; // distance passes: the point light, whose faces skip the draws outside them
     };
     Layers create_layers(uint32_t size, uint32_t layers, bool cube) const;
     void write_lit_sets();
