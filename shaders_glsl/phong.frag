@@ -17,9 +17,12 @@ layout(location = 0) out vec4 out_color;
 layout(set = SET_SHADOW, binding = BINDING_SHADOW_MAPS) uniform sampler2DArrayShadow shadow_maps;
 layout(set = SET_SHADOW, binding = BINDING_POINT_SHADOW_MAPS) uniform samplerCubeArrayShadow point_shadow_maps;
 
-// The share of a light's 3x3 PCF taps (each a bilinear 2x2 comparison) that see the fragment:
-// 1 lit, 0 in shadow. The fragment first moves along its world normal by a few texels of the map
-// at its distance (normal offset), so a surface does not shadow itself between texel centres.
+// The share of a light's 2x2 PCF taps (each a bilinear 2x2 comparison) that see the fragment:
+// 1 lit, 0 in shadow. The taps lie half a filter radius either side of the fragment, so radius 1
+// covers 3x3 texels with 1-2-1 weights per axis: the 9-texel tent in 4 lookups, which is what
+// the software sampler of a CPU device pays for. The fragment first moves along its world normal
+// by a few texels of the map at its distance (normal offset), so a surface does not shadow itself
+// between texel centres.
 float shadow_visibility(uint view, vec3 world_normal, float light_distance) {
     ShadowView v = shadow.views[view];
     float texel = v.texel.x + v.texel.y * light_distance;
@@ -36,9 +39,10 @@ float shadow_visibility(uint view, vec3 world_normal, float light_distance) {
     return lit * 0.25;
 }
 
-// The share of point light `light`'s 3x3 PCF taps (each a bilinear 2x2 comparison of distances)
+// The share of point light `light`'s 2x2 PCF taps (each a bilinear 2x2 comparison of distances)
 // that see the fragment. The taps lie in the plane across the direction to the light, a filter
-// radius of face texels apart, a texel being 2 d / face size wide at distance d (90-degree faces).
+// radius of face texels apart (as shadow_visibility's), a texel being 2 d / face size wide at
+// distance d (90-degree faces).
 // The normal offset moves the fragment as for the other maps; the slope bias, which the other
 // maps get from the depth pass's hardware bias, is subtracted here: the distance the receiver's
 // own surface covers across the taps, from the angle between its normal and the light.

@@ -1,13 +1,12 @@
 #include "render/shadow_maps.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
-#include <numbers>
 #include <span>
 #include <utility>
 
 #include "render/lit_pipelines.h"
+#include "scene/shadow_config.h"
 #include "vk/check.h"
 #include "vk/descriptors.h"
 
@@ -56,19 +55,6 @@ vk::OwnedSampler create_compare_sampler(VkDevice device) {
     return {device, sampler};
 }
 
-// Whether a sphere at `offset` from a point light, `radius` in size, reaches into cube face
-// `face`'s 90-degree frustum (faces in Vulkan's order +X, -X, +Y, -Y, +Z, -Z): no farther than
-// its radius outside any of the four side planes, which pass through the light at 45 degrees to
-// the face's axis. Conservative: a sphere near a frustum's edge may pass without touching it.
-bool sphere_reaches_face(const glm::vec3& offset, float radius, uint32_t face) {
-    const uint32_t axis = face / 2;
-    const float along = (face % 2 == 0 ? 1.0f : -1.0f) * offset[axis];
-    for (uint32_t other = 0; other < 3; ++other)
-        if (other != axis && along - std::abs(offset[other]) < -radius * std::numbers::sqrt2_v<float>)
-            return false;
-    return true;
-}
-
 // Whether `prepared` can cover any texel of cube face `face` of the point light at `light`, from
 // its primitive's bounds placed by its model matrix. Skinned and morphed draws move their
 // vertices away from those bounds and are always drawn.
@@ -80,7 +66,7 @@ bool draw_reaches_face(const PreparedDraw& prepared, const scene::Primitive& pri
     const float scale = std::max({glm::length(glm::vec3(world[0])), glm::length(glm::vec3(world[1])),
                                   glm::length(glm::vec3(world[2]))});
     const glm::vec3 center(world * glm::vec4(primitive.bounds.center(), 1.0f));
-    return sphere_reaches_face(center - light, primitive.bounds.radius() * scale, face);
+    return scene::sphere_reaches_cube_face(center - light, primitive.bounds.radius() * scale, face);
 }
 
 } // namespace

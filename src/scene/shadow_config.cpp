@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -68,6 +69,15 @@ uint32_t point_face_size(const ShadowConfig& config, uint32_t casting) {
     for (uint32_t lights = 4; lights < casting && size > MIN_SHADOW_MAP_SIZE; lights *= 2)
         size /= 2;
     return std::max(size, MIN_SHADOW_MAP_SIZE);
+}
+
+bool sphere_reaches_cube_face(const glm::vec3& offset, float radius, uint32_t face) {
+    const uint32_t axis = face / 2;
+    const float along = (face % 2 == 0 ? 1.0f : -1.0f) * offset[axis];
+    for (uint32_t other = 0; other < 3; ++other)
+        if (other != axis && along - std::abs(offset[other]) < -radius * std::numbers::sqrt2_v<float>)
+            return false;
+    return true;
 }
 
 float shadow_slope_bias(const ShadowConfig& config) {

@@ -17,7 +17,7 @@ struct ShadowConfig {
     bool directional = true; // the directional light casts shadows
     bool spot = true;        // the spot light casts shadows
     uint32_t map_size = 2048; // texels per side of each map
-    float filter_radius = 1.0f; // PCF: texels between the 3x3 taps (each tap a bilinear 2x2)
+    float filter_radius = 1.0f; // PCF: texels between the 2x2 taps (each a bilinear 2x2): 1 covers 3x3 texels
     float bias = 1.0f;          // slope-scaled depth bias in texels, beyond the filter's own reach
     float normal_offset = 1.0f; // the receiver moves this many texels along its normal
     // Off unless asked for: a shadows block written before point shadows renders as it did.
@@ -38,6 +38,12 @@ uint32_t point_face_size(const ShadowConfig& config, uint32_t casting);
 // The slope factor of the depth pass's hardware bias: the farthest PCF tap (1.5 filter radii,
 // diagonal, plus the bilinear footprint) must still find a lit surface in front of itself.
 float shadow_slope_bias(const ShadowConfig& config);
+
+// Whether a sphere at `offset` from a point light, `radius` in size, reaches into cube face
+// `face`'s 90-degree frustum (faces in Vulkan's order +X, -X, +Y, -Y, +Z, -Z): no farther than
+// its radius outside any of the four side planes, which pass through the light at 45 degrees to
+// the face's axis. Conservative: a sphere near a frustum's corner may pass without touching it.
+bool sphere_reaches_cube_face(const glm::vec3& offset, float radius, uint32_t face);
 
 // The shadow views of one frame. `bounds` are the casters' world bounds; `directional` is the
 // light's travel direction (unit) and `spot_*` the spot light's placement and outer cone;
