@@ -35,8 +35,10 @@ inline constexpr uint32_t MAX_POINT_SHADOW_MAP_SIZE = 1024; // 4 lights: 4 x 6 x
 // more memory or fill time than four lights' at the configured size.
 uint32_t point_face_size(const ShadowConfig& config, uint32_t casting);
 
-// The slope factor of the depth pass's hardware bias: the farthest PCF tap (1.5 filter radii,
-// diagonal, plus the bilinear footprint) must still find a lit surface in front of itself.
+// The slope factor of the depth pass's hardware bias: the farthest PCF tap must still find a lit
+// surface in front of itself. 1.5 filter radii plus the bilinear footprint was the diagonal reach
+// of the former 3x3 taps; it is more than the 2x2 taps' (half a radius per axis) and was kept, as
+// the shadow tests (acne, contact) were measured with it.
 float shadow_slope_bias(const ShadowConfig& config);
 
 // Whether a sphere at `offset` from a point light, `radius` in size, reaches into cube face
