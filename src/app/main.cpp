@@ -10,5 +10,9 @@ int main(int argc, char** argv) {
     // heap arenas that keep freed pages; a fixed threshold keeps them in mappings that go back
     // to the system at once, so they do not add to the peak memory of the upload that follows.
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
+    // Fixing that threshold also stops glibc from raising its trim threshold with it, which then
+    // stays at 128 KiB: every frame, lavapipe's freed scene memory went back to the system and
+    // was faulted in again (100 helmet frames at 1280x720: 6.6 s, against 3.9 s with this).
+    mallopt(M_TRIM_THRESHOLD, 32 << 20);
     return app::run(argc, argv);
 }

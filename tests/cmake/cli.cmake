@@ -55,8 +55,9 @@ add_test(NAME cli.verbose_stages
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 64x64 -v --validation -o ${CLI_OUT}/verbose_stages.png)
 
 # Huge pages for the heap (base/huge_pages.h): where the kernel's THP mode is "madvise", vkphong
-# re-executes itself with glibc.malloc.hugetlb=1, and -v's last line shows the tunable the process
-# ran with; a value the user put in GLIBC_TUNABLES stays. Sanitizer builds use their own allocator
+# re-executes itself with glibc.malloc.hugetlb=1 and glibc.malloc.arena_max=1, and -v's last line
+# shows the tunables the process ran with; a value the user put in GLIBC_TUNABLES stays (and then
+# vkphong does not re-execute). Sanitizer builds use their own allocator
 # and do not re-execute.
 set(thp_modes "")
 if(EXISTS /sys/kernel/mm/transparent_hugepage/enabled)
@@ -65,9 +66,9 @@ endif()
 string(REGEX MATCH "\\[([a-z]+)\\]" thp_mode "${thp_modes}")
 set(thp_mode "${CMAKE_MATCH_1}")
 if(thp_mode STREQUAL "madvise" AND NOT VKPHONG_SANITIZE)
-  set(heap_tunable_default "1")
+  set(heap_tunables_default "glibc.malloc.hugetlb=1, glibc.malloc.arena_max=1")
 else()
-  set(heap_tunable_default "unset")
+  set(heap_tunables_default "glibc.malloc.hugetlb=unset, glibc.malloc.arena_max=unset")
 endif()
 if(VKPHONG_SANITIZE)
   set(heap_allocator " (not glibc's allocator)")
@@ -79,12 +80,12 @@ else()
 endif()
 add_test(NAME cli.heap_huge_pages
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
-          "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, glibc.malloc.hugetlb=${heap_tunable_default}${heap_allocator}\n"
+          "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, ${heap_tunables_default}${heap_allocator}\n"
           -P ${VKPHONG_EXPECT} -- ${CMAKE_COMMAND} -E env --unset=GLIBC_TUNABLES --
           ${VKPHONG_EXE} render --size 32x32 -v -o ${CLI_OUT}/heap_huge_pages.png)
 add_test(NAME cli.heap_pages_user_choice
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
-          "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, glibc.malloc.hugetlb=0${heap_allocator}\n"
+          "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, glibc.malloc.hugetlb=0, glibc.malloc.arena_max=unset${heap_allocator}\n"
           -P ${VKPHONG_EXPECT} -- ${CMAKE_COMMAND} -E env GLIBC_TUNABLES=glibc.malloc.hugetlb=0 --
           ${VKPHONG_EXE} render --size 32x32 -v -o ${CLI_OUT}/heap_pages_user_choice.png)
 
