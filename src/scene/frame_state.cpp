@@ -111,8 +111,13 @@ FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect
     frame.light_cube_size = config.light_cube_size;
     if (config.shadows) {
         const ShadowConfig& shadows = *config.shadows;
+        // A flashlight held at the eye casts no shadow the eye can see: every point the camera
+        // sees is the nearest surface along its ray from the eye, so from the light too, and its
+        // visibility is 1 wherever the cone reaches. Its map would only add filter halos at
+        // silhouettes, for a depth pass of the scene every time the camera moves.
+        const bool spot_casts = frame.features.spot && shadows.spot && !config.spot->follow_camera;
         frame.features.shadows = (frame.features.directional && shadows.directional ? gpu::LIGHT_DIRECTIONAL : 0u) |
-                                 (frame.features.spot && shadows.spot ? gpu::LIGHT_SPOT : 0u) |
+                                 (spot_casts ? gpu::LIGHT_SPOT : 0u) |
                                  (frame.features.point_lights > 0 && shadows.point ? gpu::LIGHT_POINT : 0u);
         const float outer = config.spot ? config.spot->outer_cutoff_deg : 0.0f;
         const uint32_t casting_points = shadows.point ? frame.features.point_lights : 0u;

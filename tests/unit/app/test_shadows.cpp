@@ -292,28 +292,28 @@ TEST(Shadows, StillSceneRendersItsMapsOnce) {
     EXPECT_EQ(map_renders((MODELS / "pole_spot.json").string(), {0.0, 1.0, 2.0, 3.0}), 1u);
 }
 
-TEST(Shadows, MovingFlashlightRerendersOnlyItsOwnMap) {
-    // The built-in scene: its flashlight follows the orbiting camera (3 renders); the directional
-    // map does not depend on the camera (1).
-    EXPECT_EQ(map_renders("", {0.0, 1.0, 2.0}), 4u);
+TEST(Shadows, CameraHeldFlashlightHasNoMap) {
+    // The built-in scene: its flashlight follows the orbiting camera, so it casts nothing the
+    // camera can see and has no map; the directional map does not depend on the camera (1).
+    EXPECT_EQ(map_renders("", {0.0, 1.0, 2.0}), 1u);
 }
 
 TEST(Shadows, AnimatedModelRerendersItsMapsOnlyWhenThePoseChanges) {
-    // The directional and the spot light cast (the spot is fixed: front.json's camera does not move).
+    // The directional light casts (front.json's flashlight is held at the camera: no map).
     const std::string data = std::string(VKPHONG_SOURCE_DIR) + "/tests/data/animation/";
-    // A paused clock draws the same pose again: the maps stay.
-    EXPECT_EQ(map_renders(data + "front.json", {0.5, 0.5, 0.5}, data + "translate_linear.gltf"), 2u);
-    // A running clock moves the quad: both maps again each frame.
-    EXPECT_EQ(map_renders(data + "front.json", {0.25, 0.5, 0.75}, data + "translate_linear.gltf"), 6u);
+    // A paused clock draws the same pose again: the map stays.
+    EXPECT_EQ(map_renders(data + "front.json", {0.5, 0.5, 0.5}, data + "translate_linear.gltf"), 1u);
+    // A running clock moves the quad: the map again each frame.
+    EXPECT_EQ(map_renders(data + "front.json", {0.25, 0.5, 0.75}, data + "translate_linear.gltf"), 3u);
 }
 
 TEST(Shadows, OrbitingPointLightRerendersItsCubeEachFrame) {
-    // The built-in scene with point shadows: the directional map once, the flashlight's and the
-    // orbiting point light's cube every frame.
+    // The built-in scene with point shadows: the directional map once, the orbiting point
+    // light's cube every frame.
     const auto file = std::filesystem::temp_directory_path() / ("vkphong-point-shadows-" + std::to_string(getpid()) + ".json");
     std::ofstream(file) << R"({ "version": 1, "shadows": { "point": true, "point_map_size": 64 } })";
-    EXPECT_EQ(map_renders(file.string(), {0.0, 1.0, 2.0}), 7u);
-    EXPECT_EQ(map_renders(file.string(), {1.0, 1.0, 1.0}), 3u); // a still frame renders each once
+    EXPECT_EQ(map_renders(file.string(), {0.0, 1.0, 2.0}), 4u);
+    EXPECT_EQ(map_renders(file.string(), {1.0, 1.0, 1.0}), 2u); // a still frame renders each once
     std::filesystem::remove(file);
 }
 
