@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 1 << 20);
     // Fixing that threshold also stops glibc from raising its trim threshold with it, which then
     // stays at 128 KiB: every frame, lavapipe's freed scene memory went back to the system and
-    // was faulted in again (100 helmet frames at 1280x720: 6.6 s, against 3.9 s with this).
+    // was faulted in again (100 helmet frames at 1280x720 with 4 KiB pages: 6.6 s, against 3.9 s
+    // with this; base/huge_pages.h's single heap has the same effect where it applies).
     mallopt(M_TRIM_THRESHOLD, 32 << 20);
     return app::run(argc, argv);
 }

@@ -14,9 +14,10 @@ namespace base {
 
 // Re-executes this program (same process, arguments and environment, plus glibc.malloc.hugetlb=1
 // and glibc.malloc.arena_max=1 in GLIBC_TUNABLES) when the kernel's mode is "madvise" and
-// GLIBC_TUNABLES does not already set glibc.malloc.hugetlb; a value the user set for either is kept. Returns when there is nothing to do (another
-// THP mode, a sanitizer build whose allocator is not glibc's, not Linux with glibc) or the exec
-// failed; the program then runs on with 4 KiB pages. Call first in main, before any thread starts.
+// GLIBC_TUNABLES does not already set glibc.malloc.hugetlb; a value the user set for either is
+// kept. Returns when there is nothing to do (another THP mode, a sanitizer build whose allocator
+// is not glibc's, not Linux with glibc) or the exec failed; the program then runs on with 4 KiB
+// pages. Call first in main, before any thread starts.
 void reexec_with_huge_pages(char** argv);
 
 // How this process's heap gets its pages, for -v and bench: "kernel transparent huge pages
