@@ -101,6 +101,7 @@ target_link_libraries(image_tests PRIVATE PkgConfig::TURBOJPEG)
 vkphong_unit_tests(vk vkphong_vk)
 vkphong_unit_tests(render vkphong_render)
 vkphong_unit_tests(app vkphong_app)
+target_link_libraries(app_tests PRIVATE PkgConfig::IMGUI) # the panel's clear planning reads ImGui draw lists
 
 # Command-line and end-to-end tests: each feature keeps its own tests/cmake/*.cmake.
 set(VKPHONG_EXE $<TARGET_FILE:vkphong>)

@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include "app/memory_report.h"
+#include "base/srgb.h"
 
 namespace app {
 namespace {
@@ -246,6 +247,24 @@ const Section SECTIONS[] = {
     {"Save scene", save_section, false},
 };
 
+// The window's background made opaque, and the translucent colours ImGui draws straight onto it
+// blended with it here, in linear light as the sRGB target blends: those rectangles are then opaque,
+// so the renderer clears them rather than shading them (panel_clears.h), and they look as before.
+void make_backgrounds_opaque(ImGuiStyle& style) {
+    ImVec4& window = style.Colors[ImGuiCol_WindowBg];
+    window.w = 1.0f;
+    for (ImGuiCol name : {ImGuiCol_FrameBg, ImGuiCol_FrameBgHovered, ImGuiCol_FrameBgActive, ImGuiCol_Header,
+                          ImGuiCol_HeaderHovered, ImGuiCol_HeaderActive, ImGuiCol_Button, ImGuiCol_ButtonHovered,
+                          ImGuiCol_ButtonActive}) {
+        ImVec4& top = style.Colors[name];
+        auto over_window = [&](float top_channel, float window_channel) {
+            return float(base::linear_to_srgb(base::srgb_to_linear(top_channel) * top.w +
+                                              base::srgb_to_linear(window_channel) * (1.0f - top.w)));
+        };
+        top = ImVec4(over_window(top.x, window.x), over_window(top.y, window.y), over_window(top.z, window.z), 1.0f);
+    }
+}
+
 } // namespace
 
 void apply_panel_test_edits(PanelContext& c) {
@@ -293,6 +312,7 @@ Panel::ImGuiSession::ImGuiSession(GLFWwindow* window) {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr; // the layout is the same every start; no imgui.ini next to the model
     ImGui::StyleColorsDark();
+    make_backgrounds_opaque(ImGui::GetStyle());
     // The viewer forwards its GLFW callbacks (InputSink), so the backend installs none of its own.
     ImGui_ImplGlfw_InitForVulkan(window, false);
 }

@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "app/panel_clears.h"
 #include "render/image_upload.h"
 #include "vk/check.h"
 #include "vk/descriptors.h"
@@ -82,18 +83,6 @@ void ensure_size(const vk::Context& context, vk::Buffer& buffer, VkDeviceSize by
                         VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
 }
 
-// A draw command's clip rectangle in the target's pixels (the same pixels as the vertices),
-// widened to whole pixels and clamped to the target; none when nothing of it is inside.
-std::optional<VkRect2D> clip_rect(const ImDrawCmd& command, ImVec2 origin, VkExtent2D extent) {
-    const float x0 = std::max(std::floor(command.ClipRect.x - origin.x), 0.0f);
-    const float y0 = std::max(std::floor(command.ClipRect.y - origin.y), 0.0f);
-    const float x1 = std::min(std::ceil(command.ClipRect.z - origin.x), float(extent.width));
-    const float y1 = std::min(std::ceil(command.ClipRect.w - origin.y), float(extent.height));
-    if (x1 <= x0 || y1 <= y0)
-        return std::nullopt;
-    return VkRect2D{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-}
-
 // The union of the draw commands' clip rectangles: all the panel can touch, the render area.
 std::optional<VkRect2D> draw_area(const ImDrawData& draw_data, VkExtent2D extent) {
     int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = 0, y1 = 0;
@@ -135,9 +124,10 @@ PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cach
     desc.alpha_blend = true;
     pipeline_ = vk::create_graphics_pipeline(context, cache.handle(), desc);
     ImGui::GetIO().Fonts->SetTexID(reinterpret_cast<ImTextureID>(set_));
+    white_uv_ = ImGui::GetIO().Fonts->TexUvWhitePixel;
 }
 
-void PanelRenderer::upload(Geometry& geometry, const ImDrawData& draw_data) {
+void PanelRenderer::upload(Geometry& geometry, const ImDrawData& draw_data, const std::vector<uint32_t>& cleared) {
     ensure_size(context_, geometry.vertices, VkDeviceSize(draw_data.TotalVtxCount) * sizeof(ImDrawVert),
                 VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     ensure_size(context_, geometry.indices, VkDeviceSize(draw_data.TotalIdxCount) * sizeof(ImDrawIdx),
@@ -151,6 +141,10 @@ void PanelRenderer::upload(Geometry& geometry, const ImDrawData& draw_data) {
         vertices += list.VtxBuffer.Size;
         indices += list.IdxBuffer.Size;
     }
+    // A cleared rectangle's two triangles become points, which draw nothing.
+    auto* all_indices = static_cast<ImDrawIdx*>(geometry.indices.mapped());
+    for (uint32_t first : cleared)
+        std::fill_n(all_indices + first, 6, all_indices[first]);
 }
 
 void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage image, VkImageView view, VkExtent2D extent,
@@ -159,7 +153,8 @@ void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage image, Vk
     if (draw_data.TotalVtxCount == 0 || !area)
         return;
     Geometry& geometry = geometry_[slot];
-    upload(geometry, draw_data);
+    const PanelClearPlan plan = plan_panel_clears(draw_data, extent, white_uv_);
+    upload(geometry, draw_data, plan.cleared_indices);
 
     // The frame's rendering (and its resolve) wrote the image; the panel blends over it.
     vk::transition(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
@@ -178,6 +173,12 @@ void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage image, Vk
     rendering.colorAttachmentCount = 1;
     rendering.pColorAttachments = &color;
     vkCmdBeginRendering(cmd, &rendering);
+    for (const PanelClear& clear : plan.clears) {
+        VkClearAttachment attachment{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
+        attachment.clearValue.color = clear.colour;
+        const VkClearRect rect{clear.rect, 0, 1};
+        vkCmdClearAttachments(cmd, 1, &attachment, 1, &rect);
+    }
 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);

@@ -4,7 +4,9 @@
 // rendering, so pipelines depend only on the target format).
 #pragma once
 #include <array>
+#include <vector>
 
+#include <imgui.h>
 #include <vulkan/vulkan.h>
 
 #include "interface.h"
@@ -12,8 +14,6 @@
 #include "vk/owned.h"
 #include "vk/pipeline.h"
 #include "vk/resources.h"
-
-struct ImDrawData;
 
 namespace app {
 
@@ -26,7 +26,8 @@ public:
     // Records the draw data over the frame in `image` (of `extent`, in COLOR_ATTACHMENT_OPTIMAL
     // after the frame's rendering and MSAA resolve), blended over what is there, in a rendering of
     // its own whose render area is only the panel's clip rectangles (draw_area): lavapipe then
-    // touches only the tiles under the panel, not the whole target (BENCHMARKS.md, issue 16).
+    // touches only the tiles under the panel, not the whole target (BENCHMARKS.md, issue 16). The
+    // opaque rectangles plan_panel_clears picks are cleared at its start instead of drawn.
     // `slot` is the frame slot: its vertex buffers are reused only once the slot's previous frame
     // is done.
     void record(VkCommandBuffer cmd, uint32_t slot, VkImage image, VkImageView view, VkExtent2D extent,
@@ -37,7 +38,7 @@ private:
         vk::Buffer vertices; // host-visible, grown as the panel needs
         vk::Buffer indices;
     };
-    void upload(Geometry& geometry, const ImDrawData& draw_data);
+    void upload(Geometry& geometry, const ImDrawData& draw_data, const std::vector<uint32_t>& cleared_indices);
 
     const vk::Context& context_;
     vk::Image font_;
@@ -48,6 +49,7 @@ private:
     vk::OwnedPipelineLayout layout_;
     vk::OwnedPipeline pipeline_;
     std::array<Geometry, gpu::FRAMES_IN_FLIGHT> geometry_;
+    ImVec2 white_uv_; // the font atlas's white pixel: what untextured triangles sample
 };
 
 } // namespace app

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "base/srgb.h"
+
 namespace scene {
 namespace {
 
@@ -18,14 +20,11 @@ const SrgbTables& srgb_tables() {
     static const SrgbTables tables = [] {
         SrgbTables t{};
         for (int i = 0; i < 256; ++i) {
-            double c = i / 255.0;
-            t.to_linear[size_t(i)] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+            t.to_linear[size_t(i)] = float(base::srgb_to_linear(i / 255.0));
             t.unorm[size_t(i)] = float(i) / 255.0f;
         }
         for (int i = 0; i < 65536; ++i) {
-            double l = i / 65535.0;
-            double c = l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
-            t.from_linear[size_t(i)] = uint8_t(std::lround(c * 255.0));
+            t.from_linear[size_t(i)] = uint8_t(std::lround(base::linear_to_srgb(i / 65535.0) * 255.0));
         }
         return t;
     }();
