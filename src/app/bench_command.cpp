@@ -181,16 +181,19 @@ int run_bench(const BenchOptions& options) {
         // Period i ends with frame i + 1's present: both lists drop the warm-up frames.
         std::vector<double>& frames = stats.frame_ms;
         frames.erase(frames.begin(), frames.begin() + std::min<size_t>(options.warmup, frames.size()));
-        // The GPU lists hold the frames that were timed, the first (start-up) one included.
-        for (std::vector<double>* gpu : {&stats.gpu_ms, &stats.panel_gpu_ms})
-            gpu->erase(gpu->begin(), gpu->begin() + std::min<size_t>(options.warmup + 1, gpu->size()));
+        // The per-frame lists hold every frame drawn, the first (start-up) one included.
+        for (std::vector<double>* per_frame : {&stats.gpu_ms, &stats.panel_gpu_ms, &stats.panel_cpu_ms})
+            per_frame->erase(per_frame->begin(),
+                             per_frame->begin() + std::min<size_t>(options.warmup + 1, per_frame->size()));
         result["device"] = stats.device;
         result["driver"] = stats.driver;
         result["samples"] = stats.samples;
         result["panel"] = options.panel;
         result["frame_ms"] = {{"wall", summarise(frames)}, {"gpu", summarise(stats.gpu_ms)}};
-        if (options.panel)
+        if (options.panel) {
             result["panel_gpu_ms"] = summarise(stats.panel_gpu_ms);
+            result["panel_cpu_ms"] = summarise(stats.panel_cpu_ms);
+        }
     } else if (headless) {
         bench_headless(options, started, stages, result);
     }

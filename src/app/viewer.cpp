@@ -19,6 +19,7 @@
 #include "app/panel.h"
 #include "app/shader_compiler.h"
 #include "app/viewer_input.h"
+#include "base/cpu_time.h"
 #include "base/input_error.h"
 #include "base/output_file.h"
 #include "base/stop_signal.h"
@@ -198,6 +199,7 @@ private:
     scene::Animator animator_;
     Panel panel_;
     PanelStats panel_stats_;
+    double panel_build_cpu_ms_ = 0; // this frame's Panel::build, for ViewerStats::panel_cpu_ms
 
     ViewerState state_;
     scene::SceneConfig frame_config_; // reused every frame: assigning into it does not allocate
@@ -354,8 +356,11 @@ void Viewer::build_panel(float dt) {
     PanelContext context{state_, scene_.config, loaded_config_, scene_.model, panel_stats_, requests, animator_};
     if (options_.panel_edits_at && *options_.panel_edits_at == presented_)
         apply_panel_test_edits(context);
-    if (state_.panel)
+    if (state_.panel) {
+        const double started = base::cpu_ms(CLOCK_THREAD_CPUTIME_ID);
         panel_.build(context);
+        panel_build_cpu_ms_ = base::cpu_ms(CLOCK_THREAD_CPUTIME_ID) - started;
+    }
     if (requests.update_materials)
         update_materials();
     if (requests.save)
@@ -434,7 +439,10 @@ bool Viewer::draw_and_present() {
     renderer_.record(cmd, slot_, target, frame, frame_config_.light_cubes);
     if (state_.panel) {
         panel_gpu_times_.begin(cmd, slot_);
+        const double started = base::cpu_ms(CLOCK_THREAD_CPUTIME_ID);
         panel_.record(cmd, slot_, target.color_image, target.color_view, extent);
+        if (stats_)
+            stats_->panel_cpu_ms.push_back(panel_build_cpu_ms_ + base::cpu_ms(CLOCK_THREAD_CPUTIME_ID) - started);
         panel_gpu_times_.end(cmd, slot_);
     }
     VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;

@@ -38,6 +38,9 @@ struct ViewerStats {
     std::vector<double> gpu_ms;
     // GPU time of the panel's own rendering in each frame that showed it (timestamps around it).
     std::vector<double> panel_gpu_ms;
+    // CPU time (the viewer's thread) of building the panel (ImGui) and recording its drawing, in
+    // each frame that showed it.
+    std::vector<double> panel_cpu_ms;
 };
 
 // Runs the viewer (app/viewer.cpp) until the window closes or `frames` are presented; returns the

@@ -2,7 +2,8 @@
 # field the benchmark contract names is there, with values that fit the run (frame counts equal
 # --bench-frames, the scene's own triangle and draw counts, stage times that are real numbers).
 #
-# PANEL=ON (with MODE window): --panel, whose own GPU time is reported as panel_gpu_ms.
+# PANEL=ON (with MODE window): --panel, whose own GPU and CPU times are reported as panel_gpu_ms
+# and panel_cpu_ms.
 #
 #   cmake -DVKPHONG=<exe> -DMODE=headless|window [-DPANEL=ON] -P bench_check.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -66,6 +67,9 @@ string(JSON panel_gpu ERROR_VARIABLE no_panel_gpu GET "${report}" panel_gpu_ms)
 if(PANEL)
   expect_equal(4 panel_gpu_ms count)
   expect_number(0 panel_gpu_ms median)
+  # Building an ImGui frame takes some CPU time, however fast the machine: more than a microsecond.
+  expect_equal(4 panel_cpu_ms count)
+  expect_number(0.001 panel_cpu_ms median)
 elseif(NOT no_panel_gpu)
   message(FATAL_ERROR "bench without --panel reported panel_gpu_ms\n${report}")
 endif()
