@@ -34,7 +34,7 @@ VKPHONG_CONST BINDING_SKIN_VERTICES = 5; // scene::SkinVertex per vertex, indexe
 // passes that fill the maps see only the block.
 VKPHONG_CONST SET_SHADOW = 2;
 VKPHONG_CONST BINDING_SHADOW = 0;     // ShadowBlock
-VKPHONG_CONST BINDING_SHADOW_MAPS = 1; // depth array: layer SHADOW_VIEW_DIRECTIONAL, SHADOW_VIEW_SPOT
+VKPHONG_CONST BINDING_SHADOW_MAPS = 1; // depth array: layer SHADOW_VIEW_DIRECTIONAL, then SHADOW_VIEW_SPOT while the spot casts
 VKPHONG_CONST BINDING_POINT_SHADOW_MAPS = 2; // cube array of linear distance: cube i is point light i
 
 // Shadow views: ShadowBlock.views[i], and the layer each one renders (gl_InstanceIndex of its draws).

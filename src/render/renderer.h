@@ -75,6 +75,7 @@ public:
     }
     // How many times the shadow maps were rendered (a still scene: once).
     uint64_t shadow_map_renders() const { return shadow_maps_.render_count(); }
+    uint32_t shadow_map_layers() const { return shadow_maps_.map_layers(); }
     // CPU time the last record() spent blending morph targets (MorphBuffers::last_blend_ms).
     double morph_blend_ms() const { return morphs_ ? morphs_->last_blend_ms() : 0.0; }
     // Waits for every frame slot.

@@ -113,6 +113,7 @@ ShadowMaps::Layers ShadowMaps::create_layers(uint32_t size, uint32_t layers, boo
                        1,
                        VK_SAMPLE_COUNT_1_BIT,
                        layers};
+    desc.array = !cube; // the lit pass samples a sampler2DArrayShadow, one layer or two
     desc.cube = cube;
     out.image = vk::Image(context_, desc);
     for (uint32_t layer = 0; layer < layers; ++layer) {
@@ -194,15 +195,18 @@ void ShadowMaps::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet fram
     std::memcpy(slots_[slot].block.mapped(), &state.shadow, sizeof(state.shadow));
     if (state.features.shadows != 0) {
         const uint32_t size = state.shadow_config->map_size;
-        if (maps_.image.desc().extent.width != size) {
+        // The spot's layer (after the directional light's) only while the spot casts: one that
+        // follows the camera has no map, and its layer would be 16 MiB unused at 2048².
+        const uint32_t layers = (state.features.shadows & gpu::LIGHT_SPOT) != 0 ? gpu::SHADOW_VIEW_SPOT + 1 : 1;
+        if (maps_.image.desc().extent.width != size || maps_.image.desc().layers != layers) {
             wait_idle(); // frames in flight still sample the old maps through set 2
-            maps_ = create_layers(size, gpu::SHADOW_VIEWS, false);
+            maps_ = create_layers(size, layers, false);
             rendered_ = {};
             write_lit_sets();
         }
         const uint32_t casting[gpu::SHADOW_VIEWS] = {gpu::LIGHT_DIRECTIONAL, gpu::LIGHT_SPOT};
         const float slope_bias = scene::shadow_slope_bias(*state.shadow_config);
-        for (uint32_t view = 0; view < gpu::SHADOW_VIEWS; ++view) {
+        for (uint32_t view = 0; view < layers; ++view) {
             const Rendered inputs{state.shadow.views[view], (state.features.shadows & casting[view]) != 0, slope_bias};
             if (!rendered_[view] || !(*rendered_[view] == inputs)) {
                 render(cmd, slot, frame_set, {&maps_, view, 1, view, inputs.casts, false, slope_bias}, model,

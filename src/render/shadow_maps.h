@@ -72,6 +72,8 @@ public:
 
     // How many times a map was rendered (tests and bench: a still scene renders each once).
     uint64_t render_count() const { return render_count_; }
+    // Layers of the directional and spot maps' image: 2 only while the spot casts (tests).
+    uint32_t map_layers() const { return maps_.image.desc().layers; }
 
 private:
     struct Slot {

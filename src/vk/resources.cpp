@@ -101,9 +101,9 @@ void Image::create() {
 
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image_;
-    view_info.viewType = desc.cube        ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY
-                         : desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
-                                           : VK_IMAGE_VIEW_TYPE_2D;
+    view_info.viewType = desc.cube                    ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY
+                         : desc.layers > 1 || desc.array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                                         : VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
     view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
     VK_CHECK(vkCreateImageView(device, &view_info, nullptr, &view_));

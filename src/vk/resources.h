@@ -48,6 +48,7 @@ struct ImageDesc {
     uint32_t mip_levels = 1;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // above 1: a multisampled attachment
     uint32_t layers = 1; // more than 1: an array image, and its view is a 2D array view
+    bool array = false;  // a 2D array view however many layers (a shader's sampler2DArray*)
     bool cube = false;   // layers is a multiple of 6: the view is a cube array (imageCubeArray)
 };
 

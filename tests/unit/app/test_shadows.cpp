@@ -265,9 +265,14 @@ TEST(Shadows, NoAcneAtGrazingIncidence) {
     expect_no_acne("acne_grazing.json");
 }
 
+struct MapUse {
+    uint64_t renders = 0;
+    uint32_t layers = 0; // of the directional and spot maps' image
+};
+
 // A still scene renders its maps once; a moving light re-renders its own map every frame.
-uint64_t map_renders(const std::string& scene_file, const std::initializer_list<double>& times,
-                     const std::string& model = "") {
+MapUse map_use(const std::string& scene_file, const std::initializer_list<double>& times,
+               const std::string& model = "") {
     app::SceneOptions options;
     options.scene_file = scene_file;
     options.model = model;
@@ -277,25 +282,35 @@ uint64_t map_renders(const std::string& scene_file, const std::initializer_list<
     std::atomic<uint32_t> messages{0};
     vk::ContextOptions context = app::context_options(options);
     context.validation_messages = &messages;
-    uint64_t renders = 0;
+    MapUse use;
     {
         app::HeadlessSession session(loaded, context);
         for (double t : times)
             session.draw(t, true);
-        renders = session.renderer().shadow_map_renders();
+        use = {session.renderer().shadow_map_renders(), session.renderer().shadow_map_layers()};
     }
     EXPECT_EQ(messages.load(), 0u) << "the validation layer reported messages (see stderr)";
-    return renders;
+    return use;
+}
+
+uint64_t map_renders(const std::string& scene_file, const std::initializer_list<double>& times,
+                     const std::string& model = "") {
+    return map_use(scene_file, times, model).renders;
 }
 
 TEST(Shadows, StillSceneRendersItsMapsOnce) {
-    EXPECT_EQ(map_renders((MODELS / "pole_spot.json").string(), {0.0, 1.0, 2.0, 3.0}), 1u);
+    const MapUse use = map_use((MODELS / "pole_spot.json").string(), {0.0, 1.0, 2.0, 3.0});
+    EXPECT_EQ(use.renders, 1u);
+    EXPECT_EQ(use.layers, 2u); // its placed spot casts: the directional layer and the spot's
 }
 
 TEST(Shadows, CameraHeldFlashlightHasNoMap) {
     // The built-in scene: its flashlight follows the orbiting camera, so it casts nothing the
-    // camera can see and has no map; the directional map does not depend on the camera (1).
-    EXPECT_EQ(map_renders("", {0.0, 1.0, 2.0}), 1u);
+    // camera can see and has no map, not even an unused layer; the directional map does not
+    // depend on the camera (1 render).
+    const MapUse use = map_use("", {0.0, 1.0, 2.0});
+    EXPECT_EQ(use.renders, 1u);
+    EXPECT_EQ(use.layers, 1u);
 }
 
 TEST(Shadows, AnimatedModelRerendersItsMapsOnlyWhenThePoseChanges) {
