@@ -354,8 +354,12 @@ void Panel::lay_out(PanelContext& context) {
         if (ImGui::CollapsingHeader(section.title, section.open ? ImGuiTreeNodeFlags_DefaultOpen : 0))
             section.draw(context);
     }
-    ImVec2 position = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
-    rectangle_ = {{int32_t(position.x), int32_t(position.y)}, {uint32_t(size.x + 1.0f), uint32_t(size.y + 1.0f)}};
+    // In the framebuffer's pixels, as the screenshot has them (more than the window's points on a
+    // HiDPI screen).
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    const ImVec2 position = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    rectangle_ = {{int32_t(position.x * scale.x), int32_t(position.y * scale.y)},
+                  {uint32_t((size.x + 1.0f) * scale.x), uint32_t((size.y + 1.0f) * scale.y)}};
     ImGui::End();
 }
 

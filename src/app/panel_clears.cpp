@@ -22,8 +22,8 @@ bool whole(float value) { return std::floor(value) == value; }
 // The rectangle that the two triangles at `indices` fill, when they fill one that a clear can
 // stand for: one opaque colour, the atlas's white pixel, whole-pixel edges (so that it covers
 // exactly the pixels inside it, whatever the rasteriser does on its diagonal).
-std::optional<PixelBox> opaque_rectangle(const ImDrawVert* vertices, const ImDrawIdx* indices, ImVec2 origin,
-                                         ImVec2 white_uv) {
+std::optional<PixelBox> opaque_rectangle(const ImDrawVert* vertices, const ImDrawIdx* indices,
+                                         const PanelPixels& pixels, ImVec2 white_uv) {
     const ImU32 colour = vertices[indices[0]].col;
     if (((colour >> IM_COL32_A_SHIFT) & 0xFF) != 0xFF)
         return std::nullopt;
@@ -32,8 +32,8 @@ std::optional<PixelBox> opaque_rectangle(const ImDrawVert* vertices, const ImDra
         const ImDrawVert& v = vertices[indices[k]];
         if (v.col != colour || v.uv.x != white_uv.x || v.uv.y != white_uv.y)
             return std::nullopt;
-        box = {std::min(box.x0, v.pos.x - origin.x), std::min(box.y0, v.pos.y - origin.y),
-               std::max(box.x1, v.pos.x - origin.x), std::max(box.y1, v.pos.y - origin.y)};
+        const ImVec2 p = pixels(v.pos);
+        box = {std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x), std::max(box.y1, p.y)};
     }
     if (!(box.x0 < box.x1 && box.y0 < box.y1) || !whole(box.x0) || !whole(box.y0) || !whole(box.x1) ||
         !whole(box.y1))
@@ -44,11 +44,10 @@ std::optional<PixelBox> opaque_rectangle(const ImDrawVert* vertices, const ImDra
     for (int t = 0; t < 2; ++t) {
         unsigned seen = 0;
         for (int k = 0; k < 3; ++k) {
-            const ImVec2 p = vertices[indices[3 * t + k]].pos;
-            const float x = p.x - origin.x, y = p.y - origin.y;
-            if ((x != box.x0 && x != box.x1) || (y != box.y0 && y != box.y1))
+            const ImVec2 p = pixels(vertices[indices[3 * t + k]].pos);
+            if ((p.x != box.x0 && p.x != box.x1) || (p.y != box.y0 && p.y != box.y1))
                 return std::nullopt;
-            seen |= 1u << ((x == box.x1 ? 1 : 0) | (y == box.y1 ? 2 : 0));
+            seen |= 1u << ((p.x == box.x1 ? 1 : 0) | (p.y == box.y1 ? 2 : 0));
         }
         if (__builtin_popcount(seen) != 3)
             return std::nullopt;
@@ -59,12 +58,11 @@ std::optional<PixelBox> opaque_rectangle(const ImDrawVert* vertices, const ImDra
     return box;
 }
 
-PixelBox triangle_box(const ImDrawVert* vertices, const ImDrawIdx* indices, ImVec2 origin) {
+PixelBox triangle_box(const ImDrawVert* vertices, const ImDrawIdx* indices, const PanelPixels& pixels) {
     PixelBox box{INFINITY, INFINITY, -INFINITY, -INFINITY};
     for (int k = 0; k < 3; ++k) {
-        const ImVec2 p = vertices[indices[k]].pos;
-        box = {std::min(box.x0, p.x - origin.x), std::min(box.y0, p.y - origin.y), std::max(box.x1, p.x - origin.x),
-               std::max(box.y1, p.y - origin.y)};
+        const ImVec2 p = pixels(vertices[indices[k]].pos);
+        box = {std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x), std::max(box.y1, p.y)};
     }
     return box;
 }
@@ -86,11 +84,13 @@ VkClearColorValue linear_colour(ImU32 colour) {
 
 } // namespace
 
-std::optional<VkRect2D> clip_rect(const ImDrawCmd& command, ImVec2 origin, VkExtent2D extent) {
-    const float x0 = std::max(std::floor(command.ClipRect.x - origin.x), 0.0f);
-    const float y0 = std::max(std::floor(command.ClipRect.y - origin.y), 0.0f);
-    const float x1 = std::min(std::ceil(command.ClipRect.z - origin.x), float(extent.width));
-    const float y1 = std::min(std::ceil(command.ClipRect.w - origin.y), float(extent.height));
+std::optional<VkRect2D> clip_rect(const ImDrawCmd& command, const PanelPixels& pixels, VkExtent2D extent) {
+    const ImVec2 min = pixels(ImVec2(command.ClipRect.x, command.ClipRect.y));
+    const ImVec2 max = pixels(ImVec2(command.ClipRect.z, command.ClipRect.w));
+    const float x0 = std::max(std::floor(min.x), 0.0f);
+    const float y0 = std::max(std::floor(min.y), 0.0f);
+    const float x1 = std::min(std::ceil(max.x), float(extent.width));
+    const float y1 = std::min(std::ceil(max.y), float(extent.height));
     if (x1 <= x0 || y1 <= y0)
         return std::nullopt;
     return VkRect2D{{int32_t(x0), int32_t(y0)}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
@@ -99,19 +99,19 @@ std::optional<VkRect2D> clip_rect(const ImDrawCmd& command, ImVec2 origin, VkExt
 PanelClearPlan plan_panel_clears(const ImDrawData& draw_data, VkExtent2D extent, ImVec2 white_uv) {
     PanelClearPlan plan;
     std::vector<PixelBox> drawn; // what the triangles kept in the draw cover, so far
-    const ImVec2 origin = draw_data.DisplayPos;
+    const PanelPixels pixels(draw_data);
     uint32_t list_first_index = 0;
     for (int l = 0; l < draw_data.CmdListsCount; ++l) {
         const ImDrawList& list = *draw_data.CmdLists[l];
         for (const ImDrawCmd& command : list.CmdBuffer) {
-            const std::optional<VkRect2D> clip = clip_rect(command, origin, extent);
+            const std::optional<VkRect2D> clip = clip_rect(command, pixels, extent);
             if (!clip)
                 continue; // the renderer does not draw it
             const ImDrawVert* vertices = list.VtxBuffer.Data + command.VtxOffset;
             const ImDrawIdx* indices = list.IdxBuffer.Data + command.IdxOffset;
             for (uint32_t i = 0; i + 3 <= command.ElemCount;) {
                 if (i + 6 <= command.ElemCount) {
-                    const std::optional<PixelBox> box = opaque_rectangle(vertices, indices + i, origin, white_uv);
+                    const std::optional<PixelBox> box = opaque_rectangle(vertices, indices + i, pixels, white_uv);
                     if (box && (box->x1 - box->x0) * (box->y1 - box->y0) >= float(MIN_CLEARED_PIXELS) &&
                         std::none_of(drawn.begin(), drawn.end(),
                                      [&](const PixelBox& other) { return other.overlaps(*box); })) {
@@ -126,7 +126,7 @@ PanelClearPlan plan_panel_clears(const ImDrawData& draw_data, VkExtent2D extent,
                         continue;
                     }
                 }
-                const PixelBox visible = intersection(triangle_box(vertices, indices + i, origin), *clip);
+                const PixelBox visible = intersection(triangle_box(vertices, indices + i, pixels), *clip);
                 if (visible.x0 < visible.x1 && visible.y0 < visible.y1)
                     drawn.push_back(visible);
                 i += 3;

@@ -12,9 +12,19 @@
 
 namespace app {
 
-// A draw command's clip rectangle in the target's pixels (the same pixels as the vertices),
-// widened to whole pixels and clamped to the target; none when nothing of it is inside.
-std::optional<VkRect2D> clip_rect(const ImDrawCmd& command, ImVec2 origin, VkExtent2D extent);
+// Where ImGui's display coordinates land in the target: (p - DisplayPos) * FramebufferScale, the
+// scale being above 1 on a HiDPI screen, whose framebuffer has more pixels than its window points.
+struct PanelPixels {
+    explicit PanelPixels(const ImDrawData& draw_data)
+        : origin(draw_data.DisplayPos), scale(draw_data.FramebufferScale) {}
+    ImVec2 operator()(ImVec2 p) const { return {(p.x - origin.x) * scale.x, (p.y - origin.y) * scale.y}; }
+    ImVec2 origin;
+    ImVec2 scale;
+};
+
+// A draw command's clip rectangle in the target's pixels, widened to whole pixels and clamped to
+// the target; none when nothing of it is inside.
+std::optional<VkRect2D> clip_rect(const ImDrawCmd& command, const PanelPixels& pixels, VkExtent2D extent);
 
 struct PanelClear {
     VkRect2D rect;            // inside the target and its draw command's clip rectangle
@@ -29,7 +39,7 @@ struct PanelClearPlan {
 };
 
 // The rectangles that can be cleared before the panel's triangles are drawn with the same result:
-// two triangles forming one axis-aligned rectangle on whole pixels, of one opaque colour, sampling
+// two triangles forming one axis-aligned rectangle on whole target pixels, of one opaque colour, sampling
 // the font atlas's white pixel (`white_uv`), at least MIN_CLEARED_PIXELS large, and not over
 // anything drawn before them (clears keep their order among themselves; ImGui draws back to front).
 PanelClearPlan plan_panel_clears(const ImDrawData& draw_data, VkExtent2D extent, ImVec2 white_uv);

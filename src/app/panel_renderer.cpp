@@ -85,10 +85,11 @@ void ensure_size(const vk::Context& context, vk::Buffer& buffer, VkDeviceSize by
 
 // The union of the draw commands' clip rectangles: all the panel can touch, the render area.
 std::optional<VkRect2D> draw_area(const ImDrawData& draw_data, VkExtent2D extent) {
+    const PanelPixels pixels(draw_data);
     int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = 0, y1 = 0;
     for (int i = 0; i < draw_data.CmdListsCount; ++i) {
         for (const ImDrawCmd& command : draw_data.CmdLists[i]->CmdBuffer) {
-            if (std::optional<VkRect2D> rect = clip_rect(command, draw_data.DisplayPos, extent)) {
+            if (std::optional<VkRect2D> rect = clip_rect(command, pixels, extent)) {
                 x0 = std::min(x0, rect->offset.x);
                 y0 = std::min(y0, rect->offset.y);
                 x1 = std::max(x1, rect->offset.x + int32_t(rect->extent.width));
@@ -189,7 +190,8 @@ void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage image, Vk
                          sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
     vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    // The whole target, so vertices keep their pixel positions; the scissors keep to the area.
+    // The display's coordinates over the whole target (times FramebufferScale on a HiDPI screen);
+    // the scissors keep to the area.
     VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     const ImVec2 origin = draw_data.DisplayPos;
@@ -198,11 +200,12 @@ void PanelRenderer::record(VkCommandBuffer cmd, uint32_t slot, VkImage image, Vk
     push.translate[1] = -1.0f - origin.y * push.scale[1];
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
 
+    const PanelPixels pixels(draw_data);
     uint32_t first_vertex = 0, first_index = 0;
     for (int i = 0; i < draw_data.CmdListsCount; ++i) {
         const ImDrawList& list = *draw_data.CmdLists[i];
         for (const ImDrawCmd& command : list.CmdBuffer) {
-            std::optional<VkRect2D> scissor = clip_rect(command, origin, extent);
+            std::optional<VkRect2D> scissor = clip_rect(command, pixels, extent);
             if (!scissor)
                 continue;
             vkCmdSetScissor(cmd, 0, 1, &*scissor);

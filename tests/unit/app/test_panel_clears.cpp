@@ -15,11 +15,13 @@ constexpr ImU32 BLUE = IM_COL32(51, 102, 153, 255);
 
 class PanelClears : public ::testing::Test {
 protected:
-    PanelClears() {
+    // `scale`: the framebuffer's pixels per display point (above 1 on a HiDPI screen).
+    explicit PanelClears(float scale = 1.0f) {
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
         io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(float(TARGET.width), float(TARGET.height));
+        io.DisplaySize = ImVec2(float(TARGET.width) / scale, float(TARGET.height) / scale);
+        io.DisplayFramebufferScale = ImVec2(scale, scale);
         io.DeltaTime = 1.0f / 60.0f;
         unsigned char* pixels = nullptr;
         int width = 0, height = 0;
@@ -105,6 +107,24 @@ TEST_F(PanelClears, IndicesCountAcrossDrawLists) {
     ASSERT_EQ(result.clears.size(), 1u);
     expect_rect(result.clears[0].rect, 10, 100, 100, 50);
     EXPECT_EQ(result.cleared_indices, std::vector<uint32_t>{6});
+}
+
+class PanelClearsHiDpi : public PanelClears {
+protected:
+    PanelClearsHiDpi() : PanelClears(2.0f) {}
+};
+
+TEST_F(PanelClearsHiDpi, RectanglesAreInFramebufferPixels) {
+    list().AddRectFilled(ImVec2(10, 20), ImVec2(110, 70), BLUE);
+    list().AddRectFilled(ImVec2(10.5f, 100), ImVec2(110.5f, 150), BLUE); // whole pixels at 2x
+    list().PushClipRect(ImVec2(200, 0), ImVec2(230, 40));
+    list().AddRectFilled(ImVec2(200, 20), ImVec2(300, 70), BLUE);
+    list().PopClipRect();
+    const app::PanelClearPlan result = plan();
+    ASSERT_EQ(result.clears.size(), 3u);
+    expect_rect(result.clears[0].rect, 20, 40, 200, 100);
+    expect_rect(result.clears[1].rect, 21, 200, 200, 100);
+    expect_rect(result.clears[2].rect, 400, 40, 60, 40); // its clip rectangle, scaled too
 }
 
 } // namespace
