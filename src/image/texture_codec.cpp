@@ -15,8 +15,13 @@
 namespace image {
 namespace {
 
+// JPEG is libjpeg-turbo's to judge whenever a JPEG decoder could take the bytes for one. Every
+// JPEG marker starts with 0xFF, and decoders that skip 0xFF fill bytes before a marker (stb_image
+// does) find an SOI after any run of them; libjpeg-turbo wants SOI at byte 0 and refuses the rest.
+// So no JPEG, well-formed or not, reaches stb_image, whose JPEG decoder is not hardened against
+// hostile data; none of the formats left to it (TGA, BMP, GIF, ...) starts with 0xFF 0xFF or 0xFF 0xD8.
 bool is_jpeg(std::span<const uint8_t> bytes) {
-    return bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF; // SOI, then a marker
+    return bytes.size() >= 2 && bytes[0] == 0xFF && (bytes[1] == 0xD8 || bytes[1] == 0xFF);
 }
 
 struct JpegDecoder {

@@ -111,6 +111,19 @@ TEST(TextureCodec, BufferMustHoldExactlyTheImage) {
     EXPECT_FALSE(image::decode_texture(png, claimed, larger));
 }
 
+// stb_image skips 0xFF fill bytes before SOI and would decode such a file as JPEG; libjpeg-turbo,
+// which is given every file that starts like a JPEG marker, refuses it.
+TEST(TextureCodec, JpegWithFillBytesBeforeSoiReachesNoDecoder) {
+    std::vector<uint8_t> jpeg = encode_jpeg(image_test::rendered_like_image(16, 16));
+    ASSERT_FALSE(jpeg.empty());
+    for (size_t fill : {1, 2, 7}) {
+        std::vector<uint8_t> padded(fill, 0xFF);
+        padded.insert(padded.end(), jpeg.begin(), jpeg.end());
+        EXPECT_EQ(image::texture_codec(padded, ""), image::TextureCodec::Jpeg) << fill;
+        EXPECT_FALSE(image::read_texture_header(padded, "")) << fill;
+    }
+}
+
 TEST(TextureCodec, OtherBytesGoToStbImage) {
     std::vector<uint8_t> text = {'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'};
     EXPECT_EQ(image::texture_codec(text, ""), image::TextureCodec::Stb);
