@@ -13,7 +13,7 @@ packages=(
   libdraco-dev libmeshoptimizer-dev libwebp-dev libtinyobjloader-dev libturbojpeg0-dev libspng-dev
   libimgui-dev
   xvfb xauth chromium python3
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev valgrind
 )
 
 missing=()

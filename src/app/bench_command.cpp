@@ -15,7 +15,7 @@
 #include "app/scene_options.h"
 #include "app/startup.h"
 #include "app/viewer.h"
-#include "base/huge_pages.h"
+#include "base/heap.h"
 
 namespace app {
 namespace {

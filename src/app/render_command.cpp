@@ -11,7 +11,7 @@
 #include "app/scene_options.h"
 #include "app/shard.h"
 #include "app/startup.h"
-#include "base/huge_pages.h"
+#include "base/heap.h"
 #include "base/stop_signal.h"
 
 namespace app {

@@ -102,9 +102,7 @@ void GpuModel::upload_geometry(const scene::Model& model) {
                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | dst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     indices_ = vk::Buffer(context_, std::max<VkDeviceSize>(index_bytes, 4),
                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT | dst, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    vk::Buffer staging(context_, std::max<VkDeviceSize>(vertex_bytes + index_bytes, 4),
-                       VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    vk::Buffer staging = make_staging_buffer(context_, std::max<VkDeviceSize>(vertex_bytes + index_bytes, 4));
     auto* mapped = static_cast<uint8_t*>(staging.mapped());
     if (vertex_bytes)
         std::memcpy(mapped, model.vertices.data(), vertex_bytes);
@@ -165,8 +163,7 @@ void GpuModel::upload_images(scene::Model& model, UploadSplit* split) {
             ++pending[key.packed_with];
         largest_row = std::max<VkDeviceSize>(largest_row, VkDeviceSize(model.images[key.image].width) * 4);
     }
-    vk::Buffer staging(context_, std::max(STAGING_BYTES, largest_row), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    vk::Buffer staging = make_staging_buffer(context_, std::max(STAGING_BYTES, largest_row));
     const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     // A reader of the stream upload_levels asks for: level 0 from `level0`, the rest from `mips`.
     auto stream = [](const base::PixelBytes& level0, const base::PixelBytes& mips) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/cpu_time.h"
+#include "base/heap.h"
 #include "scene/mipmaps.h"
 
 namespace render {
@@ -33,6 +34,13 @@ private:
 };
 
 } // namespace
+
+vk::Buffer make_staging_buffer(const vk::Context& context, VkDeviceSize size) {
+    vk::Buffer staging(context, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    base::advise_huge_pages(staging.mapped(), size_t(size));
+    return staging;
+}
 
 void upload_levels(const vk::Context& context, const vk::Buffer& staging, const vk::Image& target,
                    const LevelReader& read, UploadSplit* split) {

@@ -10,6 +10,10 @@
 
 namespace render {
 
+// A host-visible, coherent buffer of `size` bytes for copies to the device, its mapping advised for
+// huge pages before the caller's first write (base/heap.h).
+vk::Buffer make_staging_buffer(const vk::Context& context, VkDeviceSize size);
+
 // Writes `bytes` bytes of an image's level stream, from byte `offset`, to `out`.
 using LevelReader = std::function<void(uint8_t* out, size_t offset, size_t bytes)>;
 

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "base/heap.h"
+
 namespace render {
 namespace {
 
@@ -24,6 +26,7 @@ Readback::Readback(const vk::Context& context, VkExtent2D extent, VkFormat forma
               VK_MEMORY_PROPERTY_HOST_CACHED_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) {
     if (!bgra_ && !is_rgba8(format))
         throw std::logic_error("Readback: only 8-bit RGBA and BGRA colour formats are read back");
+    base::advise_huge_pages(buffer_.mapped(), size_t(buffer_.size())); // before the first copy writes it
 }
 
 void Readback::record(VkCommandBuffer cmd, VkImage image) const {

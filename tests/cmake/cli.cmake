@@ -54,40 +54,61 @@ add_test(NAME cli.verbose_stages
           "-DEXPECT_STDERR=^Vulkan devices:\n.*using .*\nstage load: 0[.][0-9] to [0-9.]+ ms [(]wall [0-9.]+ ms, CPU [0-9.]+ ms[)]\n.*stage device: .*stage session: .*stage first_frame: .*stages load and device overlapped [0-9.]+ ms\nupload images: fill staging [0-9.]+ ms [(]CPU [0-9.]+ ms[)], buffer-to-image copies [0-9.]+ ms [(]CPU [0-9.]+ ms[)]\nheap pages: [^\n]+\n$"
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 64x64 -v --validation -o ${CLI_OUT}/verbose_stages.png)
 
-# Huge pages for the heap (base/huge_pages.h): where the kernel's THP mode is "madvise", vkphong
-# re-executes itself with glibc.malloc.hugetlb=1 and glibc.malloc.arena_max=1, and -v's last line
-# shows the tunables the process ran with; a value the user put in GLIBC_TUNABLES stays (and then
-# vkphong does not re-execute). Sanitizer builds use their own allocator
-# and do not re-execute.
+# How the heap gets its pages (base/heap.h), as -v's last line says: the kernel's THP mode, the
+# user's glibc.malloc.hugetlb (never set by vkphong), the arena count and who chose it (one unless
+# the environment says otherwise), and whether large buffers are advised for huge pages.
+# Sanitizer builds use their own allocator, and the line says so.
 set(thp_modes "")
 if(EXISTS /sys/kernel/mm/transparent_hugepage/enabled)
   file(READ /sys/kernel/mm/transparent_hugepage/enabled thp_modes LIMIT 200)
 endif()
 string(REGEX MATCH "\\[([a-z]+)\\]" thp_mode "${thp_modes}")
 set(thp_mode "${CMAKE_MATCH_1}")
-if(thp_mode STREQUAL "madvise" AND NOT VKPHONG_SANITIZE)
-  set(heap_tunables_default "glibc.malloc.hugetlb=1, glibc.malloc.arena_max=1")
-else()
-  set(heap_tunables_default "glibc.malloc.hugetlb=unset, glibc.malloc.arena_max=unset")
-endif()
-if(VKPHONG_SANITIZE)
-  set(heap_allocator " (not glibc's allocator)")
-endif()
 if(thp_mode)
   set(heap_kernel "[${thp_mode}]")
 else()
   set(heap_kernel "unavailable")
 endif()
-add_test(NAME cli.heap_huge_pages
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
-          "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, ${heap_tunables_default}${heap_allocator}\n"
-          -P ${VKPHONG_EXPECT} -- ${CMAKE_COMMAND} -E env --unset=GLIBC_TUNABLES --
-          ${VKPHONG_EXE} render --size 32x32 -v -o ${CLI_OUT}/heap_huge_pages.png)
-add_test(NAME cli.heap_pages_user_choice
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
-          "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, glibc.malloc.hugetlb=0, glibc.malloc.arena_max=unset${heap_allocator}\n"
-          -P ${VKPHONG_EXPECT} -- ${CMAKE_COMMAND} -E env GLIBC_TUNABLES=glibc.malloc.hugetlb=0 --
-          ${VKPHONG_EXE} render --size 32x32 -v -o ${CLI_OUT}/heap_pages_user_choice.png)
+set(heap_advice "")
+if(thp_mode STREQUAL "madvise" OR thp_mode STREQUAL "always")
+  set(heap_advice ", large buffers MADV_HUGEPAGE")
+endif()
+# heap_pages_test(NAME HUGETLB ARENAS ENV...): -v's line when the command runs with ENV.
+function(heap_pages_test name hugetlb arenas)
+  if(VKPHONG_SANITIZE)
+    set(line "glibc.malloc.hugetlb=${hugetlb} (not glibc's allocator)")
+  else()
+    set(line "glibc.malloc.hugetlb=${hugetlb}, arenas ${arenas}${heap_advice}")
+  endif()
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+            "-DEXPECT_STDERR_TEXT=\nheap pages: kernel transparent huge pages ${heap_kernel}, ${line}\n"
+            -P ${VKPHONG_EXPECT} -- ${CMAKE_COMMAND} -E env --unset=GLIBC_TUNABLES --unset=MALLOC_ARENA_MAX
+            ${ARGN} ${VKPHONG_EXE} render --size 32x32 -v -o ${CLI_OUT}/${name}.png)
+endfunction()
+heap_pages_test(heap_pages_default unset "1 (vkphong)")
+heap_pages_test(heap_pages_tunables 1 "2 (glibc.malloc.arena_max)"
+                GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.arena_max=2)
+heap_pages_test(heap_pages_arena_variable unset "3 (MALLOC_ARENA_MAX)" MALLOC_ARENA_MAX=3)
+
+# A copy whose group id differs from the caller's starts in glibc's secure mode (AT_SECURE), which
+# drops environment variables at exec: the program must start once and run as any other.
+add_test(NAME cli.secure_mode_copy
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DWORK_DIR=${CLI_OUT}/secure_mode_copy
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/secure_mode_check.cmake)
+set_tests_properties(cli.secure_mode_copy PROPERTIES TIMEOUT 30 SKIP_RETURN_CODE 77)
+
+# valgrind runs the program (its own loader cannot follow an exec of /proc/self/exe). Sanitizer
+# builds are left out: ASan's shadow memory and valgrind do not run together.
+find_program(VALGRIND valgrind)
+if(VALGRIND AND NOT VKPHONG_SANITIZE)
+  add_test(NAME cli.valgrind_version
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+\n$"
+            -P ${VKPHONG_EXPECT} -- ${VALGRIND} --error-exitcode=9 -q ${VKPHONG_EXE} --version)
+  set_tests_properties(cli.valgrind_version PROPERTIES TIMEOUT 120)
+elseif(NOT VALGRIND)
+  message(NOTICE "No valgrind (tools/setup.sh installs it), so cli.valgrind_version is left out")
+endif()
 
 add_test(NAME cli.version
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+\n$"

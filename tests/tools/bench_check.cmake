@@ -88,7 +88,7 @@ if(MODE STREQUAL "headless")
     endforeach()
   endforeach()
   expect_number(0 stages overlap_load_device)
-  # How the heap got its pages (base/huge_pages.h): the kernel's mode and glibc's tunable.
+  # How the heap got its pages (base/heap.h): the kernel's mode, then the settings.
   string(JSON heap_pages GET "${report}" heap_pages)
   if(NOT heap_pages MATCHES "^kernel transparent huge pages ([[][a-z]+[]]|unavailable), glibc[.]malloc[.]hugetlb=")
     message(FATAL_ERROR "heap_pages: unexpected '${heap_pages}'")
