@@ -52,17 +52,6 @@ vk::OwnedSampler create_linear_sampler(VkDevice device) {
     return {device, sampler};
 }
 
-vk::OwnedDescriptorPool create_pool(VkDevice device) {
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    info.maxSets = 1;
-    info.poolSizeCount = 1;
-    info.pPoolSizes = &size;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
-    return {device, pool};
-}
-
 vk::OwnedPipelineLayout create_layout(VkDevice device, VkDescriptorSetLayout set_layout) {
     VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(PanelPush)};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -108,7 +97,7 @@ PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cach
     : context_(context), font_(upload_font(context)), sampler_(create_linear_sampler(context.device())),
       set_layout_(vk::create_set_layout(
           context.device(), {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}})),
-      pool_(create_pool(context.device())), set_(vk::allocate_set(context.device(), pool_.get(), set_layout_.get())),
+      pool_(vk::create_descriptor_pool(context.device(), 1, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}})), set_(vk::allocate_set(context.device(), pool_.get(), set_layout_.get())),
       layout_(create_layout(context.device(), set_layout_.get())) {
     vk::DescriptorWriter().sampled_image(0, font_.view(), sampler_.get()).write(context.device(), set_);
     vk::GraphicsPipelineDesc desc;

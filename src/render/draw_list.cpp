@@ -28,14 +28,6 @@ gpu::DrawPush skin_push(const scene::Skin& skin, int32_t skin_vertex_base) {
 
 } // namespace
 
-int32_t bind_vertices(VkCommandBuffer cmd, const VertexSource& source, VertexSource& bound) {
-    if (source.buffer != bound.buffer || source.offset != bound.offset) {
-        vkCmdBindVertexBuffers(cmd, 0, 1, &source.buffer, &source.offset);
-        bound = source;
-    }
-    return source.vertex_offset;
-}
-
 DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
     const std::vector<GpuMaterial>& materials = gpu_model.materials();
     int32_t morphed = 0; // numbered in model.draws order, as MorphBuffers numbers them
@@ -92,6 +84,42 @@ std::span<const PreparedDraw> DrawList::blended_back_to_front(const glm::vec3& e
         return glm::dot(a.center - eye, a.center - eye) > glm::dot(b.center - eye, b.center - eye);
     });
     return blended_;
+}
+
+DrawRecorder::DrawRecorder(VkCommandBuffer cmd, VkPipelineLayout layout, const scene::Model& model,
+                           const GpuModel& gpu_model)
+    : cmd_(cmd), layout_(layout), model_(model), gpu_model_(gpu_model) {
+    vkCmdBindIndexBuffer(cmd, gpu_model.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+}
+
+void DrawRecorder::draw(const PreparedDraw& prepared, VkPipeline pipeline, bool reverse_winding,
+                        uint32_t first_instance) {
+    const GpuMaterial& material = gpu_model_.materials()[prepared.material];
+    if (pipeline != bound_pipeline_) {
+        vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        bound_pipeline_ = pipeline;
+    }
+    if (prepared.material != bound_material_) {
+        vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, gpu::SET_MATERIAL, 1, &material.set,
+                                0, nullptr);
+        bound_material_ = prepared.material;
+    }
+    const VertexSource& vertices = prepared.vertices;
+    if (vertices.buffer != bound_vertices_.buffer || vertices.offset != bound_vertices_.offset) {
+        vkCmdBindVertexBuffers(cmd_, 0, 1, &vertices.buffer, &vertices.offset);
+        bound_vertices_ = vertices;
+    }
+    vkCmdSetCullMode(cmd_, material.double_sided() ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+    // glTF front faces are counter-clockwise; the projection's Y flip keeps that true in Vulkan's
+    // framebuffer space, and a mirroring world matrix reverses it.
+    const bool clockwise = prepared.mirrored != reverse_winding;
+    vkCmdSetFrontFace(cmd_, clockwise ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdPushConstants(cmd_, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(prepared.push), &prepared.push);
+    const scene::Primitive& primitive = model_.primitives[prepared.primitive];
+    vkCmdDrawIndexed(cmd_, primitive.index_count, 1, primitive.first_index, vertices.vertex_offset, first_instance);
+    ++stats_.draw_calls;
+    stats_.triangles += primitive.index_count / 3;
 }
 
 } // namespace render

@@ -26,9 +26,6 @@ struct VertexSource {
     int32_t vertex_offset = 0;
 };
 
-// Binds `source` at binding 0 unless `bound` already is it; returns the draw's vertexOffset.
-int32_t bind_vertices(VkCommandBuffer cmd, const VertexSource& source, VertexSource& bound);
-
 struct PreparedDraw {
     gpu::DrawPush push; // model and normal matrices
     uint32_t primitive;
@@ -58,6 +55,31 @@ public:
 private:
     std::vector<PreparedDraw> opaque_;
     std::vector<PreparedDraw> blended_;
+};
+
+// Records a model's draws into one command buffer, for the lit pass and the shadow passes alike:
+// the index buffer is bound once, a pipeline, material set or vertex buffer only when it differs
+// from the draw before; cull mode, winding and push constants are set for every draw.
+class DrawRecorder {
+public:
+    DrawRecorder(VkCommandBuffer cmd, VkPipelineLayout layout, const scene::Model& model, const GpuModel& gpu_model);
+
+    // One indexed draw of `prepared` with `pipeline`. `reverse_winding` turns its front faces the
+    // other way on top of its own mirroring; `first_instance` reaches the shaders as the instance
+    // index.
+    void draw(const PreparedDraw& prepared, VkPipeline pipeline, bool reverse_winding = false,
+              uint32_t first_instance = 0);
+    const DrawStats& stats() const { return stats_; }
+
+private:
+    VkCommandBuffer cmd_;
+    VkPipelineLayout layout_;
+    const scene::Model& model_;
+    const GpuModel& gpu_model_;
+    VkPipeline bound_pipeline_ = VK_NULL_HANDLE;
+    uint32_t bound_material_ = UINT32_MAX;
+    VertexSource bound_vertices_;
+    DrawStats stats_;
 };
 
 } // namespace render

@@ -244,15 +244,9 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
     material_blocks_ = vk::Buffer(context_, stride * count, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
 
-    VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
-                                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 4}};
-    VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool_info.maxSets = count;
-    pool_info.poolSizeCount = 2;
-    pool_info.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(context_.device(), &pool_info, nullptr, &pool));
-    pool_ = {context_.device(), pool};
+    pool_ = vk::create_descriptor_pool(context_.device(), count,
+                                       {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 4}});
 
     scene::Material fallback;
     vk::DescriptorWriter writer;

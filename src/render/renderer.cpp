@@ -28,18 +28,6 @@ vk::OwnedPipelineLayout create_pipeline_layout(VkDevice device, std::initializer
     return {device, layout};
 }
 
-vk::OwnedDescriptorPool create_uniform_pool(VkDevice device) {
-    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * gpu::FRAMES_IN_FLIGHT},
-                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT}};
-    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    info.maxSets = gpu::FRAMES_IN_FLIGHT;
-    info.poolSizeCount = 2;
-    info.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
-    return {device, pool};
-}
-
 const VkDeviceSize BLOCK_SIZES[4] = {sizeof(gpu::CameraBlock), sizeof(gpu::DirectionalBlock),
                                      sizeof(gpu::PointLightsBlock), sizeof(gpu::SpotBlock)};
 
@@ -74,7 +62,9 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
       depth_layout_(create_pipeline_layout(context.device(),
                                            {frame_layout_.get(), material_layout_.get(), shadow_layouts_.depth.get()},
                                            sizeof(gpu::DrawPush))),
-      pool_(create_uniform_pool(context.device())),
+      pool_(vk::create_descriptor_pool(context.device(), gpu::FRAMES_IN_FLIGHT,
+                                       {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * gpu::FRAMES_IN_FLIGHT},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT}})),
       lit_pipelines_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
       light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
       shadow_maps_(context, cache, shadow_layouts_, depth_layout_.get()), joints_(context, nullptr), frames_(context) {
@@ -229,38 +219,17 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
 }
 
 void Renderer::record_model(VkCommandBuffer cmd, const scene::FrameState& state, DrawStats& stats) {
-    VertexSource bound_vertices;
-    vkCmdBindIndexBuffer(cmd, gpu_model_->indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-
-    VkPipeline bound = VK_NULL_HANDLE;
-    uint32_t bound_material = UINT32_MAX;
+    DrawRecorder recorder(cmd, layout_.get(), *model_, *gpu_model_);
     auto draw = [&](const PreparedDraw& prepared) {
         const GpuMaterial& material = gpu_model_->materials()[prepared.material];
-        VkPipeline pipeline = lit_pipelines_.get(LitVariant(material, state.features, prepared.skin_influences));
-        if (pipeline != bound) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            bound = pipeline;
-        }
-        if (prepared.material != bound_material) {
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::SET_MATERIAL, 1,
-                                    &material.set, 0, nullptr);
-            bound_material = prepared.material;
-        }
-        vkCmdSetCullMode(cmd, material.double_sided() ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-        // glTF front faces are counter-clockwise; the projection's Y flip keeps that true in
-        // Vulkan's framebuffer space, and a mirroring world matrix reverses it.
-        vkCmdSetFrontFace(cmd, prepared.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        vkCmdPushConstants(cmd, layout_.get(), BOTH_STAGES, 0, sizeof(prepared.push), &prepared.push);
-        const scene::Primitive& primitive = model_->primitives[prepared.primitive];
-        const int32_t vertex_offset = bind_vertices(cmd, prepared.vertices, bound_vertices);
-        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index, vertex_offset, 0);
-        ++stats.draw_calls;
-        stats.triangles += primitive.index_count / 3;
+        recorder.draw(prepared, lit_pipelines_.get(LitVariant(material, state.features, prepared.skin_influences)));
     };
     for (const PreparedDraw& prepared : draws_->opaque())
         draw(prepared);
     for (const PreparedDraw& prepared : draws_->blended_back_to_front(glm::vec3(state.camera.position)))
         draw(prepared);
+    stats.draw_calls += recorder.stats().draw_calls;
+    stats.triangles += recorder.stats().triangles;
 }
 
 } // namespace render

@@ -16,6 +16,7 @@
 #include "render/light_cubes.h"
 #include "render/lit_pipelines.h"
 #include "render/morph_buffers.h"
+#include "render/reloaded_shaders.h"
 #include "render/shadow_maps.h"
 #include "scene/frame_state.h"
 #include "scene/model.h"

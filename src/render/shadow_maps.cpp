@@ -21,20 +21,6 @@ namespace {
 constexpr VkFormat MAP_FORMAT = VK_FORMAT_D32_SFLOAT;
 constexpr VkShaderStageFlags BOTH_STAGES = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
-vk::OwnedDescriptorPool create_pool(VkDevice device) {
-    const VkDescriptorPoolSize sizes[] = {
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * gpu::FRAMES_IN_FLIGHT},
-    };
-    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    info.maxSets = 2 * gpu::FRAMES_IN_FLIGHT;
-    info.poolSizeCount = 2;
-    info.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
-    return {device, pool};
-}
-
 // Hardware comparison with bilinear filtering: each lookup is already a 2x2 PCF. Outside the map
 // the border's depth 1 compares as lit. Cube maps ignore the address modes (their edges filter
 // across faces).
@@ -87,7 +73,10 @@ ShadowSetLayouts create_shadow_set_layouts(VkDevice device) {
 
 ShadowMaps::ShadowMaps(const vk::Context& context, vk::PipelineCache& cache, const ShadowSetLayouts& layouts,
                        VkPipelineLayout depth_layout)
-    : context_(context), cache_(cache), depth_layout_(depth_layout), pool_(create_pool(context.device())),
+    : context_(context), cache_(cache), depth_layout_(depth_layout),
+      pool_(vk::create_descriptor_pool(context.device(), 2 * gpu::FRAMES_IN_FLIGHT,
+                                       {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * gpu::FRAMES_IN_FLIGHT}})),
       sampler_(create_compare_sampler(context.device())) {
     for (Slot& slot : slots_) {
         slot.block = vk::Buffer(context, sizeof(gpu::ShadowBlock), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -307,35 +296,21 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
                             nullptr);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_SHADOW, 1,
                             &slots_[slot].depth_set, 0, nullptr);
-    VertexSource bound_vertices;
-    vkCmdBindIndexBuffer(cmd, gpu_model.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-    VkPipeline bound = VK_NULL_HANDLE;
+    DrawRecorder recorder(cmd, depth_layout_, model, gpu_model);
     // Blended surfaces are see-through and cast no shadow; opaque and masked ones do, a
     // double-sided one from both faces.
     for (const PreparedDraw& prepared : draws.opaque()) {
-        const scene::Primitive& primitive = model.primitives[prepared.primitive];
         // A cube face draws only what its frustum can see: the other faces' casters would cost
         // their vertices and triangle setup for nothing.
-        if (pass.distance &&
-            !draw_reaches_face(prepared, primitive, pass.light, (instance - gpu::SHADOW_VIEWS) % gpu::CUBE_FACES))
+        if (pass.distance && !draw_reaches_face(prepared, model.primitives[prepared.primitive], pass.light,
+                                                (instance - gpu::SHADOW_VIEWS) % gpu::CUBE_FACES))
             continue;
         const GpuMaterial& material = gpu_model.materials()[prepared.material];
-        VkPipeline pipeline = depth_pipeline(material, pass.distance, prepared.skin_influences);
-        if (pipeline != bound) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-            bound = pipeline;
-        }
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_layout_, gpu::SET_MATERIAL, 1,
-                                &material.set, 0, nullptr);
-        vkCmdSetCullMode(cmd, material.double_sided() ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
         // A cube face's axes (phong.vert, cube_face_clip) are a mirror image of a camera's: its
-        // front faces wind the other way, as a mirrored node's do.
-        const bool clockwise = prepared.mirrored != pass.distance;
-        vkCmdSetFrontFace(cmd, clockwise ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        vkCmdPushConstants(cmd, depth_layout_, BOTH_STAGES, 0, sizeof(prepared.push), &prepared.push);
-        // The instance index names the shadow view or cube face phong.vert projects into.
-        vkCmdDrawIndexed(cmd, primitive.index_count, 1, primitive.first_index,
-                         bind_vertices(cmd, prepared.vertices, bound_vertices), instance);
+        // front faces wind the other way, as a mirrored node's do. The instance index names the
+        // shadow view or cube face phong.vert projects into.
+        recorder.draw(prepared, depth_pipeline(material, pass.distance, prepared.skin_influences), pass.distance,
+                      instance);
     }
 }
 

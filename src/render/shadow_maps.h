@@ -17,6 +17,7 @@
 #include "interface.h"
 #include "render/draw_list.h"
 #include "render/gpu_model.h"
+#include "render/reloaded_shaders.h"
 #include "scene/frame_state.h"
 #include "scene/model.h"
 #include "vk/context.h"
@@ -25,14 +26,6 @@
 #include "vk/resources.h"
 
 namespace render {
-
-// SPIR-V the viewer's hot reload compiled from the shader directory.
-struct ReloadedShaders {
-    std::vector<uint32_t> vertex;          // phong.vert: the lit pass and the depth passes
-    std::vector<uint32_t> fragment;        // phong.frag
-    std::vector<uint32_t> shadow_depth;    // shadow_depth.frag
-    std::vector<uint32_t> shadow_distance; // shadow_distance.frag
-};
 
 // Set 2's two layouts: the lit pipelines' (the shadow block and the maps) and the depth passes'
 // (the block alone: the maps are their attachments).

@@ -16,6 +16,17 @@ OwnedDescriptorSetLayout create_set_layout(VkDevice device, std::initializer_lis
     return {device, layout};
 }
 
+OwnedDescriptorPool create_descriptor_pool(VkDevice device, uint32_t max_sets,
+                                           std::initializer_list<VkDescriptorPoolSize> sizes) {
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.maxSets = max_sets;
+    info.poolSizeCount = static_cast<uint32_t>(sizes.size());
+    info.pPoolSizes = sizes.begin();
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
+    return {device, pool};
+}
+
 VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
     VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     info.descriptorPool = pool;

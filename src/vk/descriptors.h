@@ -18,6 +18,10 @@ struct LayoutBinding {
 
 OwnedDescriptorSetLayout create_set_layout(VkDevice device, std::initializer_list<LayoutBinding> bindings);
 
+// A pool for at most `max_sets` sets holding, together, at most the descriptors of `sizes`.
+OwnedDescriptorPool create_descriptor_pool(VkDevice device, uint32_t max_sets,
+                                           std::initializer_list<VkDescriptorPoolSize> sizes);
+
 VkDescriptorSet allocate_set(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 
 // Collects buffer and image writes for one set, then applies them in one vkUpdateDescriptorSets.
