@@ -2,8 +2,16 @@
 # Builds the libFuzzer targets (clang, build-fuzz/) and runs one of them.
 #
 #   tools/fuzz.sh TARGET[:SEEDS] SECONDS [LIBFUZZER_ARGS...]   fuzz TARGET for SECONDS from its seeds
+#   tools/fuzz.sh check TARGET[:SEEDS] RUNS [LIBFUZZER_ARGS...] RUNS inputs, fixed seed, fresh corpus
 #   tools/fuzz.sh minimize TARGET CRASH_FILE                   minimise a crasher into tests/fuzz-regressions/
 #   tools/fuzz.sh build                                        only build
+#
+# Exploring (the first form) finds new inputs by chance: it runs for a time, from a random seed,
+# adding to a corpus kept between runs. `check` is the test suite's gate and explores the same
+# inputs on every machine and every run: libFuzzer's -seed=1, a fixed number of inputs rather than a
+# time, a corpus folder emptied first and never reloaded (-reload=0: the reload is timed), and no
+# address-space randomisation (setarch -R), since the comparisons libFuzzer learns from can hold
+# addresses. It fails when the code changed, never by the luck of the draw or the machine's speed.
 #
 # TARGET is one of gltf_glb, gltf_json, scene_file, png, obj, texture. Seeds are read where they live (the test
 # corpus when there is one: VKPHONG_CORPUS_DIR, default ../shared/corpus; the project's test data and
@@ -26,7 +34,7 @@ corpus=${VKPHONG_CORPUS_DIR-$root/../shared/corpus}
 corpus_ext=${VKPHONG_CORPUS_EXT_DIR-${corpus:+$corpus/../corpus-ext}}
 
 usage() {
-    sed -n '4,7p' "$0" >&2
+    sed -n '4,8p' "$0" >&2
     exit 2
 }
 
@@ -88,6 +96,27 @@ dictionary() {
     esac
 }
 
+# fuzz TARGET[:SEEDS] CORPUS_DIR LIBFUZZER_ARGS...: builds, then runs the target from its seeds,
+# keeping the inputs that add coverage in CORPUS_DIR; with no_aslr set, without address-space
+# randomisation.
+fuzz() {
+    local target=$1 corpus_dir=$2
+    shift 2
+    local list
+    list=$(seeds "$target" | paste -sd, -)
+    if [[ -z $list ]]; then
+        echo "fuzz.sh: no seed files for $target (corpus-ext: '$corpus_ext'); nothing fuzzed"
+        exit 0
+    fi
+    build_fuzzers
+    local run=${target/:/-}
+    mkdir -p "$corpus_dir" "$build/artifacts/$run"
+    # The seeds are read in place (-seed_inputs), never copied; rss_limit stays at libFuzzer's
+    # 2 GB so that an input the loader lets allocate without bound shows up as a finding.
+    ${no_aslr:+setarch "$(uname -m)" -R} "$build/fuzz/fuzz_${target%%:*}" "$corpus_dir" -seed_inputs="$list" \
+        -artifact_prefix="$build/artifacts/$run/" -print_final_stats=1 $(dictionary "$target") "$@"
+}
+
 case ${1:-} in
 build)
     build_fuzzers
@@ -107,23 +136,20 @@ minimize)
 "" | -h | --help)
     usage
     ;;
+check)
+    [[ $# -ge 3 ]] || usage
+    target=$2
+    runs=$3
+    shift 3
+    run=${target/:/-}
+    rm -rf "$build/check-corpus/$run"
+    no_aslr=1 fuzz "$target" "$build/check-corpus/$run" -runs="$runs" -seed=1 -reload=0 "$@"
+    ;;
 *)
     [[ $# -ge 2 ]] || usage
     target=$1
     seconds=$2
     shift 2
-    list=$(seeds "$target" | paste -sd, -)
-    if [[ -z $list ]]; then
-        echo "fuzz.sh: no seed files for $target (corpus-ext: '$corpus_ext'); nothing fuzzed"
-        exit 0
-    fi
-    build_fuzzers
-    run=${target/:/-}
-    mkdir -p "$build/corpus/$run" "$build/artifacts/$run"
-    # The seeds are read in place (-seed_inputs), never copied; rss_limit stays at libFuzzer's
-    # 2 GB so that an input the loader lets allocate without bound shows up as a finding.
-    "$build/fuzz/fuzz_${target%%:*}" "$build/corpus/$run" -seed_inputs="$list" \
-        -max_total_time="$seconds" -artifact_prefix="$build/artifacts/$run/" \
-        -print_final_stats=1 $(dictionary "$target") "$@"
+    fuzz "$target" "$build/corpus/${target/:/-}" -max_total_time="$seconds" "$@"
     ;;
 esac

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Quick start 2: set up (packages, Release build) and run the whole test suite through CTest,
 # then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer (Debug, in
-# build-asan/), then a short run of every fuzz target (clang, build-fuzz/). Every build treats
+# build-asan/), then a deterministic run of every fuzz target (clang, build-fuzz/). Every build treats
 # warnings as errors.
 # VKPHONG_TEST_RELEASE_ONLY=1 skips the sanitizer and fuzz passes for a quick local run.
 set -euo pipefail
@@ -17,8 +17,9 @@ if [[ "${VKPHONG_TEST_RELEASE_ONLY:-0}" != 1 ]]; then
   # layer are unloaded before LeakSanitizer looks); the CPU-only tests and one render turn it on.
   (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$(nproc)" "$@")
 
-  # Every libFuzzer target for a short bounded time (tests/cmake/fuzz.cmake), seeded from the
-  # shared corpus; a crash fails the run and the crasher is kept under build-fuzz/artifacts/.
+  # Every libFuzzer target for a fixed number of inputs from a fixed seed (tests/cmake/fuzz.cmake),
+  # seeded from the shared corpus; a crash fails the run and the crasher is kept under
+  # build-fuzz/artifacts/.
   VKPHONG_WERROR=ON "$root/tools/fuzz.sh" build
   (cd "$root/build-fuzz" && ctest --output-on-failure -j "$(nproc)" -R '^fuzz\.run\.')
 fi

@@ -176,8 +176,9 @@ void GpuModel::upload_images(scene::Model& model, UploadSplit* split) {
     for (auto [image, texel] :
          {std::pair(&white_, &white_texel), std::pair(&flat_normal_, &flat_normal_texel)}) {
         *image = vk::Image(context_, {{1, 1}, VK_FORMAT_R8G8B8A8_UNORM, usage, VK_IMAGE_ASPECT_COLOR_BIT, 1});
-        upload_levels(context_, staging, *image,
-                      [&](uint8_t* out, size_t, size_t bytes) { std::memcpy(out, texel->data(), bytes); });
+        upload_levels(context_, staging, *image, [texel = texel](uint8_t* out, size_t, size_t bytes) {
+            std::memcpy(out, texel->data(), bytes);
+        });
     }
 
     for (const ImageKey& key : uploads) {
