@@ -125,7 +125,7 @@ target_link_libraries(vkphong_scene PUBLIC vkphong_base vkphong_interface glm::g
 target_compile_definitions(vkphong_scene PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 
 vkphong_layer(vk)
-target_link_libraries(vkphong_vk PUBLIC Vulkan::Vulkan)
+target_link_libraries(vkphong_vk PUBLIC Vulkan::Vulkan PRIVATE vkphong_base)
 
 vkphong_layer(render)
 add_dependencies(vkphong_render vkphong_shaders)
@@ -197,7 +197,7 @@ endforeach()
 set(VKPHONG_LAYER_USES_base)
 set(VKPHONG_LAYER_USES_image base)
 set(VKPHONG_LAYER_USES_scene base image)
-set(VKPHONG_LAYER_USES_vk)
+set(VKPHONG_LAYER_USES_vk base)
 set(VKPHONG_LAYER_USES_render base scene vk)
 foreach(layer base image scene vk render)
   set(hidden ${VKPHONG_LAYERS})

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 
+#include "base/heap.h"
 #include "vk/check.h"
 
 namespace vk {
@@ -95,9 +96,20 @@ void Image::create() {
     VK_CHECK(vkCreateImage(device, &info, nullptr, &image_));
     VkMemoryRequirements requirements;
     vkGetImageMemoryRequirements(device, image_, &requirements);
-    memory_ = context_->allocate_memory(requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    uint32_t type = 0;
+    memory_ = context_->allocate_memory(requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, &type);
     memory_size_ = requirements.size;
     VK_CHECK(vkBindImageMemory(device, image_, memory_, 0));
+    // Where device memory is host memory (a CPU driver, lavapipe), the copies and draws that first
+    // write the image fault its pages in; advised for huge pages before that, they fault a 2 MiB
+    // page at a time (the helmet's buffer-to-image copies: about 150 ms of CPU against 30).
+    if (requirements.size >= base::HUGE_PAGE_BYTES &&
+        context_->memory_properties.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
+        void* mapped = nullptr;
+        VK_CHECK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &mapped));
+        base::advise_huge_pages(mapped, size_t(requirements.size));
+        vkUnmapMemory(device, memory_);
+    }
 
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image_;
