@@ -87,10 +87,6 @@ bool lies_in(const std::filesystem::path& file, const std::filesystem::path& fol
     return !inside.empty() && *inside.begin() != "..";
 }
 
-std::string outside_message(const std::string& name) {
-    return "'" + name + "' points outside the model's folder (allow with --allow-external-uris)";
-}
-
 // An open file descriptor, closed when it goes.
 class Descriptor {
 public:
@@ -171,16 +167,15 @@ bool read_exactly(int fd, uint8_t* data, uint64_t size) {
     return true;
 }
 
-} // namespace
-
-std::optional<std::vector<uint8_t>> read_file(const Context& ctx, const std::string& json_path,
-                                              const std::filesystem::path& path, uint64_t max_bytes,
-                                              const std::filesystem::path& folder) {
+// read_file, with the opened file checked to lie in `folder` (empty: anywhere).
+std::optional<std::vector<uint8_t>> read_inside(const Context& ctx, const std::string& json_path,
+                                                const std::filesystem::path& path, uint64_t max_bytes,
+                                                const std::filesystem::path& folder) {
     Descriptor file(-1);
     uint64_t size = 0;
     Opened opened = open_inside(path, folder, file, size);
     if (opened == Opened::outside) {
-        ctx.fail(json_path, outside_message(path.filename().string()));
+        ctx.fail(json_path, outside_folder_message(path.filename().string()));
     }
     if (opened != Opened::ok) {
         return std::nullopt;
@@ -194,6 +189,76 @@ std::optional<std::vector<uint8_t>> read_file(const Context& ctx, const std::str
         return std::nullopt;
     }
     return bytes;
+}
+
+} // namespace
+
+std::optional<std::vector<uint8_t>> read_file(const Context& ctx, const std::string& json_path,
+                                              const std::filesystem::path& path, uint64_t max_bytes) {
+    return read_inside(ctx, json_path, path, max_bytes, {});
+}
+
+ModelFolder::ModelFolder(std::filesystem::path dir, bool allow_external)
+    : dir_(std::move(dir)), contained_in_(allow_external ? std::filesystem::path() : dir_),
+      allow_external_(allow_external) {}
+
+ModelFolder ModelFolder::of(const std::filesystem::path& model_file, bool allow_external) {
+    std::filesystem::path dir = model_file.parent_path();
+    return ModelFolder(dir.empty() ? std::filesystem::path(".") : dir, allow_external);
+}
+
+std::optional<std::filesystem::path> ModelFolder::resolve(const std::string& decoded) const {
+    std::filesystem::path relative(decoded);
+    if (relative.is_absolute() || relative.has_root_name()) {
+        if (allow_external_) {
+            return relative.lexically_normal();
+        }
+        return std::nullopt;
+    }
+    std::filesystem::path joined = (dir_ / relative).lexically_normal();
+    // Compare lexically normalised paths: ".." components that climb out of the folder show up
+    // as a leading ".." in the relative form.
+    std::filesystem::path inside = joined.lexically_relative(dir_.lexically_normal());
+    bool escapes = inside.empty() || *inside.begin() == "..";
+    if (allow_external_) {
+        return joined;
+    }
+    // And after resolving links, so a link in the folder cannot lead out of it (read checks
+    // again on the open file). A path that does not exist resolves as far as it does.
+    std::error_code file_error;
+    std::error_code folder_error;
+    std::filesystem::path resolved = std::filesystem::weakly_canonical(joined, file_error);
+    std::filesystem::path resolved_folder = std::filesystem::weakly_canonical(dir_, folder_error);
+    if (escapes || (!file_error && !folder_error && !lies_in(resolved, resolved_folder))) {
+        return std::nullopt;
+    }
+    return joined;
+}
+
+std::optional<std::vector<uint8_t>> ModelFolder::read(const Context& ctx, const std::string& json_path,
+                                                      const std::filesystem::path& path, uint64_t max_bytes) const {
+    return read_inside(ctx, json_path, path, max_bytes, contained_in_);
+}
+
+bool ModelFolder::read_prefix(const std::filesystem::path& path, uint64_t length, std::vector<unsigned char>& out,
+                              std::string& err) const {
+    Descriptor file(-1);
+    uint64_t size = 0;
+    Opened opened = open_inside(path, contained_in_, file, size);
+    if (opened == Opened::outside) {
+        err = outside_folder_message(path.filename().string());
+        return false;
+    }
+    out.assign(length, 0);
+    if (opened != Opened::ok || size < length || !read_exactly(file.get(), out.data(), length)) {
+        err = "read failed";
+        return false;
+    }
+    return true;
+}
+
+std::string outside_folder_message(const std::string& name) {
+    return "'" + name + "' points outside the model's folder (allow with --allow-external-uris)";
 }
 
 bool is_glb(std::span<const uint8_t> bytes) {
@@ -298,36 +363,7 @@ std::optional<std::vector<uint8_t>> decode_data_uri(std::string_view uri) {
     return decode_base64(uri.substr(comma + 1));
 }
 
-std::optional<std::filesystem::path> resolve_uri(const std::filesystem::path& model_dir,
-                                                 const std::string& decoded, bool allow_external) {
-    std::filesystem::path relative(decoded);
-    if (relative.is_absolute() || relative.has_root_name()) {
-        if (allow_external) {
-            return relative.lexically_normal();
-        }
-        return std::nullopt;
-    }
-    std::filesystem::path joined = (model_dir / relative).lexically_normal();
-    // Compare lexically normalised paths: ".." components that climb out of model_dir show up
-    // as a leading ".." in the relative form.
-    std::filesystem::path inside = joined.lexically_relative(model_dir.lexically_normal());
-    bool escapes = inside.empty() || *inside.begin() == "..";
-    if (allow_external) {
-        return joined;
-    }
-    // And after resolving links, so a link in the folder cannot lead out of it (read_file checks
-    // again on the open file). A path that does not exist resolves as far as it does.
-    std::error_code file_error;
-    std::error_code folder_error;
-    std::filesystem::path resolved = std::filesystem::weakly_canonical(joined, file_error);
-    std::filesystem::path resolved_folder = std::filesystem::weakly_canonical(model_dir, folder_error);
-    if (escapes || (!file_error && !folder_error && !lies_in(resolved, resolved_folder))) {
-        return std::nullopt;
-    }
-    return joined;
-}
-
-VettedFiles::VettedFiles(std::filesystem::path folder) : folder_(std::move(folder)) {}
+VettedFiles::VettedFiles(const ModelFolder& folder) : folder_(folder) {}
 
 void VettedFiles::add(const std::string& raw_uri, const std::filesystem::path& path, uint64_t size) {
     // tinygltf asks for its own decoding of the URI, which also turns '+' into a space.
@@ -370,19 +406,7 @@ bool VettedFiles::read_whole_file(std::vector<unsigned char>* out, std::string* 
     }
     // The pre-pass vetted the path; the file is opened and checked once more, as it is read.
     const Entry& entry = it->second;
-    Descriptor file(-1);
-    uint64_t size = 0;
-    Opened opened = open_inside(entry.path, vetted.folder_, file, size);
-    if (opened == Opened::outside) {
-        *err = outside_message(entry.path.filename().string());
-        return false;
-    }
-    out->assign(entry.size, 0);
-    if (opened != Opened::ok || size < entry.size || !read_exactly(file.get(), out->data(), entry.size)) {
-        *err = "read failed";
-        return false;
-    }
-    return true;
+    return vetted.folder_.read_prefix(entry.path, entry.size, *out, *err);
 }
 
 bool VettedFiles::write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&,

@@ -17,7 +17,7 @@ namespace {
 
 // The image's encoded bytes, or nullopt (with a warning) when they cannot be had.
 std::optional<EncodedImage> fetch(Context& ctx, const tinygltf::Model& model, size_t index,
-                             const std::filesystem::path& model_dir, const LoadOptions& options) {
+                                  const ModelFolder& folder, const LoadOptions& options) {
     const tinygltf::Image& image = model.images[index];
     std::string path = item("images", index);
     EncodedImage out;
@@ -39,14 +39,11 @@ std::optional<EncodedImage> fetch(Context& ctx, const tinygltf::Model& model, si
             ctx.warn(path + ".uri", "data: URI is not valid base64; using a neutral 1x1 image");
         }
     } else {
-        // The JSON pre-pass already refused bad encodings and URIs outside the folder; read_file
+        // The JSON pre-pass already refused bad encodings and URIs outside the folder; the folder
         // checks the file it opens once more.
         std::string decoded = percent_decode(image.uri).value_or(image.uri);
-        std::optional<std::filesystem::path> file =
-            resolve_uri(model_dir, decoded, options.allow_external_uris);
-        if (file) {
-            bytes = read_file(ctx, path + ".uri", *file, options.limits.max_total_bytes,
-                              options.allow_external_uris ? std::filesystem::path() : model_dir);
+        if (std::optional<std::filesystem::path> file = folder.resolve(decoded)) {
+            bytes = folder.read(ctx, path + ".uri", *file, options.limits.max_total_bytes);
         }
         if (!bytes) {
             ctx.warn(path + ".uri", "cannot read '" + decoded + "'; using a neutral 1x1 image");
@@ -126,11 +123,11 @@ uint32_t texture_image(const Context& ctx, const tinygltf::Model& model, size_t 
     ctx.fail(path, "no source image");
 }
 
-void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesystem::path& model_dir,
+void decode_images(Context& ctx, const tinygltf::Model& model, const ModelFolder& folder,
                    const LoadOptions& options, uint64_t bytes_used, Model& out) {
     std::vector<std::optional<EncodedImage>> encoded(out.images.size());
     for (size_t i = 0; i < out.images.size(); ++i) {
-        encoded[i] = fetch(ctx, model, i, model_dir, options);
+        encoded[i] = fetch(ctx, model, i, folder, options);
     }
     decode_fetched_images(ctx, encoded, options, bytes_used, out);
 }

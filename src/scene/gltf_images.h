@@ -12,6 +12,7 @@
 #include <tiny_gltf.h>
 
 #include "scene/gltf_context.h"
+#include "scene/gltf_files.h"
 #include "scene/gltf_loader.h"
 #include "scene/model.h"
 
@@ -32,7 +33,7 @@ struct EncodedImage {
 
 // Fills out.images[i].rgba/width/height (records made by build_materials). bytes_used counts
 // buffer bytes already held, toward options.limits.max_total_bytes.
-void decode_images(Context& ctx, const tinygltf::Model& model, const std::filesystem::path& model_dir,
+void decode_images(Context& ctx, const tinygltf::Model& model, const ModelFolder& folder,
                    const LoadOptions& options, uint64_t bytes_used, Model& out);
 
 // The part shared with the OBJ loader: encoded[i] holds out.images[i]'s bytes, or nullopt when

@@ -50,8 +50,8 @@ std::string first_line(const std::string& text) {
 }
 
 // The parsed document, with whatever byte ranges tinygltf was given.
-tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
-                      const std::filesystem::path& file, const LoadOptions& options, SourceInfo& info) {
+tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes, const std::filesystem::path& file,
+                      const gltf::ModelFolder& folder, const LoadOptions& options, SourceInfo& info) {
     bool glb = gltf::is_glb(bytes) || file.extension() == ".glb";
     gltf::GlbChunks chunks;
     std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
@@ -74,14 +74,12 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
         // (fuzz finding, tests/fuzz-regressions/gltf_glb/number_overflow.glb).
         throw base::InputError(ctx.file_name + ": JSON: " + e.what());
     }
-    gltf::DocumentSource source;
-    source.model_dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-    source.allow_external_uris = options.allow_external_uris;
-    source.glb_bin_length = chunks.bin_length;
-    source.is_glb = glb;
-    source.max_total_bytes = options.limits.max_total_bytes;
-    source.max_nodes = options.limits.max_nodes;
-    gltf::VettedFiles files(options.allow_external_uris ? std::filesystem::path() : source.model_dir);
+    gltf::DocumentSource source{.folder = folder,
+                                .glb_bin_length = chunks.bin_length,
+                                .is_glb = glb,
+                                .max_total_bytes = options.limits.max_total_bytes,
+                                .max_nodes = options.limits.max_nodes};
+    gltf::VettedFiles files(folder);
     std::vector<std::string> image_uris = gltf::check_document(ctx, doc, source, files);
     info = gltf::describe_source(doc, glb);
     gltf::MeshoptPlan meshopt = gltf::plan_meshopt(ctx, doc, options.limits.max_total_bytes);
@@ -138,8 +136,9 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     if (bytes->empty()) {
         throw base::InputError(ctx.file_name + ": the file is empty");
     }
+    gltf::ModelFolder folder = gltf::ModelFolder::of(file, options.allow_external_uris);
     SourceInfo source_info;
-    tinygltf::Model model = parse(ctx, *bytes, file, options, source_info);
+    tinygltf::Model model = parse(ctx, *bytes, file, folder, options, source_info);
     bytes.reset();
     t.parse_ms = ms_since(start);
 
@@ -166,9 +165,7 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     for (const tinygltf::Buffer& buffer : model.buffers) {
         buffer_bytes += buffer.data.size();
     }
-    std::filesystem::path model_dir =
-        file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-    gltf::decode_images(ctx, model, model_dir, options, buffer_bytes, out);
+    gltf::decode_images(ctx, model, folder, options, buffer_bytes, out);
     t.decode_ms = ms_since(start);
 
     out.warnings = std::move(ctx.warnings);

@@ -588,11 +588,9 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
         if (!decoded) {
             c.fail(path + ".uri", "'" + raw + "' has a bad percent-encoding");
         }
-        std::optional<std::filesystem::path> file =
-            resolve_uri(source.model_dir, *decoded, source.allow_external_uris);
+        std::optional<std::filesystem::path> file = source.folder.resolve(*decoded);
         if (!file) {
-            c.fail(path + ".uri",
-                   "'" + raw + "' points outside the model's folder (allow with --allow-external-uris)");
+            c.fail(path + ".uri", outside_folder_message(raw));
         }
         std::error_code ec;
         uint64_t size =
@@ -675,9 +673,8 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
         if (!decoded) {
             c.fail(path + ".uri", "'" + raw + "' has a bad percent-encoding");
         }
-        if (!resolve_uri(source.model_dir, *decoded, source.allow_external_uris)) {
-            c.fail(path + ".uri",
-                   "'" + raw + "' points outside the model's folder (allow with --allow-external-uris)");
+        if (!source.folder.resolve(*decoded)) {
+            c.fail(path + ".uri", outside_folder_message(raw));
         }
     });
 }

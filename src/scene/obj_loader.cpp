@@ -36,30 +36,21 @@ std::vector<std::string> message_lines(const std::string& text) {
     return out;
 }
 
-// The folder read_file keeps the model's files in (resolve_uri has checked the path already; this
-// check is on the opened file, so a link swapped in between is refused too); empty: anywhere.
-std::filesystem::path contained_in(const std::filesystem::path& model_dir, const LoadOptions& options) {
-    return options.allow_external_uris ? std::filesystem::path() : model_dir;
-}
-
 // tinyobjloader calls this for each `mtllib` file name; it appends the file's materials.
 class MtlReader : public tinyobj::MaterialReader {
 public:
-    MtlReader(const std::filesystem::path& model_dir, const LoadOptions& options)
-        : model_dir_(model_dir), options_(options) {}
+    MtlReader(const gltf::ModelFolder& folder, const LoadOptions& options) : folder_(folder), options_(options) {}
 
     bool operator()(const std::string& written, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warn, std::string*) override {
-        std::optional<std::filesystem::path> path =
-            gltf::resolve_uri(model_dir_, written, options_.allow_external_uris);
+        std::optional<std::filesystem::path> path = folder_.resolve(written);
         if (!path) {
             *warn += "mtllib '" + written + "' is outside the model's folder (--allow-external-uris allows it)\n";
             return false;
         }
         gltf::Context ctx;
         ctx.file_name = path->filename().string();
-        std::optional<std::vector<uint8_t>> bytes =
-            gltf::read_file(ctx, "file", *path, options_.limits.max_total_bytes, contained_in(model_dir_, options_));
+        std::optional<std::vector<uint8_t>> bytes = folder_.read(ctx, "file", *path, options_.limits.max_total_bytes);
         if (!bytes) {
             *warn += "cannot read mtllib '" + written + "'\n";
             return false;
@@ -84,7 +75,7 @@ public:
     const std::vector<obj::MtlFile>& files() const { return files_; }
 
 private:
-    const std::filesystem::path& model_dir_;
+    const gltf::ModelFolder& folder_;
     const LoadOptions& options_;
     std::vector<obj::MtlFile> files_;
 };
@@ -92,7 +83,7 @@ private:
 // Each map's bytes, or nullopt with a warning (the decoder then uses the neutral 1x1 image).
 std::vector<std::optional<gltf::EncodedImage>> fetch_images(gltf::Context& ctx,
                                                             const std::vector<obj::ImageSource>& sources,
-                                                            const std::filesystem::path& model_dir,
+                                                            const gltf::ModelFolder& folder,
                                                             const LoadOptions& options) {
     std::vector<std::optional<gltf::EncodedImage>> encoded(sources.size());
     for (size_t i = 0; i < sources.size(); ++i) {
@@ -101,8 +92,7 @@ std::vector<std::optional<gltf::EncodedImage>> fetch_images(gltf::Context& ctx,
         mtl_ctx.file_name = source.mtl;
         std::optional<std::vector<uint8_t>> bytes;
         if (source.file) {
-            bytes = gltf::read_file(mtl_ctx, source.use, *source.file, options.limits.max_total_bytes,
-                                    contained_in(model_dir, options));
+            bytes = folder.read(mtl_ctx, source.use, *source.file, options.limits.max_total_bytes);
         }
         if (!bytes) {
             mtl_ctx.warn(source.use, (source.file ? "cannot read '" + source.written + "'"
@@ -138,8 +128,8 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     bytes.reset();
     obj::ObjSummary summary = obj::scan_obj(ctx, text, options.limits);
 
-    std::filesystem::path model_dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-    MtlReader reader(model_dir, options);
+    gltf::ModelFolder folder = gltf::ModelFolder::of(file, options.allow_external_uris);
+    MtlReader reader(folder, options);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
@@ -162,7 +152,7 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     out.path = file.string();
     out.source.format = "OBJ";
     std::vector<obj::ImageSource> sources =
-        obj::build_materials(materials, reader.files(), model_dir, options.allow_external_uris, out);
+        obj::build_materials(materials, reader.files(), folder, out);
     obj::build_meshes(ctx, attrib, shapes, summary.smoothing_statements, out, t.tangents_ms);
     if (summary.lines_or_points) {
         ctx.warnings.push_back(ctx.file_name + ": l and p statements are not drawn (only faces are)");
@@ -170,7 +160,7 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     t.validate_ms = ms_since(start) - t.tangents_ms;
 
     start = Clock::now();
-    std::vector<std::optional<gltf::EncodedImage>> encoded = fetch_images(ctx, sources, model_dir, options);
+    std::vector<std::optional<gltf::EncodedImage>> encoded = fetch_images(ctx, sources, folder, options);
     uint64_t bytes_used = out.vertices.size() * sizeof(Vertex) + out.indices.size() * sizeof(uint32_t);
     gltf::decode_fetched_images(ctx, encoded, options, bytes_used, out);
     t.decode_ms = ms_since(start);

@@ -5,7 +5,6 @@
 #include <map>
 
 #include "base/input_error.h"
-#include "scene/gltf_files.h"
 
 namespace scene::obj {
 
@@ -22,8 +21,7 @@ glm::vec3 colour(const tinyobj::real_t* c) {
 
 class MaterialBuilder {
 public:
-    MaterialBuilder(const std::filesystem::path& model_dir, bool allow_external, Model& out)
-        : model_dir_(model_dir), allow_external_(allow_external), out_(out) {}
+    MaterialBuilder(const gltf::ModelFolder& folder, Model& out) : folder_(folder), out_(out) {}
 
     Material material(const tinyobj::material_t& m, const MtlFile& file, const MtlStatements& said) {
         Material mat;
@@ -64,7 +62,7 @@ private:
         std::string written = texname;
         std::replace(written.begin(), written.end(), '\\', '/'); // Windows exporters' separators
         std::string relative = (file.folder / written).lexically_normal().generic_string();
-        std::optional<std::filesystem::path> path = gltf::resolve_uri(model_dir_, relative, allow_external_);
+        std::optional<std::filesystem::path> path = folder_.resolve(relative);
         std::string key = path ? path->string() : relative;
         auto [it, added] = texture_of_.try_emplace(key, int(out_.textures.size()));
         if (added) {
@@ -81,8 +79,7 @@ private:
         return r;
     }
 
-    const std::filesystem::path& model_dir_;
-    bool allow_external_;
+    const gltf::ModelFolder& folder_;
     Model& out_;
     std::map<std::string, int> texture_of_;
 };
@@ -90,9 +87,9 @@ private:
 } // namespace
 
 std::vector<ImageSource> build_materials(const std::vector<tinyobj::material_t>& materials,
-                                         const std::vector<MtlFile>& files, const std::filesystem::path& model_dir,
-                                         bool allow_external, Model& out) {
-    MaterialBuilder builder(model_dir, allow_external, out);
+                                         const std::vector<MtlFile>& files, const gltf::ModelFolder& folder,
+                                         Model& out) {
+    MaterialBuilder builder(folder, out);
     size_t index = 0;
     for (const MtlFile& file : files) {
         for (const MtlStatements& said : file.statements) {

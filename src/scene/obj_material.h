@@ -8,6 +8,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include "scene/gltf_files.h"
 #include "scene/model.h"
 #include "scene/obj_scan.h"
 
@@ -31,9 +32,9 @@ struct ImageSource {
 
 // Appends out.materials (one per tinyobjloader material), out.images and out.textures (one per
 // distinct map file; a file used twice is read once). Map paths are relative to their MTL file's
-// folder and must stay inside model_dir unless allow_external. Fails on a non-finite -bm.
+// folder and resolved in the model's folder. Fails on a non-finite -bm.
 std::vector<ImageSource> build_materials(const std::vector<tinyobj::material_t>& materials,
-                                         const std::vector<MtlFile>& files, const std::filesystem::path& model_dir,
-                                         bool allow_external, Model& out);
+                                         const std::vector<MtlFile>& files, const gltf::ModelFolder& folder,
+                                         Model& out);
 
 } // namespace scene::obj

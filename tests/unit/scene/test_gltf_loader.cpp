@@ -304,14 +304,15 @@ TEST_F(GltfLoader, SymlinkedModelFolderAndLinksInsideItLoad) {
     std::filesystem::current_path(previous);
 }
 
-// read_file checks the file it opened, not the path: the guard against a link swapped in after
-// resolve_uri looked at it.
+// The model folder checks the file it opened, not the path: the guard against a link swapped in
+// after resolve looked at it.
 TEST_F(GltfLoader, ReadFileChecksTheOpenFile) {
     std::filesystem::create_symlink(OUTSIDE_PNG, dir / "model" / "swapped.png");
     scene::gltf::Context ctx;
     ctx.file_name = "m.gltf";
     try {
-        scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30, dir / "model");
+        scene::gltf::ModelFolder(dir / "model", false).read(ctx, "images[0].uri", dir / "model" / "swapped.png",
+                                                            1u << 30);
         FAIL() << "read a file outside the folder";
     } catch (const base::InputError& e) {
         EXPECT_EQ(std::string(e.what()), "m.gltf: images[0].uri: 'swapped.png' points outside the model's "
