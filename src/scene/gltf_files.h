@@ -1,6 +1,5 @@
-// Everything that touches bytes outside the JSON: reading files with a size cap, the GLB
-// container, URIs (percent-decoding, data: URIs), the model's folder that its files must lie in,
-// and the file system tinygltf is allowed to see.
+// The glTF bytes outside the JSON: the GLB container, URIs (percent-decoding, data: URIs) and the
+// file system tinygltf is allowed to see.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -14,48 +13,9 @@
 #include <tiny_gltf.h>
 
 #include "scene/gltf_context.h"
+#include "scene/model_folder.h"
 
 namespace scene::gltf {
-
-// The whole file, or nullopt when it cannot be opened or is not a regular file. Throws when it holds
-// more than max_bytes. For a file the user named (the model itself); the files a model names are
-// read through ModelFolder.
-std::optional<std::vector<uint8_t>> read_file(const Context& ctx, const std::string& json_path,
-                                              const std::filesystem::path& path, uint64_t max_bytes);
-
-// The folder a model's own files (buffers, images, MTL files and their maps) must lie in, unless
-// allow_external. Every such file is found with resolve and read with read or read_prefix, which
-// check containment again on the open descriptor that is then read, so a link swapped in between
-// changes nothing.
-class ModelFolder {
-public:
-    ModelFolder(std::filesystem::path dir, bool allow_external);
-    // The folder a model file lies in ("." for a bare file name).
-    static ModelFolder of(const std::filesystem::path& model_file, bool allow_external);
-
-    // Where a relative (already decoded) URI points. nullopt when it is absolute, climbs out of
-    // the folder (".."), or resolves out of it through a symbolic link (both paths with their
-    // links resolved, so a model folder reached through a link works), unless allow_external.
-    std::optional<std::filesystem::path> resolve(const std::string& decoded) const;
-
-    // read_file of a path resolve gave; throws "'NAME' points outside the model's folder (...)"
-    // when the opened file lies outside the folder.
-    std::optional<std::vector<uint8_t>> read(const Context& ctx, const std::string& json_path,
-                                             const std::filesystem::path& path, uint64_t max_bytes) const;
-
-    // The first `length` bytes of a path resolve gave, into `out`. Never throws (tinygltf calls it):
-    // false, with `err` saying why, when the file cannot be opened or read, is shorter, or lies outside.
-    bool read_prefix(const std::filesystem::path& path, uint64_t length, std::vector<unsigned char>& out,
-                     std::string& err) const;
-
-private:
-    std::filesystem::path dir_;
-    std::filesystem::path contained_in_; // what the open file is checked against; empty: anywhere
-    bool allow_external_;
-};
-
-// "'NAME' points outside the model's folder (allow with --allow-external-uris)".
-std::string outside_folder_message(const std::string& name);
 
 bool is_glb(std::span<const uint8_t> bytes);
 
@@ -81,7 +41,7 @@ std::optional<std::vector<uint8_t>> decode_data_uri(std::string_view uri);
 // string tinygltf asks for. Everything else "does not exist". Each is read through the folder.
 class VettedFiles {
 public:
-    explicit VettedFiles(const ModelFolder& folder);
+    explicit VettedFiles(const import::ModelFolder& folder);
     void add(const std::string& raw_uri, const std::filesystem::path& path, uint64_t size);
     tinygltf::FsCallbacks callbacks();
 
@@ -96,7 +56,7 @@ private:
                                 void* self);
     static bool write_whole_file(std::string* err, const std::string& key,
                                  const std::vector<unsigned char>& data, void* self);
-    const ModelFolder& folder_;
+    const import::ModelFolder& folder_;
     std::map<std::string, Entry> files_;
 };
 

@@ -11,19 +11,20 @@
 
 #include "scene/gltf_accessor.h"
 #include "scene/gltf_animation.h"
-#include "scene/gltf_morph.h"
 #include "scene/gltf_draco.h"
 #include "scene/gltf_files.h"
 #include "scene/gltf_images.h"
 #include "scene/gltf_material.h"
 #include "scene/gltf_mesh.h"
 #include "scene/gltf_meshopt.h"
+#include "scene/gltf_morph.h"
 #include "scene/gltf_nodes.h"
 #include "scene/gltf_rules.h"
-#include "scene/gltf_skin.h"
 #include "scene/gltf_schema.h"
+#include "scene/gltf_skin.h"
 #include "scene/gltf_source.h"
 #include "scene/json_nesting.h"
+#include "scene/model_folder.h"
 
 namespace scene {
 
@@ -50,8 +51,9 @@ std::string first_line(const std::string& text) {
 }
 
 // The parsed document, with whatever byte ranges tinygltf was given.
-tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes, const std::filesystem::path& file,
-                      const gltf::ModelFolder& folder, const LoadOptions& options, SourceInfo& info) {
+tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
+                      const std::filesystem::path& file, const import::ModelFolder& folder,
+                      const LoadOptions& options, SourceInfo& info) {
     bool glb = gltf::is_glb(bytes) || file.extension() == ".glb";
     gltf::GlbChunks chunks;
     std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
@@ -129,14 +131,14 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
 
     auto start = Clock::now();
     std::optional<std::vector<uint8_t>> bytes =
-        gltf::read_file(ctx, "file", file, options.limits.max_total_bytes);
+        import::read_file(ctx, "file", file, options.limits.max_total_bytes);
     if (!bytes) {
         throw base::InputError(ctx.file_name + ": cannot open the file");
     }
     if (bytes->empty()) {
         throw base::InputError(ctx.file_name + ": the file is empty");
     }
-    gltf::ModelFolder folder = gltf::ModelFolder::of(file, options.allow_external_uris);
+    import::ModelFolder folder = import::ModelFolder::of(file, options.allow_external_uris);
     SourceInfo source_info;
     tinygltf::Model model = parse(ctx, *bytes, file, folder, options, source_info);
     bytes.reset();

@@ -1,33 +1,11 @@
 // Loads a glTF 2.0 file (.gltf or .glb) into a scene::Model, validating everything first.
 #pragma once
-#include <cstdint>
 #include <filesystem>
 
+#include "scene/load_options.h"
 #include "scene/model.h"
 
 namespace scene {
-
-struct LoadLimits {
-    uint64_t max_image_pixels = 16384ull * 16384ull; // per image
-    uint64_t max_total_bytes = 2ull << 30;           // buffers + decoded images together
-    uint32_t max_nodes = 1u << 20;
-    uint32_t max_joints = 1024; // per skin: the joint matrices are uploaded every frame
-};
-
-struct LoadOptions {
-    bool recompute_tangents = false;  // ignore TANGENT and generate (--recompute-tangents)
-    bool allow_external_uris = false; // allow absolute URIs and ones that climb out with ".."
-    LoadLimits limits;
-};
-
-// Milliseconds spent in each stage, for `vkphong bench`.
-struct LoadTimings {
-    double parse_ms = 0;
-    double mesh_decode_ms = 0; // compressed geometry (KHR_draco_mesh_compression)
-    double validate_ms = 0;
-    double tangents_ms = 0;
-    double decode_ms = 0;
-};
 
 // Throws InputError with one line "FILE: JSON.path: problem" for any invalid or unsupported file.
 // Recoverable problems (an image that fails to decode) become Model::warnings with fallbacks.

@@ -162,20 +162,21 @@ public:
             read_into(tangent, attr_path + ".TANGENT", {TINYGLTF_TYPE_VEC4}, DIRECTION_RULES,
                       [&](size_t i, const float* p) {
                           glm::vec3 t = {p[0], p[1], p[2]};
-                          t = glm::dot(t, t) > MIN_NORMAL_LENGTH_SQ ? glm::normalize(t)
-                                                                    : any_perpendicular(vertices[i].normal);
+                          t = glm::dot(t, t) > MIN_NORMAL_LENGTH_SQ
+                                  ? glm::normalize(t)
+                                  : import::any_perpendicular(vertices[i].normal);
                           vertices[i].tangent = glm::vec4(t, p[3] < 0.0f ? -1.0f : 1.0f);
                       });
             out.tangents_from_file = true;
         } else if (material.normal.valid()) {
             auto start = std::chrono::steady_clock::now();
-            generate_tangents(vertices, indices, material.normal.texcoord, material.normal.transform_row0,
-                              material.normal.transform_row1);
+            import::generate_tangents(vertices, indices, material.normal.texcoord,
+                                      material.normal.transform_row0, material.normal.transform_row1);
             tangents_ms +=
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             out.tangents_generated = true;
         }
-        make_tangents_usable(vertices);
+        import::make_tangents_usable(vertices);
         if (morph) {
             if (!out.tangents_from_file) {
                 morph->tangents.clear(); // deltas of tangents that were generated instead of read
@@ -316,7 +317,7 @@ private:
 
     uint32_t append(Primitive prim, const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices,
                     const std::string& path) {
-        return append_primitive(ctx_, path, std::move(prim), vertices, indices, out_);
+        return import::append_primitive(ctx_, path, std::move(prim), vertices, indices, out_);
     }
 
     Context& ctx_;

@@ -590,7 +590,7 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
         }
         std::optional<std::filesystem::path> file = source.folder.resolve(*decoded);
         if (!file) {
-            c.fail(path + ".uri", outside_folder_message(raw));
+            c.fail(path + ".uri", import::outside_folder_message(raw));
         }
         std::error_code ec;
         uint64_t size =
@@ -674,7 +674,7 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
             c.fail(path + ".uri", "'" + raw + "' has a bad percent-encoding");
         }
         if (!source.folder.resolve(*decoded)) {
-            c.fail(path + ".uri", outside_folder_message(raw));
+            c.fail(path + ".uri", import::outside_folder_message(raw));
         }
     });
 }

@@ -14,7 +14,7 @@
 namespace scene::gltf {
 
 struct DocumentSource {
-    const ModelFolder& folder; // where buffer and image URIs must point
+    const import::ModelFolder& folder;    // where buffer and image URIs must point
     std::optional<size_t> glb_bin_length; // set for a .glb with a BIN chunk
     bool is_glb = false;
     uint64_t max_total_bytes = 0;

@@ -10,7 +10,7 @@
 #include <tiny_gltf.h>
 
 #include "scene/gltf_context.h"
-#include "scene/gltf_loader.h"
+#include "scene/load_options.h"
 #include "scene/model.h"
 
 namespace scene::gltf {

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include "scene/gltf_loader.h"
 #include "scene/obj_loader.h"
 
 namespace scene {

@@ -8,8 +8,8 @@
 
 #include <tiny_obj_loader.h>
 
-#include "scene/gltf_files.h"
-#include "scene/gltf_images.h"
+#include "scene/image_decode.h"
+#include "scene/model_folder.h"
 #include "scene/obj_material.h"
 #include "scene/obj_mesh.h"
 #include "scene/obj_scan.h"
@@ -39,7 +39,8 @@ std::vector<std::string> message_lines(const std::string& text) {
 // tinyobjloader calls this for each `mtllib` file name; it appends the file's materials.
 class MtlReader : public tinyobj::MaterialReader {
 public:
-    MtlReader(const gltf::ModelFolder& folder, const LoadOptions& options) : folder_(folder), options_(options) {}
+    MtlReader(const import::ModelFolder& folder, const LoadOptions& options)
+        : folder_(folder), options_(options) {}
 
     bool operator()(const std::string& written, std::vector<tinyobj::material_t>* materials,
                     std::map<std::string, int>* names, std::string* warn, std::string*) override {
@@ -48,9 +49,10 @@ public:
             *warn += "mtllib '" + written + "' is outside the model's folder (--allow-external-uris allows it)\n";
             return false;
         }
-        gltf::Context ctx;
+        import::Context ctx;
         ctx.file_name = path->filename().string();
-        std::optional<std::vector<uint8_t>> bytes = folder_.read(ctx, "file", *path, options_.limits.max_total_bytes);
+        std::optional<std::vector<uint8_t>> bytes =
+            folder_.read(ctx, "file", *path, options_.limits.max_total_bytes);
         if (!bytes) {
             *warn += "cannot read mtllib '" + written + "'\n";
             return false;
@@ -75,20 +77,20 @@ public:
     const std::vector<obj::MtlFile>& files() const { return files_; }
 
 private:
-    const gltf::ModelFolder& folder_;
+    const import::ModelFolder& folder_;
     const LoadOptions& options_;
     std::vector<obj::MtlFile> files_;
 };
 
 // Each map's bytes, or nullopt with a warning (the decoder then uses the neutral 1x1 image).
-std::vector<std::optional<gltf::EncodedImage>> fetch_images(gltf::Context& ctx,
-                                                            const std::vector<obj::ImageSource>& sources,
-                                                            const gltf::ModelFolder& folder,
-                                                            const LoadOptions& options) {
-    std::vector<std::optional<gltf::EncodedImage>> encoded(sources.size());
+std::vector<std::optional<import::EncodedImage>> fetch_images(import::Context& ctx,
+                                                              const std::vector<obj::ImageSource>& sources,
+                                                              const import::ModelFolder& folder,
+                                                              const LoadOptions& options) {
+    std::vector<std::optional<import::EncodedImage>> encoded(sources.size());
     for (size_t i = 0; i < sources.size(); ++i) {
         const obj::ImageSource& source = sources[i];
-        gltf::Context mtl_ctx;
+        import::Context mtl_ctx;
         mtl_ctx.file_name = source.mtl;
         std::optional<std::vector<uint8_t>> bytes;
         if (source.file) {
@@ -116,11 +118,12 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     LoadTimings local;
     LoadTimings& t = timings != nullptr ? *timings : local;
     t = LoadTimings{};
-    gltf::Context ctx;
+    import::Context ctx;
     ctx.file_name = file.filename().string();
 
     auto start = Clock::now();
-    std::optional<std::vector<uint8_t>> bytes = gltf::read_file(ctx, "file", file, options.limits.max_total_bytes);
+    std::optional<std::vector<uint8_t>> bytes =
+        import::read_file(ctx, "file", file, options.limits.max_total_bytes);
     if (!bytes) {
         throw base::InputError(ctx.file_name + ": cannot open the file");
     }
@@ -128,7 +131,7 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     bytes.reset();
     obj::ObjSummary summary = obj::scan_obj(ctx, text, options.limits);
 
-    gltf::ModelFolder folder = gltf::ModelFolder::of(file, options.allow_external_uris);
+    import::ModelFolder folder = import::ModelFolder::of(file, options.allow_external_uris);
     MtlReader reader(folder, options);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
@@ -151,8 +154,7 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     Model out;
     out.path = file.string();
     out.source.format = "OBJ";
-    std::vector<obj::ImageSource> sources =
-        obj::build_materials(materials, reader.files(), folder, out);
+    std::vector<obj::ImageSource> sources = obj::build_materials(materials, reader.files(), folder, out);
     obj::build_meshes(ctx, attrib, shapes, summary.smoothing_statements, out, t.tangents_ms);
     if (summary.lines_or_points) {
         ctx.warnings.push_back(ctx.file_name + ": l and p statements are not drawn (only faces are)");
@@ -160,9 +162,9 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     t.validate_ms = ms_since(start) - t.tangents_ms;
 
     start = Clock::now();
-    std::vector<std::optional<gltf::EncodedImage>> encoded = fetch_images(ctx, sources, folder, options);
+    std::vector<std::optional<import::EncodedImage>> encoded = fetch_images(ctx, sources, folder, options);
     uint64_t bytes_used = out.vertices.size() * sizeof(Vertex) + out.indices.size() * sizeof(uint32_t);
-    gltf::decode_fetched_images(ctx, encoded, options, bytes_used, out);
+    import::decode_fetched_images(ctx, encoded, options, bytes_used, out);
     t.decode_ms = ms_since(start);
 
     out.warnings = std::move(ctx.warnings);

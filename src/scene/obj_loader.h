@@ -3,7 +3,7 @@
 #pragma once
 #include <filesystem>
 
-#include "scene/gltf_loader.h"
+#include "scene/load_options.h"
 #include "scene/model.h"
 
 namespace scene {

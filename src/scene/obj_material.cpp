@@ -21,7 +21,7 @@ glm::vec3 colour(const tinyobj::real_t* c) {
 
 class MaterialBuilder {
 public:
-    MaterialBuilder(const gltf::ModelFolder& folder, Model& out) : folder_(folder), out_(out) {}
+    MaterialBuilder(const import::ModelFolder& folder, Model& out) : folder_(folder), out_(out) {}
 
     Material material(const tinyobj::material_t& m, const MtlFile& file, const MtlStatements& said) {
         Material mat;
@@ -79,7 +79,7 @@ private:
         return r;
     }
 
-    const gltf::ModelFolder& folder_;
+    const import::ModelFolder& folder_;
     Model& out_;
     std::map<std::string, int> texture_of_;
 };
@@ -87,7 +87,7 @@ private:
 } // namespace
 
 std::vector<ImageSource> build_materials(const std::vector<tinyobj::material_t>& materials,
-                                         const std::vector<MtlFile>& files, const gltf::ModelFolder& folder,
+                                         const std::vector<MtlFile>& files, const import::ModelFolder& folder,
                                          Model& out) {
     MaterialBuilder builder(folder, out);
     size_t index = 0;

@@ -8,8 +8,8 @@
 
 #include <tiny_obj_loader.h>
 
-#include "scene/gltf_files.h"
 #include "scene/model.h"
+#include "scene/model_folder.h"
 #include "scene/obj_scan.h"
 
 namespace scene::obj {
@@ -34,7 +34,7 @@ struct ImageSource {
 // distinct map file; a file used twice is read once). Map paths are relative to their MTL file's
 // folder and resolved in the model's folder. Fails on a non-finite -bm.
 std::vector<ImageSource> build_materials(const std::vector<tinyobj::material_t>& materials,
-                                         const std::vector<MtlFile>& files, const gltf::ModelFolder& folder,
+                                         const std::vector<MtlFile>& files, const import::ModelFolder& folder,
                                          Model& out);
 
 } // namespace scene::obj

@@ -43,7 +43,8 @@ struct Part {
 
 class MeshBuilder {
 public:
-    MeshBuilder(const gltf::Context& ctx, const tinyobj::attrib_t& attrib, bool smoothing_statements, Model& out)
+    MeshBuilder(const import::Context& ctx, const tinyobj::attrib_t& attrib, bool smoothing_statements,
+                Model& out)
         : ctx_(ctx), attrib_(attrib), smoothing_statements_(smoothing_statements), out_(out) {}
 
     double tangents_ms = 0;
@@ -89,15 +90,15 @@ public:
             prim.material = part.material;
             if (material.normal.valid()) {
                 auto start = std::chrono::steady_clock::now();
-                generate_tangents(part.vertices, part.indices, material.normal.texcoord,
-                                  material.normal.transform_row0, material.normal.transform_row1);
+                import::generate_tangents(part.vertices, part.indices, material.normal.texcoord,
+                                          material.normal.transform_row0, material.normal.transform_row1);
                 tangents_ms +=
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
                 prim.tangents_generated = true;
             }
-            make_tangents_usable(part.vertices);
-            uint32_t index = append_primitive(ctx_, "object '" + shape.name + "'", std::move(prim), part.vertices,
-                                              part.indices, out_);
+            import::make_tangents_usable(part.vertices);
+            uint32_t index = import::append_primitive(ctx_, "object '" + shape.name + "'", std::move(prim),
+                                                      part.vertices, part.indices, out_);
             out_.draws.push_back(Draw{index, glm::mat4(1.0f), false, 0});
         }
     }
@@ -194,7 +195,7 @@ private:
         return *default_material_;
     }
 
-    const gltf::Context& ctx_;
+    const import::Context& ctx_;
     const tinyobj::attrib_t& attrib_;
     bool smoothing_statements_;
     Model& out_;
@@ -205,7 +206,7 @@ private:
 
 } // namespace
 
-void build_meshes(const gltf::Context& ctx, const tinyobj::attrib_t& attrib,
+void build_meshes(const import::Context& ctx, const tinyobj::attrib_t& attrib,
                   const std::vector<tinyobj::shape_t>& shapes, bool smoothing_statements, Model& out,
                   double& tangents_ms) {
     MeshBuilder builder(ctx, attrib, smoothing_statements, out);

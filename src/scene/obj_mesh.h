@@ -3,8 +3,8 @@
 #pragma once
 #include <tiny_obj_loader.h>
 
-#include "scene/gltf_context.h"
-#include "scene/gltf_loader.h"
+#include "scene/import_context.h"
+#include "scene/load_options.h"
 #include "scene/model.h"
 
 namespace scene::obj {
@@ -14,7 +14,7 @@ namespace scene::obj {
 // over its smoothing group's faces at that position (flat for `s off`; when the file has no `s`
 // statement at all, every face is smoothed together). UVs are flipped to a top-left origin.
 // Fills primitives, draws (one per primitive, identity transform), mesh count and bounds.
-void build_meshes(const gltf::Context& ctx, const tinyobj::attrib_t& attrib,
+void build_meshes(const import::Context& ctx, const tinyobj::attrib_t& attrib,
                   const std::vector<tinyobj::shape_t>& shapes, bool smoothing_statements, Model& out,
                   double& tangents_ms);
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <string>
 
+#include "scene/model.h"
+
 namespace scene::obj {
 
 namespace {
@@ -75,7 +77,7 @@ bool is_float(std::string_view word) {
 
 class LineChecker {
 public:
-    LineChecker(const gltf::Context& ctx, const Lines& lines) : ctx_(ctx), lines_(lines) {}
+    LineChecker(const import::Context& ctx, const Lines& lines) : ctx_(ctx), lines_(lines) {}
 
     [[noreturn]] void fail(const std::string& problem) const {
         ctx_.fail("line " + std::to_string(lines_.number()), problem);
@@ -95,7 +97,7 @@ public:
     }
 
 private:
-    const gltf::Context& ctx_;
+    const import::Context& ctx_;
     const Lines& lines_;
 };
 
@@ -203,7 +205,7 @@ uint64_t tag_bytes(const LineChecker& check, const std::vector<std::string_view>
 
 } // namespace
 
-ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadLimits& limits) {
+ObjSummary scan_obj(const import::Context& ctx, std::string_view text, const LoadLimits& limits) {
     const Counts total = count_vertices(text);
     Counts above;
     ObjSummary summary;
@@ -268,7 +270,8 @@ ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadL
     return summary;
 }
 
-std::vector<MtlStatements> scan_mtl(const gltf::Context& ctx, std::string_view text, const LoadLimits& limits) {
+std::vector<MtlStatements> scan_mtl(const import::Context& ctx, std::string_view text,
+                                    const LoadLimits& limits) {
     // tinyobjloader keeps a material per `newmtl` and, when there is none, the unnamed one that
     // statements before any `newmtl` describe.
     std::vector<MtlStatements> out(1);

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "scene/gltf_context.h"
-#include "scene/gltf_loader.h"
+#include "scene/import_context.h"
+#include "scene/load_options.h"
 
 namespace scene::obj {
 
@@ -25,7 +25,7 @@ struct ObjSummary {
 // above); a face has 3 to MAX_FACE_CORNERS corners; `s` is off or a number. Fails with
 // "FILE: line N: problem", also at the line where what the model will need first exceeds
 // limits.max_total_bytes (tinyobjloader's `t` tags included, whose sizes it allocates as given).
-ObjSummary scan_obj(const gltf::Context& ctx, std::string_view text, const LoadLimits& limits);
+ObjSummary scan_obj(const import::Context& ctx, std::string_view text, const LoadLimits& limits);
 
 // What an MTL material states itself; tinyobjloader leaves an absent colour at 0.
 struct MtlStatements {
@@ -38,6 +38,7 @@ struct MtlStatements {
 // One entry per material tinyobjloader will make from this file, in its order, after checking that
 // the numbers of Ka, Kd, Ks, Ke, Ns, Ni, d and Tr are finite floats ("FILE: line N: problem") and
 // that the materials fit limits.max_total_bytes.
-std::vector<MtlStatements> scan_mtl(const gltf::Context& ctx, std::string_view text, const LoadLimits& limits);
+std::vector<MtlStatements> scan_mtl(const import::Context& ctx, std::string_view text,
+                                    const LoadLimits& limits);
 
 } // namespace scene::obj

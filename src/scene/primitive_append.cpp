@@ -2,10 +2,11 @@
 
 #include <limits>
 
-namespace scene {
+namespace scene::import {
 
-uint32_t append_primitive(const gltf::Context& ctx, const std::string& path, Primitive prim,
-                          const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices, Model& out) {
+uint32_t append_primitive(const Context& ctx, const std::string& path, Primitive prim,
+                          const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices,
+                          Model& out) {
     constexpr size_t max_vertices = size_t(std::numeric_limits<int32_t>::max());
     if (out.vertices.size() + vertices.size() > max_vertices ||
         out.indices.size() + indices.size() > std::numeric_limits<uint32_t>::max()) {
@@ -28,4 +29,4 @@ uint32_t append_primitive(const gltf::Context& ctx, const std::string& path, Pri
     return uint32_t(out.primitives.size() - 1);
 }
 
-} // namespace scene
+} // namespace scene::import

@@ -4,15 +4,16 @@
 #include <string>
 #include <vector>
 
-#include "scene/gltf_context.h"
+#include "scene/import_context.h"
 #include "scene/model.h"
 
-namespace scene {
+namespace scene::import {
 
 // Appends vertices and indices (indices relative to vertices) to out's shared arrays, fills
 // prim's ranges and object-space bounds, and returns the new primitive's index. Fails with
 // `path` when the model would outgrow what 32-bit draws can address.
-uint32_t append_primitive(const gltf::Context& ctx, const std::string& path, Primitive prim,
-                          const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices, Model& out);
+uint32_t append_primitive(const Context& ctx, const std::string& path, Primitive prim,
+                          const std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices,
+                          Model& out);
 
-} // namespace scene
+} // namespace scene::import

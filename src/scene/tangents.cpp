@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace scene {
+namespace scene::import {
 
 namespace {
 
@@ -133,4 +133,4 @@ void generate_tangents(std::vector<Vertex>& vertices, std::vector<uint32_t>& ind
     }
 }
 
-} // namespace scene
+} // namespace scene::import

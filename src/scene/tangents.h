@@ -1,11 +1,11 @@
-// Per-vertex tangents for normal mapping when a glTF file has none (or they are recomputed).
+// Per-vertex tangents for normal mapping when a model has none (or they are recomputed).
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "scene/model.h"
 
-namespace scene {
+namespace scene::import {
 
 // Texture-space basis convention (glTF, MikkTSpace): tangent.xyz points toward increasing U,
 // bitangent = cross(normal, tangent.xyz) * tangent.w points toward image-up, which in glTF's
@@ -26,4 +26,4 @@ glm::vec3 any_perpendicular(glm::vec3 n);
 // in a file. Replaces every such tangent with any_perpendicular(N), keeping w.
 void make_tangents_usable(std::vector<Vertex>& vertices);
 
-} // namespace scene
+} // namespace scene::import

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
-#include "scene/gltf_files.h"
 #include "scene/gltf_loader.h"
 #include "scene/gltf_material.h"
+#include "scene/model_folder.h"
 
 namespace {
 
@@ -308,22 +308,22 @@ TEST_F(GltfLoader, SymlinkedModelFolderAndLinksInsideItLoad) {
 // after resolve looked at it.
 TEST_F(GltfLoader, ReadFileChecksTheOpenFile) {
     std::filesystem::create_symlink(OUTSIDE_PNG, dir / "model" / "swapped.png");
-    scene::gltf::Context ctx;
+    scene::import::Context ctx;
     ctx.file_name = "m.gltf";
     try {
-        scene::gltf::ModelFolder(dir / "model", false).read(ctx, "images[0].uri", dir / "model" / "swapped.png",
-                                                            1u << 30);
+        scene::import::ModelFolder(dir / "model", false)
+            .read(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30);
         FAIL() << "read a file outside the folder";
     } catch (const base::InputError& e) {
         EXPECT_EQ(std::string(e.what()), "m.gltf: images[0].uri: 'swapped.png' points outside the model's "
                                          "folder (allow with --allow-external-uris)");
     }
     EXPECT_TRUE(
-        scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30).has_value());
+        scene::import::read_file(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30).has_value());
     // A FIFO is not a file to read: refused at once, without blocking on the open.
     ASSERT_EQ(::mkfifo((dir / "model" / "fifo.png").c_str(), 0600), 0);
     EXPECT_FALSE(
-        scene::gltf::read_file(ctx, "images[0].uri", dir / "model" / "fifo.png", 1u << 30).has_value());
+        scene::import::read_file(ctx, "images[0].uri", dir / "model" / "fifo.png", 1u << 30).has_value());
 }
 
 TEST_F(GltfLoader, PercentEncodedAndRawSpaces) {

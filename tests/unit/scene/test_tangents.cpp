@@ -50,7 +50,7 @@ std::vector<Vertex> plane(bool mirror_u) {
 TEST(Tangents, PlaneFollowsGltfConvention) {
     std::vector<Vertex> v = plane(false);
     std::vector<uint32_t> idx{0, 1, 2, 0, 2, 3};
-    scene::generate_tangents(v, idx, 0);
+    scene::import::generate_tangents(v, idx, 0);
     ASSERT_EQ(v.size(), 4u);
     expect_orthonormal(v);
     for (const Vertex& x : v) {
@@ -63,7 +63,7 @@ TEST(Tangents, PlaneFollowsGltfConvention) {
 TEST(Tangents, MirroredPlaneIsLeftHanded) {
     std::vector<Vertex> v = plane(true);
     std::vector<uint32_t> idx{0, 1, 2, 0, 2, 3};
-    scene::generate_tangents(v, idx, 0);
+    scene::import::generate_tangents(v, idx, 0);
     expect_orthonormal(v);
     for (const Vertex& x : v) {
         EXPECT_NEAR(x.tangent.x, -1.0f, 1e-6f);
@@ -106,7 +106,7 @@ TEST(Tangents, HandednessOfEachUvLayoutByHand) {
         // Counter-clockwise seen from the side N points to.
         std::vector<uint32_t> idx = layout.normal_z > 0 ? std::vector<uint32_t>{0, 1, 2, 0, 2, 3}
                                                         : std::vector<uint32_t>{0, 2, 1, 0, 3, 2};
-        scene::generate_tangents(v, idx, 0);
+        scene::import::generate_tangents(v, idx, 0);
         ASSERT_EQ(v.size(), 4u);
         expect_orthonormal(v);
         const glm::vec3 image_up(0, -layout.v_along_y, 0);
@@ -127,7 +127,7 @@ TEST(Tangents, SharedEdgeWithMirroredUvsIsSplit) {
                           vertex({1, 1, 0}, n, {1, 0}), vertex({0, 1, 0}, n, {0, 0}),
                           vertex({2, 0, 0}, n, {0, 1}), vertex({2, 1, 0}, n, {0, 0})};
     std::vector<uint32_t> idx{0, 1, 2, 0, 2, 3, 1, 4, 5, 1, 5, 2};
-    scene::generate_tangents(v, idx, 0);
+    scene::import::generate_tangents(v, idx, 0);
     EXPECT_EQ(v.size(), 8u); // the two shared vertices got a twin
     expect_orthonormal(v);
     for (size_t t = 0; t < idx.size(); t += 3) {
@@ -158,7 +158,7 @@ TEST(Tangents, CubeMatchesAnalytic) {
         v.push_back(vertex(f.o + f.b, n, {0, 1}));
         idx.insert(idx.end(), {base, base + 3, base + 2, base, base + 2, base + 1});
     }
-    scene::generate_tangents(v, idx, 0);
+    scene::import::generate_tangents(v, idx, 0);
     ASSERT_EQ(v.size(), 24u);
     expect_orthonormal(v);
     for (size_t i = 0; i < v.size(); ++i) {
@@ -188,7 +188,7 @@ TEST(Tangents, UvSphereMatchesAnalytic) {
             idx.insert(idx.end(), {a, b, b + 1, a, b + 1, a + 1});
         }
     }
-    scene::generate_tangents(v, idx, 0);
+    scene::import::generate_tangents(v, idx, 0);
     expect_orthonormal(v);
     float worst = 0.0f;
     for (int r = 2; r <= rings - 2; ++r) {   // the poles have no defined dP/du
@@ -208,7 +208,7 @@ TEST(Tangents, DegenerateUvsGivePerpendicularUnitVectors) {
     std::vector<Vertex> v{vertex({0, 0, 0}, n, {0.5f, 0.5f}), vertex({1, 0, 0}, n, {0.5f, 0.5f}),
                           vertex({0, 1, 0}, n, {0.5f, 0.5f})};
     std::vector<uint32_t> idx{0, 1, 2};
-    scene::generate_tangents(v, idx, 0);
+    scene::import::generate_tangents(v, idx, 0);
     expect_orthonormal(v);
 }
 
@@ -238,7 +238,7 @@ TEST(Tangents, AgreeWithSuppliedOnCorpusModels) {
             std::vector<uint32_t> idx(m.indices.begin() + prim.first_index,
                                       m.indices.begin() + prim.first_index + prim.index_count);
             std::vector<Vertex> generated = supplied;
-            scene::generate_tangents(generated, idx, 0);
+            scene::import::generate_tangents(generated, idx, 0);
             for (size_t i = 0; i < supplied.size(); ++i) {
                 errors.push_back(angle_deg(glm::vec3(generated[i].tangent), glm::vec3(supplied[i].tangent)));
                 same_w += generated[i].tangent.w == supplied[i].tangent.w ? 1 : 0;
@@ -274,7 +274,7 @@ TEST(Tangents, ParallelTangentsAreMadeUsable) {
     vertices[0].tangent = {1, 0, 0, -1};
     vertices[1].normal = {0, 0, 1};
     vertices[1].tangent = {1, 0, 0, 1};
-    scene::make_tangents_usable(vertices);
+    scene::import::make_tangents_usable(vertices);
     EXPECT_NEAR(glm::dot(glm::vec3(vertices[0].tangent), vertices[0].normal), 0.0f, 1e-6f);
     EXPECT_NEAR(glm::length(glm::vec3(vertices[0].tangent)), 1.0f, 1e-6f);
     EXPECT_EQ(vertices[0].tangent.w, -1.0f);
