@@ -85,14 +85,14 @@ add_custom_target(vkphong_shaders DEPENDS ${SHADER_SPV_HEADERS})
 set(VKPHONG_LAYER_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/layer-include)
 set(VKPHONG_LAYERS base image scene vk render app)
 
-# vkphong_layer(NAME [EXCLUDE FILE...]): library vkphong_NAME from src/NAME/*.cpp, less the files
-# given; a layer with no sources is an INTERFACE library of headers.
+# vkphong_layer(NAME [EXCLUDE FILE...]): library vkphong_NAME from src/NAME/**/*.cpp (subfolders
+# included), less the files given; a layer with no sources is an INTERFACE library of headers.
 function(vkphong_layer name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" EXCLUDE)
   set(include_dir ${VKPHONG_LAYER_INCLUDE}/${name})
   file(MAKE_DIRECTORY ${include_dir})
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/${name} ${include_dir}/${name} SYMBOLIC)
-  file(GLOB sources CONFIGURE_DEPENDS src/${name}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS src/${name}/*.cpp)
   foreach(file ${arg_EXCLUDE})
     list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/${file})
   endforeach()

@@ -2,8 +2,8 @@
 
 #include "base/input_error.h"
 #include "fuzz_input_file.h"
-#include "scene/gltf_loader.h"
-#include "scene/scene_config.h"
+#include "scene/import/gltf/loader.h"
+#include "scene/config/scene_config.h"
 
 namespace fuzz {
 

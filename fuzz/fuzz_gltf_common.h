@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "scene/gltf_loader.h"
+#include "scene/import/gltf/loader.h"
 
 namespace fuzz {
 

@@ -6,7 +6,7 @@
 #include "base/input_error.h"
 #include "fuzz_gltf_common.h"
 #include "fuzz_input_file.h"
-#include "scene/obj_loader.h"
+#include "scene/import/obj/loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     static const scene::LoadOptions options = fuzz::fuzz_options();

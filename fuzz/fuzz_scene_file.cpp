@@ -4,7 +4,7 @@
 #include <string>
 
 #include "base/input_error.h"
-#include "scene/scene_config.h"
+#include "scene/config/scene_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::string text(reinterpret_cast<const char*>(data), size);

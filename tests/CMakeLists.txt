@@ -43,10 +43,10 @@ set(VKPHONG_LSAN_VULKAN_ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0"
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp")
 
-# Unit tests: one GoogleTest executable per layer (tests/unit/<layer>/*.cpp), each TEST a CTest
-# test. Layers link only what they test, so scene tests need no Vulkan.
+# Unit tests: one GoogleTest executable per layer (tests/unit/<layer>/, subfolders as in src/<layer>/),
+# each TEST a CTest test. Layers link only what they test, so scene tests need no Vulkan.
 function(vkphong_unit_tests layer)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${layer}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${layer}/*.cpp)
   # test_corpus*.cpp files test the corpus and nothing else; single tests elsewhere that need it
   # are compiled only where VKPHONG_CORPUS_DIR is defined.
   if(NOT VKPHONG_CORPUS_DIR)

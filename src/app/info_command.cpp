@@ -8,7 +8,7 @@
 #include "app/assets.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "scene/model_loader.h"
+#include "scene/import/model_loader.h"
 
 namespace app {
 

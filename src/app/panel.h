@@ -13,7 +13,7 @@
 #include "app/viewer_input.h"
 #include "scene/animation.h"
 #include "scene/model.h"
-#include "scene/scene_config.h"
+#include "scene/config/scene_config.h"
 #include "vk/context.h"
 #include "vk/pipeline.h"
 

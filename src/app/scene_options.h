@@ -11,10 +11,10 @@
 #include <CLI/CLI.hpp>
 #include <vulkan/vulkan.h>
 
-#include "scene/model_loader.h"
+#include "scene/import/model_loader.h"
 #include "scene/model.h"
-#include "scene/frame_state.h"
-#include "scene/scene_config.h"
+#include "scene/eval/frame_state.h"
+#include "scene/config/scene_config.h"
 #include "vk/context.h"
 
 namespace app {

@@ -6,7 +6,7 @@
 
 #include <GLFW/glfw3.h>
 
-#include "scene/frame_state.h"
+#include "scene/eval/frame_state.h"
 
 namespace app {
 

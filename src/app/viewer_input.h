@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/scene_config.h"
+#include "scene/config/scene_config.h"
 
 struct GLFWwindow;
 

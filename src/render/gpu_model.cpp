@@ -8,7 +8,7 @@
 
 #include "interface.h"
 #include "render/image_upload.h"
-#include "scene/mipmaps.h"
+#include "scene/import/mipmaps.h"
 #include "vk/check.h"
 #include "vk/descriptors.h"
 
@@ -62,7 +62,7 @@ bool packs_normal_with_metallic_roughness(const scene::Model& model, const scene
     const scene::Texture& mr_texture = model.textures[static_cast<size_t>(mr.texture)];
     const scene::Image& a = model.images[normal_texture.image];
     const scene::Image& b = model.images[mr_texture.image];
-    // Equal sizes make equal mip chains (scene/mipmaps.h); the sizes outlive the pixels, so the
+    // Equal sizes make equal mip chains (scene/import/mipmaps.h); the sizes outlive the pixels, so the
     // answer is the same before and after the upload.
     return same_sampler(normal_texture.sampler, mr_texture.sampler) && a.width == b.width &&
            a.height == b.height;

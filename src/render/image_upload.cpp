@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "base/cpu_time.h"
-#include "scene/mipmaps.h"
+#include "scene/import/mipmaps.h"
 
 namespace render {
 namespace {

@@ -24,7 +24,7 @@ struct UploadSplit {
 };
 
 // Uploads every mip level of `target`, read as one stream of tightly packed RGBA8 rows (level 0,
-// then the chain of scene/mipmaps.h), and leaves the whole image in SHADER_READ_ONLY_OPTIMAL.
+// then the chain of scene/import/mipmaps.h), and leaves the whole image in SHADER_READ_ONLY_OPTIMAL.
 // Rows go in bands that fill `staging` (at least one row of level 0 must fit), each band's copy
 // waited for before the next refills it; no reader call spans two levels.
 // With `split`, adds the time of the two parts to it.

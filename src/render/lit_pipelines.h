@@ -8,7 +8,7 @@
 
 #include "interface.h"
 #include "render/gpu_model.h"
-#include "scene/frame_state.h"
+#include "scene/eval/frame_state.h"
 #include "vk/context.h"
 #include "vk/owned.h"
 #include "vk/pipeline.h"

@@ -17,7 +17,7 @@
 #include "render/lit_pipelines.h"
 #include "render/morph_buffers.h"
 #include "render/shadow_maps.h"
-#include "scene/frame_state.h"
+#include "scene/eval/frame_state.h"
 #include "scene/model.h"
 #include "vk/context.h"
 #include "vk/owned.h"

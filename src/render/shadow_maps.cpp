@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "render/lit_pipelines.h"
-#include "scene/shadow_config.h"
+#include "scene/config/shadow_config.h"
 #include "vk/check.h"
 #include "vk/descriptors.h"
 

@@ -17,7 +17,7 @@
 #include "interface.h"
 #include "render/draw_list.h"
 #include "render/gpu_model.h"
-#include "scene/frame_state.h"
+#include "scene/eval/frame_state.h"
 #include "scene/model.h"
 #include "vk/context.h"
 #include "vk/owned.h"

@@ -9,7 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "base/input_error.h"
-#include "scene/skinning.h"
+#include "scene/eval/skinning.h"
 
 namespace scene {
 namespace {
@@ -185,7 +185,7 @@ void evaluate_pose(const Rig& rig, const std::vector<uint32_t>& selected, double
                 node.scale = glm::vec3(value[0], value[1], value[2]);
                 break;
             case AnimatedPath::Weights:
-                // gltf_rules matched the sampler's values per key to the node's target count.
+                // import/gltf/rules.cpp matched the sampler's values per key to the node's target count.
                 sample(sampler, t, false, pose.weights.data() + node.weights_offset);
                 break;
             }

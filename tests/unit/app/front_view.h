@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "app/headless.h"
-#include "scene/frame_state.h"
+#include "scene/eval/frame_state.h"
 
 namespace test {
 

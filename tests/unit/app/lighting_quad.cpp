@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "scene/gltf_loader.h"
+#include "scene/import/gltf/loader.h"
 
 namespace lighting {
 namespace {

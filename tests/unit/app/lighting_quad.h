@@ -16,7 +16,7 @@
 #include "app/scene_options.h"
 #include "image/image_file.h"
 #include "lighting_reference.h"
-#include "scene/scene_config.h"
+#include "scene/config/scene_config.h"
 
 namespace lighting {
 

@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/scene_config.h"
+#include "scene/config/scene_config.h"
 
 namespace lighting {
 

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "lighting_quad.h"
-#include "scene/gltf_loader.h"
+#include "scene/import/gltf/loader.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render/image_upload.h"
-#include "scene/mipmaps.h"
+#include "scene/import/mipmaps.h"
 #include "vk/check.h"
 
 namespace {

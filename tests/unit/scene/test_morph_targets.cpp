@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "base/input_error.h"
-#include "scene/gltf_loader.h"
+#include "scene/import/gltf/loader.h"
 #include "scene/model.h"
 #include "scene/morph_targets.h"
-#include "scene/scene_config.h"
+#include "scene/config/scene_config.h"
 
 namespace {
 

@@ -1,0 +1,18 @@
+// glTF materials, textures, samplers and image records -> scene::Material / Texture / Image,
+// following DESIGN.md "Where the three maps come from". Pixels are decoded later (images.h).
+#pragma once
+#include <tiny_gltf.h>
+
+#include "scene/import/gltf/context.h"
+#include "scene/model.h"
+
+namespace scene::gltf {
+
+// Fills out.materials, out.textures and out.images (name, source and sRGB/linear use; no pixels).
+void build_materials(Context& ctx, const tinygltf::Model& model, Model& out);
+
+// The 2x3 KHR_texture_transform matrix T * R * S as rows (per the extension's spec).
+void texture_transform_rows(glm::vec2 offset, float rotation, glm::vec2 scale, glm::vec3& row0,
+                            glm::vec3& row1);
+
+} // namespace scene::gltf
