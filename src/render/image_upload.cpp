@@ -6,7 +6,7 @@
 
 #include "base/cpu_time.h"
 #include "base/heap.h"
-#include "scene/mipmaps.h"
+#include "scene/import/mipmaps.h"
 
 namespace render {
 namespace {

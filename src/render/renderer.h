@@ -18,7 +18,7 @@
 #include "render/morph_buffers.h"
 #include "render/reloaded_shaders.h"
 #include "render/shadow_maps.h"
-#include "scene/frame_state.h"
+#include "scene/eval/frame_state.h"
 #include "scene/model.h"
 #include "vk/context.h"
 #include "vk/owned.h"

@@ -18,7 +18,7 @@
 #include "render/draw_list.h"
 #include "render/gpu_model.h"
 #include "render/reloaded_shaders.h"
-#include "scene/frame_state.h"
+#include "scene/eval/frame_state.h"
 #include "scene/model.h"
 #include "vk/context.h"
 #include "vk/owned.h"
