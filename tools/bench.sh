@@ -9,6 +9,9 @@
 # a shared machine hits both alike; each figure is the median over the runs.
 # BENCH_RUNS (default 3) runs per case and build, BENCH_FRAMES (default 100) frames per run
 # (BENCH_STRESS_FRAMES, default 5, for the stress scene, whose frames take most of a second).
+# Unless GLIBC_TUNABLES is set already, every run gets GLIBC_TUNABLES=glibc.malloc.hugetlb=1, the
+# heap opt-in of docs/command-line.md (BENCHMARKS.md, Start-up: heap pages): the figures are the
+# renderer's, not the page faults'. Set GLIBC_TUNABLES= (empty) to measure the default heap.
 # DamagedHelmet comes from the test corpus (VKPHONG_CORPUS_DIR, default ../shared/corpus); without
 # it the helmet rows are left out with a note on stderr.
 set -euo pipefail
@@ -18,6 +21,7 @@ builds=("${1:-$root/build}")
 runs=${BENCH_RUNS:-3}
 frames=${BENCH_FRAMES:-100}
 stress_frames=${BENCH_STRESS_FRAMES:-5}
+export GLIBC_TUNABLES=${GLIBC_TUNABLES-glibc.malloc.hugetlb=1}
 if [[ -z "${XDG_RUNTIME_DIR:-}" ]]; then
   export XDG_RUNTIME_DIR="/tmp/vkphong-runtime-$(id -u)"
   mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
