@@ -2,7 +2,6 @@
 // renderer and pipeline cache for all jobs; a model (CPU and GPU) is kept while consecutive jobs
 // use it and freed when the batch moves on, so memory stays bounded by the largest model.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -23,6 +22,7 @@
 #include "base/input_error.h"
 #include "base/stop_signal.h"
 #include "vk/check.h"
+#include "base/stopwatch.h"
 
 namespace app {
 namespace {
@@ -175,7 +175,7 @@ void print_text_summary(const std::vector<BatchJob>& jobs, const std::vector<Job
 }
 
 int run_batch(const BatchOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
+    const base::Stopwatch watch;
     const std::vector<BatchJob> jobs = parse_batch_file(options.jobs_file, options.shared, options.output_dir);
     const Shard shard = resolve_shard(options.shard, std::getenv);
     const ItemRange range = shard_range(jobs.size(), shard);
@@ -195,7 +195,7 @@ int run_batch(const BatchOptions& options) {
         for (JobOutcome& outcome : outcomes) {
             if (stop)
                 break; // --fail-fast: the rest stay "skipped"
-            const auto job_start = std::chrono::steady_clock::now();
+            const base::Stopwatch job_watch;
             try {
                 outcome.model_reused = runner.run(jobs[outcome.index], progress);
                 outcome.status = JobOutcome::Status::Ok;
@@ -204,7 +204,7 @@ int run_batch(const BatchOptions& options) {
             } catch (const fs::filesystem_error& e) {
                 outcome.error = e.what();
             }
-            outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - job_start).count();
+            outcome.seconds = job_watch.seconds();
             if (outcome.status != JobOutcome::Status::Ok) {
                 outcome.status = JobOutcome::Status::Failed;
                 progress.clear();
@@ -215,7 +215,7 @@ int run_batch(const BatchOptions& options) {
         }
         progress.finish();
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = watch.seconds();
     if (options.json)
         std::cout << summary_json(jobs, outcomes, shard, seconds).dump(2) << "\n";
     else

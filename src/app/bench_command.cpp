@@ -1,6 +1,5 @@
 // `vkphong bench`: headless (or, with --window, windowed) timing; one JSON object on stdout.
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,15 +15,10 @@
 #include "app/startup.h"
 #include "app/viewer.h"
 #include "base/heap.h"
+#include "base/stopwatch.h"
 
 namespace app {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 struct BenchOptions {
     SceneOptions scene;
@@ -75,10 +69,10 @@ nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& 
     vk::PipelineCache cache(session.context(), false);
     double cold = 0, warm = 0;
     for (double* ms : {&cold, &warm}) {
-        auto start = Clock::now();
+        base::Stopwatch watch;
         render::Renderer renderer(session.context(), cache, render::OffscreenTarget::COLOR_FORMAT, session.samples());
         renderer.set_model(scene.model, session.gpu_model(), scene.expected_features());
-        *ms = ms_since(start);
+        *ms = watch.ms();
     }
     return {{"cold", cold},
             {"with_cache", warm},
@@ -110,11 +104,11 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
 
     std::vector<double> wall, gpu, animation, morph;
     for (uint32_t i = 0; i < options.warmup + options.frames; ++i) {
-        auto start = Clock::now();
+        base::Stopwatch frame;
         session.draw(options.scene.time + i / options.scene.fps, false);
         if (i < options.warmup)
             continue;
-        wall.push_back(ms_since(start));
+        wall.push_back(frame.ms());
         animation.push_back(session.timings().animation_ms);
         morph.push_back(session.timings().morph_ms);
         if (auto gpu_ms = session.last_gpu_ms())
@@ -137,16 +131,15 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     // CPU time of each frame's morph target blend (0 where the weights did not change), inside the wall time.
     result["morph_ms"] = summarise(morph);
 
-    auto start = Clock::now();
+    base::Stopwatch stage;
     session.draw(options.scene.time, true);
     image::Rgba8Image image;
     session.read_pixels(image);
-    result["readback_ms"] = std::max(0.0, ms_since(start) - median_frame);
+    result["readback_ms"] = std::max(0.0, stage.lap_ms() - median_frame);
     auto png =
         std::filesystem::temp_directory_path() / ("vkphong-bench-" + std::to_string(getpid()) + ".png");
-    start = Clock::now();
     image::write_png(png, image);
-    result["png_encode_ms"] = ms_since(start);
+    result["png_encode_ms"] = stage.lap_ms();
     std::filesystem::remove(png);
     return result;
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <exception>
 #include <fstream>
 #include <iterator>
@@ -13,6 +12,7 @@
 #include "app/exit_codes.h"
 #include "base/input_error.h"
 #include "image/image_file.h"
+#include "base/stopwatch.h"
 
 namespace app {
 namespace {
@@ -92,7 +92,7 @@ public:
         : expected_(expected), actual_(actual), thresholds_(thresholds), report_images_(report_images) {}
 
     PairResult compare(const Pair& pair, size_t index) const {
-        auto start = std::chrono::steady_clock::now();
+        base::Stopwatch watch;
         PairResult result;
         result.path = pair.path;
         const fs::path folder = report_images_ ? report_images_->folder / std::to_string(index) : fs::path();
@@ -106,7 +106,7 @@ public:
         } else {
             judge_pair(result, folder);
         }
-        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        result.seconds = watch.seconds();
         return result;
     }
 

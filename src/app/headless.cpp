@@ -1,8 +1,8 @@
 #include "app/headless.h"
 
-#include <chrono>
 
 #include "vk/check.h"
+#include "base/stopwatch.h"
 
 namespace app {
 
@@ -31,10 +31,9 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, std::unique_ptr<vk::Context
 }
 
 void HeadlessSession::set_model_pipelines() {
-    auto start = std::chrono::steady_clock::now();
+    base::Stopwatch watch;
     renderer_.set_model(scene_->model, *gpu_model_, scene_->expected_features());
-    timings_.pipelines_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    timings_.pipelines_ms = watch.ms();
 }
 
 void HeadlessSession::set_scene(LoadedScene& scene, bool keep_model) {
@@ -61,10 +60,9 @@ render::DrawStats HeadlessSession::draw(double seconds, bool read_back) {
     VkExtent2D extent = target_->extent();
     scene::FrameState state = scene::evaluate_frame(scene_->config, static_cast<float>(seconds),
                                                     float(extent.width) / float(extent.height), scene_->debug);
-    auto start = std::chrono::steady_clock::now();
+    base::Stopwatch watch;
     state.pose = animator_->at(seconds);
-    timings_.animation_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    timings_.animation_ms = watch.ms();
     VkCommandBuffer cmd = renderer_.begin_frame(0);
     timer_.begin(cmd, 0);
     if (statistics_) {

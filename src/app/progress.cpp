@@ -9,14 +9,13 @@
 namespace app {
 
 Progress::Progress(uint64_t total_frames, bool enabled)
-    : active_(enabled && total_frames > 1 && isatty(STDERR_FILENO)), total_(total_frames),
-      start_(std::chrono::steady_clock::now()) {}
+    : active_(enabled && total_frames > 1 && isatty(STDERR_FILENO)), total_(total_frames) {}
 
 void Progress::frame_done() {
     ++done_;
     if (!active_)
         return;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double seconds = watch_.seconds();
     const double fps = seconds > 0 ? double(done_) / seconds : 0.0;
     const auto left = static_cast<uint64_t>(fps > 0 ? double(total_ - done_) / fps + 0.5 : 0.0);
     char line[96];

@@ -1,8 +1,9 @@
 // The progress line of a long `render --frames` or `batch`: done/total, frames per second and the
 // time left, redrawn in place on stderr. Only on a terminal, and never with --quiet.
 #pragma once
-#include <chrono>
 #include <cstdint>
+
+#include "base/stopwatch.h"
 
 namespace app {
 
@@ -22,7 +23,7 @@ private:
     bool active_;
     uint64_t total_;
     uint64_t done_ = 0;
-    std::chrono::steady_clock::time_point start_;
+    base::Stopwatch watch_;
 };
 
 } // namespace app

@@ -1,7 +1,6 @@
 #include "render/gpu_model.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <set>
 #include <span>
@@ -11,6 +10,7 @@
 #include "scene/import/mipmaps.h"
 #include "vk/check.h"
 #include "vk/descriptors.h"
+#include "base/stopwatch.h"
 
 namespace render {
 namespace {
@@ -85,13 +85,12 @@ void pack_normal_with_metallic_roughness(uint8_t* out, const uint8_t* normal, co
 GpuModel::GpuModel(const vk::Context& context, scene::Model& model, VkDescriptorSetLayout material_layout,
                    std::optional<float> shininess_override, UploadTimings* timings)
     : context_(context) {
-    auto start = std::chrono::steady_clock::now();
+    base::Stopwatch watch;
     upload_geometry(model);
     upload_images(model, timings ? &timings->images : nullptr);
     create_material_sets(model, material_layout, shininess_override);
     if (timings)
-        timings->upload_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        timings->upload_ms = watch.ms();
 }
 
 void GpuModel::upload_geometry(const scene::Model& model) {

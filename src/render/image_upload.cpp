@@ -1,12 +1,12 @@
 #include "render/image_upload.h"
 
 #include <algorithm>
-#include <chrono>
 #include <vector>
 
 #include "base/cpu_time.h"
 #include "base/heap.h"
 #include "scene/import/mipmaps.h"
+#include "base/stopwatch.h"
 
 namespace render {
 namespace {
@@ -15,12 +15,12 @@ namespace {
 class SplitTimer {
 public:
     SplitTimer(double* wall_ms, double* cpu_ms)
-        : wall_ms_(wall_ms), cpu_ms_(cpu_ms), wall_start_(std::chrono::steady_clock::now()),
+        : wall_ms_(wall_ms), cpu_ms_(cpu_ms),
           cpu_start_(wall_ms ? base::cpu_ms(CLOCK_PROCESS_CPUTIME_ID) : 0) {}
     ~SplitTimer() {
         if (!wall_ms_)
             return;
-        *wall_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start_).count();
+        *wall_ms_ += wall_.ms();
         *cpu_ms_ += base::cpu_ms(CLOCK_PROCESS_CPUTIME_ID) - cpu_start_;
     }
     SplitTimer(const SplitTimer&) = delete;
@@ -29,7 +29,7 @@ public:
 private:
     double* wall_ms_;
     double* cpu_ms_;
-    std::chrono::steady_clock::time_point wall_start_;
+    base::Stopwatch wall_;
     double cpu_start_;
 };
 

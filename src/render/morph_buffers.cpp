@@ -1,7 +1,7 @@
 #include "render/morph_buffers.h"
+#include "base/stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 
 namespace render {
 
@@ -32,7 +32,7 @@ std::span<const VertexSource> MorphBuffers::update(uint32_t slot_index, std::spa
     last_blend_ms_ = 0;
     if (slot.blended && std::equal(weights.begin(), weights.end(), slot.weights.begin(), slot.weights.end()))
         return slot.sources;
-    const auto start = std::chrono::steady_clock::now();
+    const base::Stopwatch watch;
     auto* out = static_cast<scene::Vertex*>(slot.buffer.mapped());
     for (const MorphedDraw& draw : draws_) {
         const scene::Primitive& primitive = model_.primitives[draw.primitive];
@@ -42,7 +42,7 @@ std::span<const VertexSource> MorphBuffers::update(uint32_t slot_index, std::spa
     }
     slot.weights.assign(weights.begin(), weights.end());
     slot.blended = true;
-    last_blend_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    last_blend_ms_ = watch.ms();
     return slot.sources;
 }
 

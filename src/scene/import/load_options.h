@@ -17,7 +17,8 @@ struct LoadOptions {
     LoadLimits limits;
 };
 
-// Milliseconds spent in each stage, for `vkphong bench`.
+// Milliseconds spent in each stage, for `vkphong bench`; a loader given one fills it when the load
+// succeeds.
 struct LoadTimings {
     double parse_ms = 0;
     double mesh_decode_ms = 0; // compressed geometry (KHR_draco_mesh_compression)

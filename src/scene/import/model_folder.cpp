@@ -8,6 +8,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/input_error.h"
+
 namespace scene::import {
 
 namespace {
@@ -98,7 +100,8 @@ bool read_exactly(int fd, uint8_t* data, uint64_t size) {
     return true;
 }
 
-// read_file, with the opened file checked to lie in `folder` (empty: anywhere).
+// The whole file at `path`, with the opened file checked to lie in `folder` (empty: anywhere); nullopt
+// when it cannot be opened or is not a regular file. Throws when it holds more than max_bytes.
 std::optional<std::vector<uint8_t>> read_inside(const Context& ctx, const std::string& where,
                                                 const std::filesystem::path& path, uint64_t max_bytes,
                                                 const std::filesystem::path& folder) {
@@ -124,9 +127,15 @@ std::optional<std::vector<uint8_t>> read_inside(const Context& ctx, const std::s
 
 } // namespace
 
-std::optional<std::vector<uint8_t>> read_file(const Context& ctx, const std::string& where,
-                                              const std::filesystem::path& path, uint64_t max_bytes) {
-    return read_inside(ctx, where, path, max_bytes, {});
+ModelFile open_model_file(const std::filesystem::path& path, uint64_t max_bytes) {
+    ModelFile model;
+    model.ctx.file_name = path.filename().string();
+    std::optional<std::vector<uint8_t>> bytes = read_inside(model.ctx, "file", path, max_bytes, {});
+    if (!bytes) {
+        throw base::InputError(model.ctx.file_name + ": cannot open the file");
+    }
+    model.bytes = std::move(*bytes);
+    return model;
 }
 
 ModelFolder::ModelFolder(std::filesystem::path dir, bool allow_external)

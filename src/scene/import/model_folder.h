@@ -11,11 +11,14 @@
 
 namespace scene::import {
 
-// The whole file, or nullopt when it cannot be opened or is not a regular file. Throws when it holds
-// more than max_bytes. For a file the user named (the model itself); the files a model names are
-// read through ModelFolder.
-std::optional<std::vector<uint8_t>> read_file(const Context& ctx, const std::string& where,
-                                              const std::filesystem::path& path, uint64_t max_bytes);
+// The model file the user named, as every loader starts from it: a Context named after it, and
+// its bytes. Throws "FILE: cannot open the file" when it cannot be opened or is not a regular
+// file, and when it holds more than max_bytes. The files a model names are read through ModelFolder.
+struct ModelFile {
+    Context ctx;
+    std::vector<uint8_t> bytes;
+};
+ModelFile open_model_file(const std::filesystem::path& path, uint64_t max_bytes);
 
 // The folder a model's own files (buffers, images, MTL files and their maps) must lie in, unless
 // allow_external. Every such file is found with resolve and read with read or read_prefix, which
@@ -32,8 +35,9 @@ public:
     // links resolved, so a model folder reached through a link works), unless allow_external.
     std::optional<std::filesystem::path> resolve(const std::string& decoded) const;
 
-    // read_file of a path resolve gave; throws "'NAME' points outside the model's folder (...)"
-    // when the opened file lies outside the folder.
+    // The whole file at a path resolve gave; nullopt when it cannot be opened or is not a regular
+    // file. Throws when it holds more than max_bytes, and "'NAME' points outside the model's
+    // folder (...)" when the opened file lies outside the folder.
     std::optional<std::vector<uint8_t>> read(const Context& ctx, const std::string& where,
                                              const std::filesystem::path& path, uint64_t max_bytes) const;
 

@@ -4,7 +4,6 @@
 // headers before pixels are allocated.
 #include "scene/import/gltf/loader.h"
 
-#include <chrono>
 
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
@@ -25,18 +24,13 @@
 #include "scene/import/gltf/source.h"
 #include "scene/json_nesting.h"
 #include "scene/import/model_folder.h"
+#include "base/stopwatch.h"
 
 namespace scene {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 constexpr int MAX_JSON_DEPTH = 64;
-
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // tinygltf must never decode: its stb would read bytes nobody has checked. The loader decodes
 // images itself after validating their sources (images.cpp).
@@ -123,32 +117,22 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
 } // namespace
 
 Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, LoadTimings* timings) {
-    LoadTimings local;
-    LoadTimings& t = timings != nullptr ? *timings : local;
-    t = LoadTimings{};
-    gltf::Context ctx;
-    ctx.file_name = file.filename().string();
-
-    auto start = Clock::now();
-    std::optional<std::vector<uint8_t>> bytes =
-        import::read_file(ctx, "file", file, options.limits.max_total_bytes);
-    if (!bytes) {
-        throw base::InputError(ctx.file_name + ": cannot open the file");
-    }
-    if (bytes->empty()) {
+    LoadTimings t;
+    base::Stopwatch stage;
+    import::ModelFile opened = import::open_model_file(file, options.limits.max_total_bytes);
+    gltf::Context& ctx = opened.ctx;
+    if (opened.bytes.empty()) {
         throw base::InputError(ctx.file_name + ": the file is empty");
     }
     import::ModelFolder folder = import::ModelFolder::of(file, options.allow_external_uris);
     SourceInfo source_info;
-    tinygltf::Model model = parse(ctx, *bytes, file, folder, options, source_info);
-    bytes.reset();
-    t.parse_ms = ms_since(start);
+    tinygltf::Model model = parse(ctx, opened.bytes, file, folder, options, source_info);
+    std::vector<uint8_t>().swap(opened.bytes); // the parsed model holds what it needs
+    t.parse_ms = stage.lap_ms();
 
-    start = Clock::now();
     gltf::decode_draco_primitives(ctx, model, options.limits.max_total_bytes);
-    t.mesh_decode_ms = ms_since(start);
+    t.mesh_decode_ms = stage.lap_ms();
 
-    start = Clock::now();
     Model out;
     out.path = file.string();
     out.source = std::move(source_info);
@@ -160,17 +144,19 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     gltf::build_morph_weights(model, out);
     gltf::build_animations(ctx, model, out);
     gltf::build_skins(ctx, model, options.limits, out);
-    t.validate_ms = ms_since(start) - t.tangents_ms;
+    t.validate_ms = stage.lap_ms() - t.tangents_ms;
 
-    start = Clock::now();
     uint64_t buffer_bytes = 0;
     for (const tinygltf::Buffer& buffer : model.buffers) {
         buffer_bytes += buffer.data.size();
     }
     gltf::decode_images(ctx, model, folder, options, buffer_bytes, out);
-    t.decode_ms = ms_since(start);
+    t.decode_ms = stage.lap_ms();
 
     out.warnings = std::move(ctx.warnings);
+    if (timings != nullptr) {
+        *timings = t;
+    }
     return out;
 }
 

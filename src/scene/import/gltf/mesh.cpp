@@ -1,6 +1,5 @@
 #include "scene/import/gltf/mesh.h"
 
-#include <chrono>
 #include <limits>
 #include <optional>
 
@@ -9,6 +8,7 @@
 #include "scene/import/gltf/skin.h"
 #include "scene/import/primitive_append.h"
 #include "scene/import/tangents.h"
+#include "base/stopwatch.h"
 
 namespace scene::gltf {
 
@@ -169,11 +169,10 @@ public:
                       });
             out.tangents_from_file = true;
         } else if (material.normal.valid()) {
-            auto start = std::chrono::steady_clock::now();
+            base::Stopwatch watch;
             import::generate_tangents(vertices, indices, material.normal.texcoord,
                                       material.normal.transform_row0, material.normal.transform_row1);
-            tangents_ms +=
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            tangents_ms += watch.ms();
             out.tangents_generated = true;
         }
         import::make_tangents_usable(vertices);

@@ -3,7 +3,6 @@
 // materials, meshes and images.
 #include "scene/import/obj/loader.h"
 
-#include <chrono>
 #include <sstream>
 
 #include <tiny_obj_loader.h>
@@ -13,16 +12,11 @@
 #include "scene/import/obj/material.h"
 #include "scene/import/obj/mesh.h"
 #include "scene/import/obj/scan.h"
+#include "base/stopwatch.h"
 
 namespace scene {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Each non-empty line of a tinyobjloader message.
 std::vector<std::string> message_lines(const std::string& text) {
@@ -115,20 +109,12 @@ std::vector<std::optional<import::EncodedImage>> fetch_images(import::Context& c
 } // namespace
 
 Model load_obj(const std::filesystem::path& file, const LoadOptions& options, LoadTimings* timings) {
-    LoadTimings local;
-    LoadTimings& t = timings != nullptr ? *timings : local;
-    t = LoadTimings{};
-    import::Context ctx;
-    ctx.file_name = file.filename().string();
-
-    auto start = Clock::now();
-    std::optional<std::vector<uint8_t>> bytes =
-        import::read_file(ctx, "file", file, options.limits.max_total_bytes);
-    if (!bytes) {
-        throw base::InputError(ctx.file_name + ": cannot open the file");
-    }
-    std::string text(bytes->begin(), bytes->end());
-    bytes.reset();
+    LoadTimings t;
+    base::Stopwatch stage;
+    import::ModelFile opened = import::open_model_file(file, options.limits.max_total_bytes);
+    import::Context& ctx = opened.ctx;
+    std::string text(opened.bytes.begin(), opened.bytes.end());
+    std::vector<uint8_t>().swap(opened.bytes);
     obj::ObjSummary summary = obj::scan_obj(ctx, text, options.limits);
 
     import::ModelFolder folder = import::ModelFolder::of(file, options.allow_external_uris);
@@ -148,9 +134,8 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     for (const std::string& line : message_lines(warn + err)) {
         ctx.warnings.push_back(ctx.file_name + ": " + line);
     }
-    t.parse_ms = ms_since(start);
+    t.parse_ms = stage.lap_ms();
 
-    start = Clock::now();
     Model out;
     out.path = file.string();
     out.source.format = "OBJ";
@@ -159,15 +144,17 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     if (summary.lines_or_points) {
         ctx.warnings.push_back(ctx.file_name + ": l and p statements are not drawn (only faces are)");
     }
-    t.validate_ms = ms_since(start) - t.tangents_ms;
+    t.validate_ms = stage.lap_ms() - t.tangents_ms;
 
-    start = Clock::now();
     std::vector<std::optional<import::EncodedImage>> encoded = fetch_images(ctx, sources, folder, options);
     uint64_t bytes_used = out.vertices.size() * sizeof(Vertex) + out.indices.size() * sizeof(uint32_t);
     import::decode_fetched_images(ctx, encoded, options, bytes_used, out);
-    t.decode_ms = ms_since(start);
+    t.decode_ms = stage.lap_ms();
 
     out.warnings = std::move(ctx.warnings);
+    if (timings != nullptr) {
+        *timings = t;
+    }
     return out;
 }
 

@@ -1,12 +1,12 @@
 #include "scene/import/obj/mesh.h"
 
-#include <chrono>
 #include <map>
 #include <optional>
 #include <unordered_map>
 
 #include "scene/import/primitive_append.h"
 #include "scene/import/tangents.h"
+#include "base/stopwatch.h"
 
 namespace scene::obj {
 
@@ -89,11 +89,10 @@ public:
             prim.mesh_name = shape.name;
             prim.material = part.material;
             if (material.normal.valid()) {
-                auto start = std::chrono::steady_clock::now();
+                base::Stopwatch watch;
                 import::generate_tangents(part.vertices, part.indices, material.normal.texcoord,
                                           material.normal.transform_row0, material.normal.transform_row1);
-                tangents_ms +=
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+                tangents_ms += watch.ms();
                 prim.tangents_generated = true;
             }
             import::make_tangents_usable(part.vertices);

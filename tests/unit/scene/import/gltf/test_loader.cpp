@@ -318,12 +318,16 @@ TEST_F(GltfLoader, ReadFileChecksTheOpenFile) {
         EXPECT_EQ(std::string(e.what()), "m.gltf: images[0].uri: 'swapped.png' points outside the model's "
                                          "folder (allow with --allow-external-uris)");
     }
-    EXPECT_TRUE(
-        scene::import::read_file(ctx, "images[0].uri", dir / "model" / "swapped.png", 1u << 30).has_value());
+    // A file the user names is read wherever it is.
+    EXPECT_FALSE(scene::import::open_model_file(dir / "model" / "swapped.png", 1u << 30).bytes.empty());
     // A FIFO is not a file to read: refused at once, without blocking on the open.
     ASSERT_EQ(::mkfifo((dir / "model" / "fifo.png").c_str(), 0600), 0);
-    EXPECT_FALSE(
-        scene::import::read_file(ctx, "images[0].uri", dir / "model" / "fifo.png", 1u << 30).has_value());
+    try {
+        scene::import::open_model_file(dir / "model" / "fifo.png", 1u << 30);
+        FAIL() << "opened a FIFO";
+    } catch (const base::InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "fifo.png: cannot open the file");
+    }
 }
 
 TEST_F(GltfLoader, PercentEncodedAndRawSpaces) {
