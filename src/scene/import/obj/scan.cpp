@@ -203,6 +203,22 @@ uint64_t tag_bytes(const LineChecker& check, const std::vector<std::string_view>
     return 64 + values * BYTES_PER_TAG_VALUE;
 }
 
+// Calls statement(words, check) for each line of `text` that has a word, the statement's keyword
+// first; `check` reports problems at that line's number.
+template <class Statement> void for_each_statement(const import::Context& ctx, std::string_view text,
+                                                   Statement&& statement) {
+    Lines lines(text);
+    LineChecker check(ctx, lines);
+    std::string_view line;
+    std::vector<std::string_view> w;
+    while (lines.next(line)) {
+        split_words(line, w);
+        if (!w.empty()) {
+            statement(w, check);
+        }
+    }
+}
+
 } // namespace
 
 ObjSummary scan_obj(const import::Context& ctx, std::string_view text, const LoadLimits& limits) {
@@ -211,15 +227,7 @@ ObjSummary scan_obj(const import::Context& ctx, std::string_view text, const Loa
     ObjSummary summary;
     uint64_t bytes = 0;
     uint64_t tags = 0; // bytes of the tags so far, which each later shape copies
-    Lines lines(text);
-    LineChecker check(ctx, lines);
-    std::string_view line;
-    std::vector<std::string_view> w;
-    while (lines.next(line)) {
-        split_words(line, w);
-        if (w.empty()) {
-            continue;
-        }
+    for_each_statement(ctx, text, [&](const std::vector<std::string_view>& w, const LineChecker& check) {
         std::string_view key = w[0];
         if (key == "v") {
             check.numbers(w, 3, 3);
@@ -266,7 +274,7 @@ ObjSummary scan_obj(const import::Context& ctx, std::string_view text, const Loa
             check.fail("the model needs more than the limit of " + std::to_string(limits.max_total_bytes) +
                        " bytes by here");
         }
-    }
+    });
     return summary;
 }
 
@@ -276,15 +284,7 @@ std::vector<MtlStatements> scan_mtl(const import::Context& ctx, std::string_view
     // statements before any `newmtl` describe.
     std::vector<MtlStatements> out(1);
     bool named = false;
-    Lines lines(text);
-    LineChecker check(ctx, lines);
-    std::string_view line;
-    std::vector<std::string_view> w;
-    while (lines.next(line)) {
-        split_words(line, w);
-        if (w.empty()) {
-            continue;
-        }
+    for_each_statement(ctx, text, [&](const std::vector<std::string_view>& w, const LineChecker& check) {
         std::string_view key = w[0];
         if (key == "newmtl" && w.size() > 1) {
             if (named) {
@@ -306,7 +306,7 @@ std::vector<MtlStatements> scan_mtl(const import::Context& ctx, std::string_view
             check.numbers(w, 1, 1);
             out.back().ns |= key == "Ns";
         }
-    }
+    });
     return out;
 }
 
