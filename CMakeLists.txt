@@ -49,7 +49,7 @@ find_package(draco REQUIRED)
 find_package(meshoptimizer REQUIRED)
 find_package(tinyobjloader REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
-# Texture decoding (issue 19): JPEG through libjpeg-turbo, PNG through libspng.
+# Texture decoding: JPEG through libjpeg-turbo, PNG through libspng.
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 # The viewer's panel: Dear ImGui 1.86 and its GLFW backend, as Debian's libimgui-dev builds them.
@@ -164,7 +164,7 @@ vkphong_warnings(vkphong)
 install(TARGETS vkphong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vkphong/assets)
 
-# --- Fuzzing (issue 8): libFuzzer targets in fuzz/, clang only; tools/fuzz.sh builds and runs them.
+# --- Fuzzing: libFuzzer targets in fuzz/, clang only; tools/fuzz.sh builds and runs them.
 option(VKPHONG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 if(VKPHONG_FUZZ)
   add_subdirectory(fuzz)

@@ -1,4 +1,4 @@
-// libFuzzer target: the scene file parser (JSON v1 of shared/DESIGN.md).
+// libFuzzer target: the scene file parser (JSON version 1, docs/scene-file.md).
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -81,7 +81,7 @@ struct Surface {
     float shininess;
 };
 
-// One light's ambient + diffuse + specular, before attenuation (shared/DESIGN.md, shading definition).
+// One light's ambient + diffuse + specular, before attenuation (docs/lighting.md).
 vec3 phong(Surface s, vec3 l, vec3 ambient, vec3 diffuse, vec3 specular, float cone) {
     float n_dot_l = max(dot(s.n, l), 0.0);
     float spec;

@@ -69,9 +69,8 @@ function(vkphong_unit_tests layer)
   endif()
   # In sanitizer builds every layer's tests but app's check for leaks; those that load a Vulkan
   # driver with the driver preloaded (above). gtest_discover_tests hands its PROPERTIES on as one
-  # flat list, so an ENVIRONMENT of more than one variable loses all but the first (which kept
-  # leak checking off here until issue 12): the variables are set by running each test through
-  # `cmake -E env` instead.
+  # flat list, so an ENVIRONMENT of more than one variable would lose all but the first: the
+  # variables are set by running each test through `cmake -E env` instead.
   if(VKPHONG_SANITIZE AND layer MATCHES "^(base|scene|image|interface)$")
     set_target_properties(${layer}_tests PROPERTIES
       CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;ASAN_OPTIONS=detect_leaks=1")

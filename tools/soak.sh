@@ -1,5 +1,5 @@
 #!/bin/sh
-# Soak runs (issue 18), by hand: long sequences and a long viewer session must keep memory flat.
+# Soak runs, by hand: long sequences and a long viewer session must keep memory flat.
 # Each run prints one line (peak memory after frame 100 and at the end, the growth, RSS) and fails
 # when the peak grew by 5 MiB or more, or the validation layer said anything. The suite runs short
 # versions of the same checks (tests/cmake/soak.cmake). Figures: BENCHMARKS.md.

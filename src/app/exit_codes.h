@@ -1,4 +1,4 @@
-// Exit codes of the command-line contract (shared/DESIGN.md).
+// Exit codes of the command-line contract (docs/command-line.md, Exit codes).
 #pragma once
 
 namespace app {

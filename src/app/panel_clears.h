@@ -1,4 +1,4 @@
-// Which of the panel's rectangles are cleared rather than shaded (issue 16). On lavapipe the panel
+// Which of the panel's rectangles are cleared rather than shaded. On lavapipe the panel
 // costs what its pixels cost, and most of them belong to a few opaque, untextured rectangles (the
 // window's background, the section headers, the graphs' frames). A vkCmdClearAttachments of those
 // is a fill; their triangles are then left out of the draw.

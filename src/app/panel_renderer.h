@@ -26,7 +26,7 @@ public:
     // Records the draw data over the frame in `image` (of `extent`, in COLOR_ATTACHMENT_OPTIMAL
     // after the frame's rendering and MSAA resolve), blended over what is there, in a rendering of
     // its own whose render area is only the panel's clip rectangles (draw_area): lavapipe then
-    // touches only the tiles under the panel, not the whole target (BENCHMARKS.md, issue 16). The
+    // touches only the tiles under the panel, not the whole target (BENCHMARKS.md, the panel). The
     // opaque rectangles plan_panel_clears picks are cleared at its start instead of drawn.
     // `slot` is the frame slot: its vertex buffers are reused only once the slot's previous frame
     // is done.

@@ -1,4 +1,4 @@
-// The scene options shared by render, view and bench (shared/DESIGN.md), and turning them into
+// The scene options shared by render, view and bench (docs/command-line.md), and turning them into
 // a loaded model plus the scene configuration they describe.
 #pragma once
 #include <atomic>

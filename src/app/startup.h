@@ -1,4 +1,4 @@
-// Start-up of the headless commands (issue 19): the Vulkan device is made on a thread of its own
+// Start-up of the headless commands: the Vulkan device is made on a thread of its own
 // while this thread parses the model and decodes its images, which need no device, and every
 // stage is logged with its wall-clock span and CPU time, so that `bench` and `-v` show the
 // overlap. DeviceStart alone serves a command that makes one device and then loads models.

@@ -2,7 +2,7 @@
 // in two steps so that callers check the size against their limits before any pixel memory
 // exists: the header, read by the library that is to decode the image, then the pixels as RGBA8,
 // decoded into memory the caller provides. JPEG goes through libjpeg-turbo and PNG through
-// libspng, both measured faster than stb_image on the corpus (BENCHMARKS.md, issue 19).
+// libspng, both measured faster than stb_image on the corpus (BENCHMARKS.md, Decode and load).
 #pragma once
 #include <cstdint>
 #include <optional>

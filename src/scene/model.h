@@ -77,7 +77,7 @@ struct TextureRef {
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
-// Which glTF material model the Phong inputs came from (DESIGN.md, "Where the three maps come from").
+// Which glTF material model the Phong inputs came from (docs/lighting.md, "From glTF materials to Phong inputs").
 enum class SpecularWorkflow {
     SpecularGlossiness, // KHR_materials_pbrSpecularGlossiness: specular map rgb = Ks, a = glossiness
     SpecularExtension,  // KHR_materials_specular: specular map rgb = Ks

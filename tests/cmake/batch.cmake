@@ -1,4 +1,4 @@
-# `vkphong batch`, sharding and `render -o -` (issue 15). Job files are in tests/data/batch/.
+# `vkphong batch`, sharding and `render -o -`. Job files are in tests/data/batch/.
 find_package(Python3 COMPONENTS Interpreter)
 set(BATCH_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/batch)
 set(BATCH_OUT ${CMAKE_CURRENT_BINARY_DIR}/batch)

@@ -43,7 +43,7 @@ vkphong_cli_failure(frames_without_pattern 2 "error: --output: with --frames 3 t
   ${VKPHONG_EXE} render --frames 3 -o ${CLI_OUT}/frames_without_pattern.png)
 vkphong_cli_failure(missing_model 2 "missing.gltf"
   ${VKPHONG_EXE} render ${CLI_OUT}/missing.gltf -o ${CLI_OUT}/missing_model.png)
-# The device is made while the model loads (issue 19); when both fail, the model's error is the one
+# The device is made while the model loads; when both fail, the model's error is the one
 # reported, as when the load came first.
 vkphong_cli_failure(missing_model_and_device 2 "missing.gltf"
   ${VKPHONG_EXE} render ${CLI_OUT}/missing.gltf --device no-such-gpu -o ${CLI_OUT}/missing_model_and_device.png)

@@ -1,4 +1,4 @@
-# Resource limits and hostile arguments (issue 8): input that claims more than the loader allows
+# Resource limits and hostile arguments: input that claims more than the loader allows
 # (accessor count, image size, node count, nesting depth) and out-of-range command-line values
 # must each end in exit 2 with one error line, quickly, never a crash, a hang or a PNG.
 set(LIMITS_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/limits)
@@ -49,8 +49,7 @@ vkphong_model_limit_test(json_depth ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions
 vkphong_limit_test(png_header.diff "error: ${LIMITS_DATA}/huge_image.png: image too large (65536x65536"
   diff ${LIMITS_DATA}/huge_image.png ${CMAKE_CURRENT_SOURCE_DIR}/data/diff/reference.png)
 # The same PNG as a model's texture: libspng reads the header, and the size is over the loader's
-# max_image_pixels, so the model is refused before any pixel memory exists. (stb_image, before
-# issue 19, refused this header itself and the image became a neutral fallback with a warning.)
+# max_image_pixels, so the model is refused before any pixel memory exists.
 vkphong_model_limit_test(png_header.model ${LIMITS_DATA}/huge_image.gltf
   "error: huge_image.gltf: images[0]: 65536x65536 pixels exceed the limit of 268435456")
 

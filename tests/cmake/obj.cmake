@@ -1,4 +1,4 @@
-# OBJ models on the command line (issue 13): `info` as text and JSON, the one-line error for a bad
+# OBJ models on the command line: `info` as text and JSON, the one-line error for a bad
 # line, the warning and fallback for a missing map. Models from tests/data/obj_models/.
 set(OBJ_MODELS ${CMAKE_SOURCE_DIR}/tests/data/obj_models)
 

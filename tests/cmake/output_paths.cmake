@@ -1,4 +1,4 @@
-# Output paths that are not plain files, and signals during a sequence (issue 18; the rules are in
+# Output paths that are not plain files, and signals during a sequence (the rules are in
 # docs/command-line.md, "Output files"). The cases on their own, without vkphong, are
 # tests/unit/base/test_output_file.cpp.
 set(OUTPUT_PATHS_OUT ${CMAKE_CURRENT_BINARY_DIR}/output_paths)

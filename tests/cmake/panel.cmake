@@ -1,4 +1,4 @@
-# The viewer's panel (issue 16) under Xvfb: drawn only inside its rectangle; its edits saved as a
+# The viewer's panel under Xvfb: drawn only inside its rectangle; its edits saved as a
 # scene file that `render` draws as the viewer did; dropped files open (and a bad one keeps the model).
 add_executable(panel_rect_check ${CMAKE_CURRENT_SOURCE_DIR}/tools/panel_rect_check.cpp)
 target_link_libraries(panel_rect_check PRIVATE vkphong_image)

@@ -1,4 +1,4 @@
-# Short soaks (issue 18): a few hundred frames with VKPHONG_MEMORY_REPORT=1; the peak memory after
+# Short soaks: a few hundred frames with VKPHONG_MEMORY_REPORT=1; the peak memory after
 # the last frame may exceed that after frame 100 by less than 5 MiB (tests/tools/memory_growth.cmake).
 # Not timed. The long runs are tools/soak.sh (figures in BENCHMARKS.md).
 set(SOAK_OUT ${CMAKE_CURRENT_BINARY_DIR}/soak)

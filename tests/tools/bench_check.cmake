@@ -81,7 +81,7 @@ if(MODE STREQUAL "headless")
   foreach(field cold with_cache at_startup)
     expect_number(0 pipelines_ms ${field})
   endforeach()
-  # The start-up stages (issue 19): the device is made while the model loads.
+  # The start-up stages: the device is made while the model loads.
   foreach(stage load device session first_frame)
     foreach(field start end wall cpu)
       expect_number(0 stages ${stage} ${field})

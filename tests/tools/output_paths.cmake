@@ -1,4 +1,4 @@
-# vkphong render onto paths that are not plain files (issue 18), end to end:
+# vkphong render onto paths that are not plain files, end to end:
 #   CASE=devices  -o /dev/full: exit 2, one error line (ENOSPC); -o /dev/null: exit 0; both stay devices
 #   CASE=fifo     a FIFO with a reader gets exactly the PNG of the same render to a file; a reader
 #                 that quits after one byte makes it exit 2 with "Broken pipe"

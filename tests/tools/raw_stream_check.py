@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`vkphong render -o -` (issue 15): the raw RGBA stream on stdout must be the frames' pixels, in
+"""`vkphong render -o -`: the raw RGBA stream on stdout must be the frames' pixels, in
 order, exactly as the PNG frames of the same command hold them.
 
 usage: raw_stream_check.py VKPHONG WORK_DIR -- RENDER_ARGS..."""

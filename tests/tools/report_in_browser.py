@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The directory diff's HTML report in a real browser (issue 15): makes two folders of PNGs, runs
+"""The directory diff's HTML report in a real browser: makes two folders of PNGs, runs
 `vkphong diff EXPECTED ACTUAL --report --junit --json`, opens the report in headless Chromium with
 no network, and checks from the DOM Chromium built and from its screenshot that the failures come
 first with their three images loaded and the metrics shown, and the passes below as thumbnails.

@@ -1,4 +1,4 @@
-# Sharding (issue 15): every shard of a batch, or of a `render --frames` sequence, run as separate
+# Sharding: every shard of a batch, or of a `render --frames` sequence, run as separate
 # processes in parallel, each told its shard another way (--shard, a Kubernetes Indexed Job's
 # JOB_COMPLETION_INDEX, a Slurm array's SLURM_ARRAY_TASK_*). Their outputs together must be the
 # unsharded run's, file for file and byte for byte, with no file written by two shards.

@@ -13,7 +13,7 @@
 namespace scene {
 namespace {
 
-// The bounding radius the reference scene (SUMMARY.md) was built for: framing a model of this
+// The bounding radius the original program's scene was built for: framing a model of this
 // radius gives the light orbit of radius 2 (1.2 r) and a camera about 5 away, i.e. the original
 // program. A model of radius r is lit as that scene scaled by r / REFERENCE_RADIUS.
 constexpr float REFERENCE_RADIUS = 5.0f / 3.0f;

@@ -20,7 +20,7 @@ struct Orbit {
     float speed = 0.5f;
 };
 
-// The default scene's orbits (DESIGN.md's example); keys missing from a file's "orbit" take these.
+// The default scene's orbits (docs/scene-file.md's defaults); keys missing from a file's "orbit" take these.
 inline constexpr Orbit DEFAULT_CAMERA_ORBIT{5.0f, 1.0f, 0.5f};
 inline constexpr Orbit DEFAULT_LIGHT_ORBIT{2.0f, 1.0f, 1.0f};
 

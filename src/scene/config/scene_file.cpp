@@ -1,4 +1,4 @@
-// The scene file (JSON v1, shared/DESIGN.md): parsing and validation. Every problem becomes one
+// The scene file (JSON version 1, docs/scene-file.md): parsing and validation. Every problem becomes one
 // InputError line "FILE: key.path: problem" so the user can find and fix it.
 #include <algorithm>
 #include <cfloat>

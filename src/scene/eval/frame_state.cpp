@@ -9,7 +9,7 @@
 namespace scene {
 namespace {
 
-// Where an orbit is at time t (DESIGN.md): (sin(speed t) radius, height, cos(speed t) radius)
+// Where an orbit is at time t (docs/scene-file.md): (sin(speed t) radius, height, cos(speed t) radius)
 // from its centre, so at t = 0 it sits on the centre's +Z side.
 glm::vec3 orbit_position(const Orbit& orbit, const glm::vec3& center, float seconds) {
     const float angle = orbit.speed * seconds;

@@ -1,6 +1,6 @@
 // State shared by a loader's stages: the file name every message starts with, and the warnings
 // collected so far. Messages read "FILE: WHERE: problem", WHERE a JSON path or an OBJ line
-// (DESIGN.md, exit codes).
+// (docs/command-line.md, Exit codes).
 #pragma once
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the OBJ test models (issue 13) and the same geometry as glTF, next to this script.
+"""Writes the OBJ test models and the same geometry as glTF, next to this script.
 
 Run once; the outputs are committed, so CI needs neither this script nor Python. Standard library
 only (PNGs through zlib). The output is deterministic: running it again rewrites the same bytes.

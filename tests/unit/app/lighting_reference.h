@@ -1,4 +1,4 @@
-// The shading definition of shared/DESIGN.md re-derived on the CPU in double precision, plus the
+// The shading definition (docs/lighting.md) re-derived on the CPU in double precision, plus the
 // pixel-centre rays of a scene::CameraConfig: what test_lighting.cpp holds the shaders to. Written
 // from the definition, not from phong.frag, so that a slip in the shader cannot hide in both.
 #pragma once
@@ -36,7 +36,7 @@ struct SpotPose {
 };
 SpotPose spot_pose(const scene::SceneConfig& config);
 
-// seed/SUMMARY.md: clamp((theta - cos outer) / (cos inner - cos outer), 0, 1) with
+// the original's spot cone: clamp((theta - cos outer) / (cos inner - cos outer), 0, 1) with
 // theta = dot(L, -direction): 1 inside the inner cone, 0 outside the outer one.
 double spot_cone(const scene::SpotConfig& spot, const SpotPose& pose, glm::dvec3 point);
 

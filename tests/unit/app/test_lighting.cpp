@@ -1,4 +1,4 @@
-// Analytic pixel tests of the shading (shared/DESIGN.md, "Shading definition"): a hand-built glTF
+// Analytic pixel tests of the shading (docs/lighting.md): a hand-built glTF
 // quad with constant textures, one light at a time, rendered headless under the validation layer,
 // and every interior pixel compared with the value the definition gives for it.
 #include <algorithm>

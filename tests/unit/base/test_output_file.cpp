@@ -1,4 +1,4 @@
-// base::OutputFile by what the path is (issue 18): regular files and links to them are replaced
+// base::OutputFile by what the path is: regular files and links to them are replaced
 // atomically, devices and FIFOs are written in place, the rest is refused; nothing is left behind.
 #include <algorithm>
 #include <csignal>

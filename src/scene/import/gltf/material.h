@@ -1,5 +1,5 @@
 // glTF materials, textures, samplers and image records -> scene::Material / Texture / Image,
-// following DESIGN.md "Where the three maps come from". Pixels are decoded later (images.h).
+// as docs/lighting.md ("From glTF materials to Phong inputs") describes. Pixels are decoded later (images.h).
 #pragma once
 #include <tiny_gltf.h>
 

@@ -25,11 +25,11 @@ const std::string CORPUS_DIR = VKPHONG_CORPUS_DIR;
 // and its reason are here.
 const std::map<std::string, std::pair<std::string, std::string>> EXPECT_INSTEAD{
     {"valid/aleph_Box_glb/Box.glb",
-     {"load", "the manifest rejects it only for want of a Draco decoder; KHR_draco_mesh_compression is "
-              "decoded since issue 13"}},
+     {"load", "the manifest rejects it only for want of a Draco decoder, and vkphong decodes "
+              "KHR_draco_mesh_compression"}},
     {"valid/aleph_BoxTextured_glb/BoxTextured.glb",
-     {"load", "the manifest rejects it only for want of a Draco decoder; KHR_draco_mesh_compression is "
-              "decoded since issue 13"}},
+     {"load", "the manifest rejects it only for want of a Draco decoder, and vkphong decodes "
+              "KHR_draco_mesh_compression"}},
 };
 
 std::vector<CorpusCase> read_manifest() {

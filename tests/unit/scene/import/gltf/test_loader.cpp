@@ -253,7 +253,7 @@ TEST_F(GltfLoader, PathTraversalNeedsTheOption) {
     EXPECT_EQ(scene::load_gltf(write(doc, false), allow).vertices.size(), 3u);
 }
 
-// Containment by resolved path (issue 18): a link in the folder is followed before the check, so
+// Containment by resolved path: a link in the folder is followed before the check, so
 // one that leads out is refused like "../", and a model folder reached through a link works.
 constexpr const char* OUTSIDE_PNG = VKPHONG_SOURCE_DIR "/assets/default_scene/crate_diffuse.png";
 

@@ -1,4 +1,4 @@
-// OBJ + MTL input (issue 13): the mapping to scene::Model (UV flip, computed normals and smoothing
+// OBJ + MTL input: the mapping to scene::Model (UV flip, computed normals and smoothing
 // groups, MTL colours, -bm, d/Tr, maps and their fallbacks) and every refusal with its message.
 #include <fstream>
 
