@@ -104,7 +104,8 @@ void configure_heap() {
 void advise_huge_pages(void* data, size_t size) {
     if (size < HUGE_PAGE_BYTES || !huge_pages_on_request())
         return;
-    const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + HUGE_PAGE_BYTES - 1) & ~(HUGE_PAGE_BYTES - 1);
+    const uintptr_t begin =
+        (reinterpret_cast<uintptr_t>(data) + HUGE_PAGE_BYTES - 1) & ~(HUGE_PAGE_BYTES - 1);
     const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + size) & ~(HUGE_PAGE_BYTES - 1);
     if (begin < end)
         madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);

@@ -37,7 +37,8 @@ DrawList::DrawList(const scene::Model& model, const GpuModel& gpu_model) {
         // A morphed draw reads its blend from vertex 0 of its own buffer (vertexOffset 0), so its
         // skin vertices start at the primitive's own offset instead of at gl_VertexIndex's base.
         const int32_t skin_base = primitive.morph >= 0 ? primitive.vertex_offset : 0;
-        PreparedDraw prepared{skinned ? skin_push(model.rig.skins[size_t(draw.skin)], skin_base) : draw_push(draw.world),
+        PreparedDraw prepared{skinned ? skin_push(model.rig.skins[size_t(draw.skin)], skin_base)
+                                      : draw_push(draw.world),
                               draw.primitive,
                               primitive.material,
                               draw.node,
@@ -65,7 +66,8 @@ void DrawList::place(const scene::Pose& pose, const scene::Model& model) {
             const glm::mat4& world = pose.node_world[prepared.node];
             prepared.push = draw_push(world);
             prepared.mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
-            prepared.center = glm::vec3(world * glm::vec4(model.primitives[prepared.primitive].bounds.center(), 1.0f));
+            prepared.center =
+                glm::vec3(world * glm::vec4(model.primitives[prepared.primitive].bounds.center(), 1.0f));
         }
     }
 }
@@ -100,8 +102,8 @@ void DrawRecorder::draw(const PreparedDraw& prepared, VkPipeline pipeline, bool 
         bound_pipeline_ = pipeline;
     }
     if (prepared.material != bound_material_) {
-        vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, gpu::SET_MATERIAL, 1, &material.set,
-                                0, nullptr);
+        vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, gpu::SET_MATERIAL, 1,
+                                &material.set, 0, nullptr);
         bound_material_ = prepared.material;
     }
     const VertexSource& vertices = prepared.vertices;
@@ -117,7 +119,8 @@ void DrawRecorder::draw(const PreparedDraw& prepared, VkPipeline pipeline, bool 
     vkCmdPushConstants(cmd_, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(prepared.push), &prepared.push);
     const scene::Primitive& primitive = model_.primitives[prepared.primitive];
-    vkCmdDrawIndexed(cmd_, primitive.index_count, 1, primitive.first_index, vertices.vertex_offset, first_instance);
+    vkCmdDrawIndexed(cmd_, primitive.index_count, 1, primitive.first_index, vertices.vertex_offset,
+                     first_instance);
     ++stats_.draw_calls;
     stats_.triangles += primitive.index_count / 3;
 }
