@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <string>
 
 #include "app/commands.h"
 #include "app/viewer.h"
@@ -17,17 +18,23 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
     add_scene_options(*command, options->scene, false);
     command->add_option("--present-mode", options->present_mode, "fifo (default) | mailbox | immediate")
         ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));
-    command->add_option("--frames", options->frames, "quit after N presented frames")
-        ->check(CLI::Range(1u, 100000000u));
-    command->add_option("--screenshot", options->screenshot,
-                        "save the last presented frame (with --frames) as PNG");
     command
         ->add_option("--shader-dir", options->shader_dir,
                      "GLSL sources that Ctrl+R recompiles (shaders_glsl/)")
         ->check(CLI::ExistingDirectory);
+    command->add_option("--panel", options->panel, "show the panel at start: on (default) or off (G toggles it)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}));
+
+    // What scripts, tests and soaks drive the viewer with, apart from what a person uses.
+    const std::string automation = "Automation hooks (tests, soaks, screenshots)";
+    command->add_option("--frames", options->frames, "quit after N presented frames")
+        ->check(CLI::Range(1u, 100000000u))
+        ->group(automation);
     command
-        ->add_option("--resize-at", options->resize_at,
-                     "test hook FRAME:WxH: resize the window after that frame")
+        ->add_option("--screenshot", options->screenshot, "save the last presented frame (with --frames) as PNG")
+        ->group(automation);
+    command
+        ->add_option("--resize-at", options->resize_at, "FRAME:WxH: resize the window after that frame")
         ->check(CLI::Validator(
             [](std::string& text) {
                 uint32_t at = 0, w = 0, h = 0;
@@ -36,23 +43,30 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
                            ? std::string()
                            : std::string("expected FRAME:WxH, e.g. 3:800x600");
             },
-            "FRAME:WxH"));
-    command->add_option("--panel", options->panel, "show the panel at start: on (default) or off (G toggles it)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}));
-    command->add_option("--drop-at", options->drop_at,
-                        "test hook FRAME:PATH: open PATH after that frame as if it were dropped on the window");
-    command->add_option("--panel-edits-at", options->panel_edits_at,
-                        "test hook: after that frame, change lights and material through the panel's state");
-    command->add_option("--save-scene-at", options->save_scene_at,
-                        "test hook FRAME:PATH: the panel's Save scene to PATH after that frame");
-    command->add_option("--reload-shaders-at", options->reload_shaders_at,
-                        "test hook: Ctrl+R after that frame");
-    command->add_option("--iconify-at", options->iconify_at,
-                        "test hook: minimise after that frame, restore 0.5 s later");
+            "FRAME:WxH"))
+        ->group(automation);
+    command
+        ->add_option("--drop-at", options->drop_at,
+                     "FRAME:PATH: open PATH after that frame as if it were dropped on the window")
+        ->group(automation);
+    command
+        ->add_option("--panel-edits-at", options->panel_edits_at,
+                     "after that frame, change lights and material through the panel's state")
+        ->group(automation);
+    command
+        ->add_option("--save-scene-at", options->save_scene_at,
+                     "FRAME:PATH: the panel's Save scene to PATH after that frame")
+        ->group(automation);
+    command->add_option("--reload-shaders-at", options->reload_shaders_at, "Ctrl+R after that frame")
+        ->group(automation);
+    command
+        ->add_option("--iconify-at", options->iconify_at, "minimise after that frame, restore 0.5 s later")
+        ->group(automation);
     command
         ->add_option("--cycle-every", options->cycle_every,
-                     "soak hook: every N frames the next of resize, minimise, R, Ctrl+R and P")
-        ->check(CLI::Range(1u, 100000000u));
+                     "every N frames the next of resize, minimise, R, Ctrl+R and P (soaks)")
+        ->check(CLI::Range(1u, 100000000u))
+        ->group(automation);
     command->callback([&selected, options, command] {
         options->paused = command->count("--time") > 0; // --time freezes time; Space releases it
         selected = [options] { return run_viewer(*options); };
