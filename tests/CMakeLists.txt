@@ -31,6 +31,15 @@ endif()
 function(vkphong_left_out)
   set_property(GLOBAL APPEND PROPERTY VKPHONG_LEFT_OUT_TESTS ${ARGN})
 endfunction()
+# vkphong_needs_corpus(NAME...): command-line tests (names, or globs with *) that read the corpus:
+# labelled `corpus` with one, left out (vkphong_left_out) without.
+function(vkphong_needs_corpus)
+  if(VKPHONG_CORPUS_DIR)
+    set_property(GLOBAL APPEND PROPERTY VKPHONG_CORPUS_TESTS ${ARGN})
+  else()
+    vkphong_left_out(${ARGN})
+  endif()
+endfunction()
 
 # LeakSanitizer in a process that loads a Vulkan driver (sanitizer builds): lavapipe and the
 # validation layer are preloaded, so that the loader's dlclose at vkDestroyInstance does not turn
@@ -81,7 +90,8 @@ function(vkphong_unit_tests layer)
   # The tests count validation messages in-process and expect none; a message line in the output
   # fails the test as well, which also catches the kinds the counter leaves out.
   gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "${layer}."
-    PROPERTIES ENVIRONMENT VKPHONG_VALIDATION=1 FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
+    PROPERTIES LABELS unit ENVIRONMENT VKPHONG_VALIDATION=1
+               FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
 endfunction()
 vkphong_unit_tests(interface vkphong_scene)
 if(TARGET interface_tests)
@@ -116,6 +126,28 @@ endforeach()
 # check the output of the runs they make themselves, which CTest does not see).
 get_property(command_line_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${command_line_tests} PROPERTIES FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
+
+# CTest labels, one kind each (`ctest -L unit`, `tools/test.sh --quick`): unit (GoogleTest), golden,
+# fuzz, corpus_ext and corpus (reading ../shared's models), slow (the fault-injection sweeps and
+# the soaks) and cli for every other command-line, viewer and tool test.
+get_property(corpus_tests GLOBAL PROPERTY VKPHONG_CORPUS_TESTS)
+set(corpus_regex "")
+foreach(pattern ${corpus_tests})
+  string(REPLACE "." "[.]" pattern "${pattern}")
+  string(REPLACE "*" ".*" pattern "${pattern}")
+  list(APPEND corpus_regex "^${pattern}$")
+endforeach()
+string(JOIN "|" corpus_regex ${corpus_regex})
+foreach(test ${command_line_tests})
+  get_test_property(${test} LABELS labels)
+  if(test MATCHES "^(fault_injection|soak)[.]")
+    set_property(TEST ${test} APPEND PROPERTY LABELS slow)
+  elseif(corpus_regex AND test MATCHES "${corpus_regex}")
+    set_property(TEST ${test} APPEND PROPERTY LABELS corpus)
+  elseif(NOT labels)
+    set_property(TEST ${test} APPEND PROPERTY LABELS cli)
+  endif()
+endforeach()
 
 get_property(left_out GLOBAL PROPERTY VKPHONG_LEFT_OUT_TESTS)
 if(left_out)

@@ -4,9 +4,21 @@
 # build-asan/), then a deterministic run of every fuzz target (clang, build-fuzz/). Every build treats
 # warnings as errors.
 # VKPHONG_TEST_RELEASE_ONLY=1 skips the sanitizer and fuzz passes for a quick local run.
+#
+#   tools/test.sh --quick [CTEST_ARGS...]   the inner loop: the Release build, then its unit and
+#                                           command-line tests (labels unit and cli), not the slow
+#                                           sweeps and soaks, the golden, corpus or fuzz tests
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+quick=0
+if [[ ${1:-} == --quick ]]; then
+  quick=1
+  shift
+fi
 source "$root/tools/setup.sh"
+if ((quick)); then
+  cd "$root/build" && exec ctest --output-on-failure -j "$(nproc)" -L '^(unit|cli)$' "$@"
+fi
 (cd "$root/build" && ctest --output-on-failure -j "$(nproc)" "$@")
 
 if [[ "${VKPHONG_TEST_RELEASE_ONLY:-0}" != 1 ]]; then

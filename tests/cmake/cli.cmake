@@ -20,12 +20,11 @@ vkphong_cli_failure(no_such_device 4 "--device no-such-gpu: no usable device mat
   ${VKPHONG_EXE} render --device no-such-gpu -o ${CLI_OUT}/no_such_device.png)
 # Out of device memory (an artificial budget far below the helmet's textures) is a Vulkan failure:
 # exit 4 with a message, nothing written, and no object leaked (validation is on).
+vkphong_needs_corpus(cli.out_of_device_memory)
 if(VKPHONG_CORPUS_DIR)
   vkphong_cli_failure(out_of_device_memory 4 "out of device memory"
     ${VKPHONG_EXE} render --validation --memory-budget 32
     ${VKPHONG_CORPUS_DIR}/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf -o ${CLI_OUT}/out_of_device_memory.png)
-else()
-  vkphong_left_out(cli.out_of_device_memory)
 endif()
 vkphong_cli_failure(unknown_option 2 "error: The following argument was not expected: --bogus"
   ${VKPHONG_EXE} render --bogus -o ${CLI_OUT}/unknown_option.png)

@@ -22,8 +22,8 @@ foreach(row ${VKPHONG_COMPRESSED_MATCHES})
   list(GET fields 0 name)
   list(APPEND names compressed.${name})
 endforeach()
+vkphong_needs_corpus(${names}) # without a corpus, named in the one "No test corpus" line
 if(NOT VKPHONG_CORPUS_DIR)
-  vkphong_left_out(${names}) # named in the one "No test corpus" line
   return()
 endif()
 if(NOT VKPHONG_CORPUS_EXT_DIR)

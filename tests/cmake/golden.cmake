@@ -11,9 +11,11 @@ file(GLOB GOLDEN_DESCRIPTORS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene
 function(golden_test test_name descriptor mode)
   file(READ ${descriptor} json)
   string(JSON model ERROR_VARIABLE no_model GET "${json}" model)
-  if(NOT no_model AND model MATCHES "^\\.\\./shared/corpus/" AND NOT VKPHONG_CORPUS_DIR)
-    vkphong_left_out(${test_name})
-    return()
+  if(NOT no_model AND model MATCHES "^\\.\\./shared/corpus/")
+    vkphong_needs_corpus(${test_name})
+    if(NOT VKPHONG_CORPUS_DIR)
+      return()
+    endif()
   endif()
   add_test(NAME ${test_name}
            COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}

@@ -29,8 +29,8 @@ add_test(NAME info.animations_json
           "-DEXPECT_STDOUT_TEXT=\"animations\": [\n    {\n      \"channels\": 1,\n      \"duration\": 2.0,\n      \"interpolations\": [\n        \"CUBICSPLINE\"\n      ],\n      \"name\": \"slide\"\n    }\n  ],"
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} info --json ${INFO_ANIMATION}/translate_cubic.gltf)
 
+vkphong_needs_corpus(info.box_textured_* info.generated_tangents info.rejects_*)
 if(NOT VKPHONG_CORPUS_DIR)
-  vkphong_left_out(info.box_textured_* info.generated_tangents info.rejects_*)
   return()
 endif()
 set(INFO_CORPUS ${VKPHONG_CORPUS_DIR})

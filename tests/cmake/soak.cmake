@@ -14,13 +14,12 @@ endif()
 add_test(NAME soak.headless
   COMMAND ${CMAKE_COMMAND} -DNAME=soak.headless -DEXPECT_CODE=0 -DLIMIT_KIB=${SOAK_LIMIT} -P ${SOAK_CHECK}
           -- ${VKPHONG_EXE} render --validation --size 64x64 --frames 400 -o ${SOAK_OUT}/headless_%03d.png)
+vkphong_needs_corpus(soak.helmet)
 if(VKPHONG_CORPUS_DIR)
   add_test(NAME soak.helmet
     COMMAND ${CMAKE_COMMAND} -DNAME=soak.helmet -DEXPECT_CODE=0 -DLIMIT_KIB=${SOAK_LIMIT} -P ${SOAK_CHECK}
             -- ${VKPHONG_EXE} render --validation --size 640x360 --frames 200 -o ${SOAK_OUT}/helmet_%03d.png
                ${VKPHONG_CORPUS_DIR}/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf)
-else()
-  vkphong_left_out(soak.helmet)
 endif()
 # Every 10 frames the next of resize, minimise, scene reload (R), shader reload (Ctrl+R) and a
 # screenshot (P, into the working folder): six rounds of the cycle.
