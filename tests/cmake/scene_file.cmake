@@ -16,7 +16,7 @@ function(vkphong_bad_scene_test name message)
 endfunction()
 
 vkphong_bad_scene_test(unknown_key "camra: unknown key")
-vkphong_bad_scene_test(wrong_type "points[1].linear: expected a number")
+vkphong_bad_scene_test(wrong_type "points[1].linear: expected a number, got string")
 # nlohmann reports where it stopped: the end of the key that follows the missing comma.
 vkphong_bad_scene_test(invalid_json "invalid JSON at line 4, column 15")
 vkphong_bad_scene_test(bad_version "version: must be 1")

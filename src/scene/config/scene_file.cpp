@@ -17,6 +17,7 @@
 #include "base/input_error.h"
 #include "interface.h"
 #include "scene/json_nesting.h"
+#include "scene/json_place.h"
 #include "scene/config/scene_config.h"
 
 namespace scene {
@@ -31,39 +32,14 @@ constexpr int MAX_NESTING = 64;
 // A scene file is a few hundred bytes; anything this large is a mistake, not a scene.
 constexpr std::uintmax_t MAX_FILE_BYTES = 16u << 20;
 
-// Where a value sits in the file, so every message names the file and the key path.
-class Location {
-public:
-    Location(const std::string& file, std::string path) : file_(&file), path_(std::move(path)) {}
-
-    Location key(std::string_view key) const {
-        return {*file_, path_.empty() ? std::string(key) : path_ + "." + std::string(key)};
-    }
-    Location index(size_t i) const { return {*file_, path_ + "[" + std::to_string(i) + "]"}; }
-
-    [[noreturn]] void fail(std::string_view problem) const {
-        throw base::InputError(*file_ + ": " + (path_.empty() ? "" : path_ + ": ") + std::string(problem));
-    }
-    void require(bool ok, std::string_view problem) const {
-        if (!ok) {
-            fail(problem);
-        }
-    }
-
-private:
-    const std::string* file_;
-    std::string path_;
-};
-
 // The typed readers: one overload per C++ type a scene key maps to.
-void parse(const json& value, const Location& at, float& out) {
-    at.require(value.is_number(), "expected a number");
-    const double number = value.get<double>();
+void parse(const json& value, const JsonPlace& at, float& out) {
+    const double number = at.number(value);
     at.require(std::abs(number) <= FLT_MAX, "number out of range");
     out = static_cast<float>(number);
 }
 
-void parse(const json& value, const Location& at, glm::vec3& out) {
+void parse(const json& value, const JsonPlace& at, glm::vec3& out) {
     at.require(value.is_array() && value.size() == 3, "expected an array of 3 numbers");
     for (size_t i = 0; i < 3; ++i) {
         at.require(value[i].is_number(), "expected an array of 3 numbers");
@@ -71,45 +47,39 @@ void parse(const json& value, const Location& at, glm::vec3& out) {
     }
 }
 
-void parse(const json& value, const Location& at, bool& out) {
-    at.require(value.is_boolean(), "expected a boolean");
-    out = value.get<bool>();
+void parse(const json& value, const JsonPlace& at, bool& out) {
+    out = at.boolean(value);
 }
 
-void parse(const json& value, const Location& at, std::string& out) {
-    at.require(value.is_string(), "expected a string");
-    out = value.get<std::string>();
+void parse(const json& value, const JsonPlace& at, std::string& out) {
+    out = at.string(value);
 }
 
 // Checks applied to a value once read; each reports at the value's own location.
 struct NoCheck {
-    void operator()(const auto&, const Location&) const {}
+    void operator()(const auto&, const JsonPlace&) const {}
 };
-void positive(float value, const Location& at) {
+void positive(float value, const JsonPlace& at) {
     at.require(value > 0.0f, "must be > 0");
 }
-void non_negative(float value, const Location& at) {
+void non_negative(float value, const JsonPlace& at) {
     at.require(value >= 0.0f, "must be >= 0");
 }
-void colour(const glm::vec3& value, const Location& at) {
+void colour(const glm::vec3& value, const JsonPlace& at) {
     for (glm::length_t i = 0; i < 3; ++i) {
         at.index(static_cast<size_t>(i)).require(value[i] >= 0.0f, "must be >= 0");
     }
 }
-void non_zero(const glm::vec3& value, const Location& at) {
+void non_zero(const glm::vec3& value, const JsonPlace& at) {
     at.require(value != glm::vec3(0.0f), "must not be zero");
 }
 
 // One JSON object: rejects keys outside `keys` up front, then reads the optional members.
 class ObjectReader {
 public:
-    ObjectReader(const json& value, Location at, std::initializer_list<std::string_view> keys)
+    ObjectReader(const json& value, JsonPlace at, std::initializer_list<std::string_view> keys)
         : value_(value), at_(std::move(at)) {
-        at_.require(value.is_object(), "expected an object");
-        for (const auto& member : value.items()) {
-            const bool known = std::find(keys.begin(), keys.end(), member.key()) != keys.end();
-            at_.key(member.key()).require(known, "unknown key");
-        }
+        at_.known_keys(at_.object(value), keys);
     }
 
     const json* find(std::string_view key) const {
@@ -117,8 +87,8 @@ public:
         return it == value_.end() ? nullptr : &*it;
     }
     bool has(std::string_view key) const { return find(key) != nullptr; }
-    Location at(std::string_view key) const { return at_.key(key); }
-    const Location& location() const { return at_; }
+    JsonPlace at(std::string_view key) const { return at_.key(key); }
+    const JsonPlace& location() const { return at_; }
 
     // Reads `key` into `out` when present (else `out` keeps its default) and checks it.
     template <class T, class Check = NoCheck>
@@ -134,7 +104,7 @@ public:
 
 private:
     const json& value_;
-    Location at_;
+    JsonPlace at_;
 };
 
 // The "orbit" member of a camera or light; the keys it leaves out take `defaults`. A point light's
@@ -174,7 +144,7 @@ void require_ordered(const ObjectReader& object, std::string_view low, std::stri
     }
 }
 
-CameraConfig parse_camera(const json& value, const Location& at) {
+CameraConfig parse_camera(const json& value, const JsonPlace& at) {
     const ObjectReader object(value, at, {"position", "target", "fov_deg", "near", "far", "orbit"});
     CameraConfig camera;
     object.read("position", camera.position);
@@ -194,7 +164,7 @@ CameraConfig parse_camera(const json& value, const Location& at) {
     return camera;
 }
 
-DirectionalConfig parse_directional(const json& value, const Location& at) {
+DirectionalConfig parse_directional(const json& value, const JsonPlace& at) {
     const ObjectReader object(value, at, {"direction", "ambient", "diffuse", "specular"});
     DirectionalConfig light;
     object.read("direction", light.direction, non_zero);
@@ -204,7 +174,7 @@ DirectionalConfig parse_directional(const json& value, const Location& at) {
     return light;
 }
 
-PointConfig parse_point(const json& value, const Location& at) {
+PointConfig parse_point(const json& value, const JsonPlace& at) {
     const ObjectReader object(
         value, at,
         {"position", "ambient", "diffuse", "specular", "constant", "linear", "quadratic", "orbit"});
@@ -218,8 +188,8 @@ PointConfig parse_point(const json& value, const Location& at) {
     return light;
 }
 
-std::vector<PointConfig> parse_points(const json& value, const Location& at) {
-    at.require(value.is_array(), "expected an array");
+std::vector<PointConfig> parse_points(const json& value, const JsonPlace& at) {
+    at.array(value);
     at.require(value.size() <= gpu::MAX_POINT_LIGHTS,
                "at most " + std::to_string(gpu::MAX_POINT_LIGHTS) + " point lights");
     std::vector<PointConfig> points;
@@ -229,7 +199,7 @@ std::vector<PointConfig> parse_points(const json& value, const Location& at) {
     return points;
 }
 
-SpotConfig parse_spot(const json& value, const Location& at) {
+SpotConfig parse_spot(const json& value, const JsonPlace& at) {
     const ObjectReader object(value, at,
                               {"on", "follow_camera", "position", "direction", "ambient", "diffuse",
                                "specular", "constant", "linear", "quadratic", "cutoff_deg",
@@ -253,7 +223,7 @@ SpotConfig parse_spot(const json& value, const Location& at) {
     return light;
 }
 
-ShadowConfig parse_shadows(const json& value, const Location& at) {
+ShadowConfig parse_shadows(const json& value, const JsonPlace& at) {
     const ObjectReader object(value, at,
                               {"directional", "spot", "point", "map_size", "point_map_size", "filter_radius", "bias",
                                "normal_offset"});
@@ -330,7 +300,7 @@ json parse_json(const std::string& text, const std::string& name) {
 
 SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
     const json document = parse_json(text, name);
-    const ObjectReader root(document, Location(name, ""),
+    const ObjectReader root(document, JsonPlace(name, ""),
                             {"version", "model", "background", "camera", "directional", "points", "spot",
                              "material", "shading", "light_cubes", "light_cube_size", "shadows"});
     SceneConfig config = default_scene_config();

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "scene/import/gltf/meshopt.h"
+#include "scene/json_place.h"
 
 namespace scene::gltf {
 
@@ -136,7 +137,7 @@ public:
         for (size_t i = 0; i < a->size(); ++i) {
             std::string path = item(array_name, i);
             if (!(*a)[i].is_object()) {
-                fail(path, "expected an object");
+                fail(path, type_mismatch("an object", (*a)[i]));
             }
             visit((*a)[i], path);
         }
@@ -175,7 +176,7 @@ private:
             return nullptr;
         }
         if (!(v->*is)()) {
-            fail(join(path, key), std::string("expected ") + what + ", got " + v->type_name());
+            fail(join(path, key), type_mismatch(what, *v));
         }
         return v;
     }
@@ -307,7 +308,7 @@ void check_meshes(const Checker& c) {
             const json& prim = (*primitives)[p];
             std::string prim_path = path + "." + item("primitives", p);
             if (!prim.is_object()) {
-                c.fail(prim_path, "expected an object");
+                c.fail(prim_path, type_mismatch("an object", prim));
             }
             const json* attributes = c.object(prim, "attributes", prim_path, true);
             for (const auto& [name, accessor] : attributes->items()) {
@@ -391,7 +392,7 @@ void check_animations(const Checker& c) {
             const json& sampler = (*samplers)[s];
             std::string sp = path + "." + item("samplers", s);
             if (!sampler.is_object()) {
-                c.fail(sp, "expected an object");
+                c.fail(sp, type_mismatch("an object", sampler));
             }
             c.index(sampler, "input", sp, c.count("accessors"), "accessors", true);
             c.index(sampler, "output", sp, c.count("accessors"), "accessors", true);
@@ -410,7 +411,7 @@ void check_animations(const Checker& c) {
             const json& channel = (*channels)[i];
             std::string cp = path + "." + item("channels", i);
             if (!channel.is_object()) {
-                c.fail(cp, "expected an object");
+                c.fail(cp, type_mismatch("an object", channel));
             }
             c.index(channel, "sampler", cp, samplers->size(), "samplers", true);
             const json* target = c.object(channel, "target", cp, true);
@@ -520,7 +521,7 @@ void check_cameras_and_lights(const Checker& c, const json& doc) {
         const json& light = (*lights)[i];
         std::string path = lp + "." + item("lights", i);
         if (!light.is_object()) {
-            c.fail(path, "expected an object");
+            c.fail(path, type_mismatch("an object", light));
         }
         const std::string& type = c.string(light, "type", path, true)->get_ref<const std::string&>();
         if (type != "directional" && type != "point" && type != "spot") {

@@ -58,22 +58,22 @@ std::string seventeen_points() {
 
 TEST(SceneFile, EveryErrorHasItsExactMessage) {
     const std::vector<BadScene> cases = {
-        {"[]", "expected an object"},
+        {"[]", "expected an object, got array"},
         {"", "invalid JSON at line 1, column 1"},
         {R"({"a": 1,})", "invalid JSON at line 1, column 9"},
         {"{\n  \"version\": 1,\n  x\n}", "invalid JSON at line 3, column 3"},
         {R"({"version": 1e400})", "number out of range"},
         {R"({"versoin": 1})", "versoin: unknown key"},
         {R"({"version": 2})", "version: must be 1"},
-        {R"({"version": "1"})", "version: expected a number"},
-        {R"({"model": 3})", "model: expected a string"},
+        {R"({"version": "1"})", "version: expected a number, got string"},
+        {R"({"model": 3})", "model: expected a string, got number"},
         {R"({"model": ""})", "model: must not be empty"},
         {R"({"background": [0.1, 0.1]})", "background: expected an array of 3 numbers"},
         {R"({"background": [0.1, "a", 0.1]})", "background: expected an array of 3 numbers"},
         {R"({"background": 0.1})", "background: expected an array of 3 numbers"},
         {R"({"background": [0.1, -1, 0.1]})", "background[1]: must be >= 0"},
         {R"({"background": [1e39, 0, 0]})", "background[0]: number out of range"},
-        {R"({"camera": []})", "camera: expected an object"},
+        {R"({"camera": []})", "camera: expected an object, got array"},
         {R"({"camera": {"fov": 45}})", "camera.fov: unknown key"},
         {R"({"camera": {"fov_deg": 0}})", "camera.fov_deg: must be > 0 and < 180"},
         {R"({"camera": {"fov_deg": -5}})", "camera.fov_deg: must be > 0 and < 180"},
@@ -88,18 +88,18 @@ TEST(SceneFile, EveryErrorHasItsExactMessage) {
          "camera: position and target must differ"},
         {R"({"camera": {"target": [1, 2]}})", "camera.target: expected an array of 3 numbers"},
         {R"({"camera": {"orbit": {"radius": 0}}})", "camera.orbit.radius: must be > 0"},
-        {R"({"camera": {"orbit": {"speed": true}}})", "camera.orbit.speed: expected a number"},
+        {R"({"camera": {"orbit": {"speed": true}}})", "camera.orbit.speed: expected a number, got boolean"},
         {R"({"camera": {"orbit": {"spin": 1}}})", "camera.orbit.spin: unknown key"},
-        {R"({"camera": {"orbit": null}})", "camera.orbit: expected an object"},
-        {R"({"directional": 1})", "directional: expected an object"},
+        {R"({"camera": {"orbit": null}})", "camera.orbit: expected an object, got null"},
+        {R"({"directional": 1})", "directional: expected an object, got number"},
         {R"({"directional": {"direction": [0, 0, 0]}})", "directional.direction: must not be zero"},
         {R"({"directional": {"diffuse": [0, 0, -0.5]}})", "directional.diffuse[2]: must be >= 0"},
         {R"({"directional": {"ambient": [0, 0, 0, 0]}})",
          "directional.ambient: expected an array of 3 numbers"},
-        {R"({"points": {}})", "points: expected an array"},
-        {R"({"points": null})", "points: expected an array"},
-        {R"({"points": [{}, 3]})", "points[1]: expected an object"},
-        {R"({"points": [{}, {"linear": "x"}]})", "points[1].linear: expected a number"},
+        {R"({"points": {}})", "points: expected an array, got object"},
+        {R"({"points": null})", "points: expected an array, got null"},
+        {R"({"points": [{}, 3]})", "points[1]: expected an object, got number"},
+        {R"({"points": [{}, {"linear": "x"}]})", "points[1].linear: expected a number, got string"},
         {R"({"points": [{"quadratic": -1}]})", "points[0].quadratic: must be >= 0"},
         {R"({"points": [{"constant": 0, "linear": 0, "quadratic": 0}]})",
          "points[0]: constant, linear and quadratic must not all be 0"},
@@ -107,8 +107,8 @@ TEST(SceneFile, EveryErrorHasItsExactMessage) {
         {R"({"points": [{"colour": [1, 1, 1]}]})", "points[0].colour: unknown key"},
         {R"({"points": [{"specular": [1, 1, -1]}]})", "points[0].specular[2]: must be >= 0"},
         {seventeen_points(), "points: at most 16 point lights"},
-        {R"({"spot": {"on": 1}})", "spot.on: expected a boolean"},
-        {R"({"spot": {"follow_camera": "yes"}})", "spot.follow_camera: expected a boolean"},
+        {R"({"spot": {"on": 1}})", "spot.on: expected a boolean, got number"},
+        {R"({"spot": {"follow_camera": "yes"}})", "spot.follow_camera: expected a boolean, got string"},
         {R"({"spot": {"cutoff_deg": 20}})", "spot.cutoff_deg: must be <= outer_cutoff_deg"},
         {R"({"spot": {"outer_cutoff_deg": 10}})", "spot.outer_cutoff_deg: must be >= cutoff_deg"},
         {R"({"spot": {"cutoff_deg": 20, "outer_cutoff_deg": 18}})",
@@ -119,13 +119,13 @@ TEST(SceneFile, EveryErrorHasItsExactMessage) {
         {R"({"spot": {"direction": [0, 0, 0]}})", "spot.direction: must not be zero"},
         {R"({"spot": {"linear": -0.1}})", "spot.linear: must be >= 0"},
         {R"({"spot": {"size": 1}})", "spot.size: unknown key"},
-        {R"({"material": 32})", "material: expected an object"},
+        {R"({"material": 32})", "material: expected an object, got number"},
         {R"({"material": {"shininess": 0}})", "material.shininess: must be > 0"},
-        {R"({"material": {"shininess": "32"}})", "material.shininess: expected a number"},
+        {R"({"material": {"shininess": "32"}})", "material.shininess: expected a number, got string"},
         {R"({"material": {"roughness": 1}})", "material.roughness: unknown key"},
         {R"({"shading": "gouraud"})", "shading: expected phong or blinn"},
-        {R"({"shading": 1})", "shading: expected a string"},
-        {R"({"light_cubes": "no"})", "light_cubes: expected a boolean"},
+        {R"({"shading": 1})", "shading: expected a string, got number"},
+        {R"({"light_cubes": "no"})", "light_cubes: expected a boolean, got string"},
     };
     for (const BadScene& bad : cases) {
         EXPECT_EQ(error_of(bad.json), "scene.json: " + bad.message) << bad.json;
@@ -136,7 +136,7 @@ TEST(SceneFile, DeepNestingIsRejectedWithoutCrashing) {
     const std::string deep = std::string(100000, '[') + std::string(100000, ']');
     EXPECT_EQ(error_of(deep), "scene.json: nested deeper than 64 levels");
     // 64 levels pass the scan and reach the schema; brackets inside strings do not count.
-    EXPECT_EQ(error_of(std::string(64, '[') + std::string(64, ']')), "scene.json: expected an object");
+    EXPECT_EQ(error_of(std::string(64, '[') + std::string(64, ']')), "scene.json: expected an object, got array");
     EXPECT_EQ(error_of(R"({"model": ")" + std::string(100, '[') + R"(\"[", "x": 1})"),
               "scene.json: x: unknown key");
 }
@@ -285,7 +285,7 @@ TEST_F(SceneFileOnDisk, ModelIsRelativeToTheSceneFile) {
 TEST_F(SceneFileOnDisk, MessagesNameTheFileAsGiven) {
     const std::filesystem::path file = write(R"({"points": [{}, {"linear": "x"}]})");
     EXPECT_EQ(error_of_call([&] { parse_scene_file(file); }),
-              file.string() + ": points[1].linear: expected a number");
+              file.string() + ": points[1].linear: expected a number, got string");
     const std::filesystem::path missing = dir / "missing.json";
     EXPECT_EQ(error_of_call([&] { parse_scene_file(missing); }), missing.string() + ": cannot open file");
     EXPECT_EQ(error_of_call([&] { parse_scene_file(dir); }), dir.string() + ": cannot open file");
