@@ -306,6 +306,9 @@ error("sparse_count_zero", "accessors[0].sparse.count: must be at least 1")(
     lambda d: sparse(d, 0, d.view(ushorts(0, 1)), d.view(floats(0, 0, 0))))
 error("sparse_count_over_count", "accessors[0].sparse.count: 4 is not in 1..count")(
     lambda d: sparse(d, 4, d.view(ushorts(0, 1, 2, 3)), d.view(floats(*[0.0] * 12))))
+# Past 2^31: the count as written, not as a 32-bit int would hold it.
+error("sparse_count_past_int", "accessors[0].sparse.count: 2147483648 is not in 1..count")(
+    lambda d: sparse(d, 2147483648, d.view(ushorts(0, 1)), d.view(floats(0, 0, 0))))
 error("sparse_index_type", "accessors[0].sparse.indices.componentType: 5126 is not an unsigned integer type")(
     lambda d: sparse(d, 1, d.view(ushorts(0, 1)), d.view(floats(0, 0, 0)), index_type=FLOAT))
 error("sparse_indices_past_view", "accessors[0].sparse.indices: needs 4 bytes from byteOffset 2 of bufferView 2, which has 4")(

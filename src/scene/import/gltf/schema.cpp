@@ -351,7 +351,8 @@ void check_accessors(const Checker& c) {
             c.fail(path + ".componentType", std::to_string(component) + " is not a glTF component type");
         }
         c.boolean(acc, "normalized", path);
-        if (*c.uint(acc, "count", path, true) == 0) {
+        const uint64_t count = *c.uint(acc, "count", path, true);
+        if (count == 0) {
             c.fail(path + ".count", "must be at least 1");
         }
         const std::string& type = c.string(acc, "type", path, true)->get_ref<const std::string&>();
@@ -362,8 +363,13 @@ void check_accessors(const Checker& c) {
         c.numbers(acc, "max", path, 0);
         if (const json* sparse = c.object(acc, "sparse", path)) {
             std::string sp = path + ".sparse";
-            if (*c.uint(*sparse, "count", sp, true) == 0) {
+            // Checked here, on the number as written: tinygltf keeps it in an int.
+            const uint64_t sparse_count = *c.uint(*sparse, "count", sp, true);
+            if (sparse_count == 0) {
                 c.fail(sp + ".count", "must be at least 1");
+            }
+            if (sparse_count > count) {
+                c.fail(sp + ".count", std::to_string(sparse_count) + " is not in 1..count");
             }
             const json* indices = c.object(*sparse, "indices", sp, true);
             c.index(*indices, "bufferView", sp + ".indices", c.count("bufferViews"), "bufferViews", true);
