@@ -113,7 +113,16 @@ fuzz() {
     mkdir -p "$corpus_dir" "$build/artifacts/$run"
     # The seeds are read in place (-seed_inputs), never copied; rss_limit stays at libFuzzer's
     # 2 GB so that an input the loader lets allocate without bound shows up as a finding.
-    ${no_aslr:+setarch "$(uname -m)" -R} "$build/fuzz/fuzz_${target%%:*}" "$corpus_dir" -seed_inputs="$list" \
+    local launch=()
+    if [[ -n ${no_aslr:-} ]]; then
+        # A sandbox may forbid the personality flag; the run is then as deterministic as ASLR allows.
+        if setarch "$(uname -m)" -R true 2>/dev/null; then
+            launch=(setarch "$(uname -m)" -R)
+        else
+            echo "fuzz.sh: setarch -R is not permitted here; running with address randomisation" >&2
+        fi
+    fi
+    "${launch[@]}" "$build/fuzz/fuzz_${target%%:*}" "$corpus_dir" -seed_inputs="$list" \
         -artifact_prefix="$build/artifacts/$run/" -print_final_stats=1 $(dictionary "$target") "$@"
 }
 
