@@ -54,7 +54,7 @@ using OwnedSemaphore = Owned<VkSemaphore, vkDestroySemaphore>;
 using OwnedShaderModule = Owned<VkShaderModule, vkDestroyShaderModule>;
 using OwnedSwapchain = Owned<VkSwapchainKHR, vkDestroySwapchainKHR>;
 
-// Creation helpers for the handles whose create info is a formality.
+// Creation functions for the handles whose create info is a formality.
 OwnedFence create_fence(VkDevice device, VkFenceCreateFlags flags = 0);
 OwnedSemaphore create_semaphore(VkDevice device);
 OwnedCommandPool create_command_pool(VkDevice device, uint32_t queue_family, VkCommandPoolCreateFlags flags);
