@@ -1,9 +1,7 @@
 #include "app/frame_output.h"
 
-#include <cstdio>
+#include <cctype>
 #include <iostream>
-#include <regex>
-#include <vector>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -25,8 +23,35 @@ bool is_standard_output(const std::string& path) {
 
 FrameOutput::FrameOutput(std::string output, uint32_t frames, std::string option)
     : output_(std::move(output)), frames_(frames) {
-    static const std::regex one_conversion("([^%]|%%)*%0?[0-9]{0,2}d([^%]|%%)*");
-    if (frames_ > 1 && !is_stream() && !std::regex_match(output_, one_conversion))
+    if (frames_ == 1 || is_stream())
+        return;
+    // One pass over the pattern (its length is the user's): literal text with %% for a percent
+    // sign, and exactly one %d, %Nd or %0Nd with N at most two digits.
+    bool converted = false;
+    bool valid = true;
+    std::string* text = &prefix_;
+    for (size_t i = 0; i < output_.size() && valid; ++i) {
+        if (output_[i] != '%') {
+            *text += output_[i];
+            continue;
+        }
+        if (i + 1 < output_.size() && output_[i + 1] == '%') {
+            *text += '%';
+            ++i;
+            continue;
+        }
+        size_t j = i + 1;
+        zero_pad_ = j < output_.size() && output_[j] == '0';
+        j += zero_pad_ ? 1 : 0;
+        const size_t digits_start = j;
+        while (j < output_.size() && j - digits_start < 2 && std::isdigit(static_cast<unsigned char>(output_[j])))
+            width_ = width_ * 10 + size_t(output_[j++] - '0');
+        valid = j < output_.size() && output_[j] == 'd' && !converted;
+        converted = true;
+        text = &suffix_;
+        i = j;
+    }
+    if (!valid || !converted)
         throw base::InputError(option + ": with --frames " + std::to_string(frames_) +
                                " the path needs one %d-style frame number, e.g. out_%04d.png");
 }
@@ -34,9 +59,9 @@ FrameOutput::FrameOutput(std::string output, uint32_t frames, std::string option
 std::string FrameOutput::path(uint32_t index) const {
     if (frames_ == 1)
         return output_;
-    std::vector<char> buffer(output_.size() + 32);
-    std::snprintf(buffer.data(), buffer.size(), output_.c_str(), index);
-    return buffer.data();
+    const std::string number = std::to_string(index);
+    const std::string padding(width_ > number.size() ? width_ - number.size() : 0, zero_pad_ ? '0' : ' ');
+    return prefix_ + padding + number + suffix_;
 }
 
 void FrameOutput::write(uint32_t index, const image::Rgba8Image& frame, bool announce) {

@@ -2,6 +2,7 @@
 // %d pattern when there are several frames), or with "-" one raw RGBA stream on stdout (for
 // ffmpeg -f rawvideo -pixel_format rgba).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -29,6 +30,11 @@ public:
 private:
     std::string output_;
     uint32_t frames_;
+    // A sequence's pattern, parsed: the text around its one conversion and the conversion's width.
+    std::string prefix_;
+    std::string suffix_;
+    size_t width_ = 0;
+    bool zero_pad_ = false;
     std::optional<base::OutputFile> stream_;
 };
 

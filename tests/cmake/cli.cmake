@@ -123,6 +123,17 @@ add_test(NAME cli.frame_sequence
           -DEXPECT_NO_FILE=${CLI_OUT}/seq_03.png -P ${VKPHONG_EXPECT}
           -- ${VKPHONG_EXE} render --validation --size 64x36 --frames 3 --fps 10 -o ${CLI_OUT}/seq_%02d.png)
 
+# A wide conversion gives every digit (a name cut short would make every frame one file), and a pattern of
+# 15,000 characters is read without recursion: the name is then too long to write, exit 2.
+add_test(NAME cli.frame_sequence_wide
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_FILES=${CLI_OUT}/wide_0000000000000000000000000000000000000000.png;${CLI_OUT}/wide_0000000000000000000000000000000000000001.png"
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 16x16 --frames 2 -o ${CLI_OUT}/wide_%040d.png)
+string(REPEAT "a" 15000 long_name)
+add_test(NAME cli.frame_sequence_long_pattern
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_TEXT=0.png: cannot write file (File name too long)"
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 16x16 --frames 2 -o ${CLI_OUT}/${long_name}%d.png)
+
 # The installed executable finds the default scene from any working directory.
 add_test(NAME cli.install
   COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CLI_OUT}/prefix
