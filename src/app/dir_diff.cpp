@@ -7,12 +7,17 @@
 #include <iterator>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <thread>
+#include <utility>
+
+#include <sys/stat.h>
 
 #include "app/exit_codes.h"
 #include "base/input_error.h"
-#include "image/image_file.h"
 #include "base/stopwatch.h"
+#include "image/image_file.h"
 
 namespace app {
 namespace {
@@ -28,15 +33,34 @@ bool is_png_name(const fs::path& path) {
     return extension == ".png";
 }
 
-// Relative path (with '/') of every PNG under `root`, following links to folders.
+// The identity of the folder at `path` (links followed); nullopt when it cannot be read.
+std::optional<std::pair<dev_t, ino_t>> folder_identity(const fs::path& path) {
+    struct stat status {};
+    if (::stat(path.c_str(), &status) != 0)
+        return std::nullopt;
+    return std::pair(status.st_dev, status.st_ino);
+}
+
+// Relative path (with '/') of every PNG under `root`, following links to folders. Each folder is
+// entered once, by the first path that reaches it, so links back up the tree (a link to "." or
+// to a parent) cannot make the walk endless.
 std::vector<std::string> list_pngs(const fs::path& root) {
     std::error_code error;
     if (!fs::is_directory(root, error))
         throw base::InputError(root.string() + ": not a folder");
     std::vector<std::string> paths;
+    std::set<std::pair<dev_t, ino_t>> entered;
+    if (auto identity = folder_identity(root))
+        entered.insert(*identity);
     fs::recursive_directory_iterator it(root, fs::directory_options::follow_directory_symlink, error);
     for (; !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
-        if (it->is_regular_file(error) && is_png_name(it->path()))
+        if (it->is_directory(error)) {
+            const auto identity = folder_identity(it->path());
+            if (!identity || !entered.insert(*identity).second)
+                it.disable_recursion_pending();
+            continue;
+        }
+        if (!error && it->is_regular_file(error) && is_png_name(it->path()))
             paths.push_back(fs::relative(it->path(), root).generic_string());
     }
     if (error)

@@ -18,6 +18,18 @@ configure_file(${DIFF_FOLDER_SOURCES}/reference_rgb.png ${DIFF_FOLDERS}/same_b/o
 
 vkphong_diff_test(folders_identical_pass 0 "^1 images: 1 passed, 0 failed, 0 missing, 0 extra, 0 unreadable\nPASS\n$"
   ${DIFF_FOLDERS}/same_a ${DIFF_FOLDERS}/same_b)
+# Links back up the tree (two to ".", one to the parent) are followed into each folder once, so the
+# walk ends and every image is compared once.
+file(MAKE_DIRECTORY ${DIFF_FOLDERS}/loops/sub)
+configure_file(${DIFF_FOLDER_SOURCES}/reference.png ${DIFF_FOLDERS}/loops/one.png COPYONLY)
+foreach(link here again)
+  file(REMOVE ${DIFF_FOLDERS}/loops/${link})
+  file(CREATE_LINK . ${DIFF_FOLDERS}/loops/${link} SYMBOLIC)
+endforeach()
+file(REMOVE ${DIFF_FOLDERS}/loops/sub/up)
+file(CREATE_LINK .. ${DIFF_FOLDERS}/loops/sub/up SYMBOLIC)
+vkphong_diff_test(folders_links_back_up 0 "^1 images: 1 passed, 0 failed, 0 missing, 0 extra, 0 unreadable\nPASS\n$"
+  ${DIFF_FOLDERS}/loops ${DIFF_FOLDERS}/same_b)
 vkphong_diff_test(folders_list_each_failure 1
   "^MISSING gone.png: not in the actual folder\nEXTRA new.png: not in the expected folder\nFAIL sub/changed.png: max-channel: 10 > 0\n4 images: 1 passed, 1 failed, 1 missing, 1 extra, 0 unreadable\nFAIL\n$"
   ${DIFF_FOLDERS}/expected ${DIFF_FOLDERS}/actual)
