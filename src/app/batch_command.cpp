@@ -21,8 +21,8 @@
 #include "app/shard.h"
 #include "base/input_error.h"
 #include "base/stop_signal.h"
-#include "vk/check.h"
 #include "base/stopwatch.h"
+#include "vk/check.h"
 
 namespace app {
 namespace {

@@ -1,8 +1,8 @@
 #include "app/headless.h"
 
 
-#include "vk/check.h"
 #include "base/stopwatch.h"
+#include "vk/check.h"
 
 namespace app {
 

@@ -5,12 +5,12 @@
 #include <set>
 #include <span>
 
+#include "base/stopwatch.h"
 #include "interface.h"
 #include "render/image_upload.h"
 #include "scene/import/mipmaps.h"
 #include "vk/check.h"
 #include "vk/descriptors.h"
-#include "base/stopwatch.h"
 
 namespace render {
 namespace {

@@ -5,8 +5,8 @@
 
 #include "base/cpu_time.h"
 #include "base/heap.h"
-#include "scene/import/mipmaps.h"
 #include "base/stopwatch.h"
+#include "scene/import/mipmaps.h"
 
 namespace render {
 namespace {

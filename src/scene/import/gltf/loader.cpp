@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "base/stopwatch.h"
 #include "scene/import/gltf/accessor.h"
 #include "scene/import/gltf/animation.h"
 #include "scene/import/gltf/draco.h"
@@ -22,9 +23,8 @@
 #include "scene/import/gltf/schema.h"
 #include "scene/import/gltf/skin.h"
 #include "scene/import/gltf/source.h"
-#include "scene/json_nesting.h"
 #include "scene/import/model_folder.h"
-#include "base/stopwatch.h"
+#include "scene/json_nesting.h"
 
 namespace scene {
 

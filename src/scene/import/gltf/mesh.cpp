@@ -3,12 +3,12 @@
 #include <limits>
 #include <optional>
 
+#include "base/stopwatch.h"
 #include "scene/import/gltf/accessor.h"
 #include "scene/import/gltf/morph.h"
 #include "scene/import/gltf/skin.h"
 #include "scene/import/primitive_append.h"
 #include "scene/import/tangents.h"
-#include "base/stopwatch.h"
 
 namespace scene::gltf {
 

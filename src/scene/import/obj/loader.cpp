@@ -7,12 +7,12 @@
 
 #include <tiny_obj_loader.h>
 
+#include "base/stopwatch.h"
 #include "scene/import/image_decode.h"
 #include "scene/import/model_folder.h"
 #include "scene/import/obj/material.h"
 #include "scene/import/obj/mesh.h"
 #include "scene/import/obj/scan.h"
-#include "base/stopwatch.h"
 
 namespace scene {
 

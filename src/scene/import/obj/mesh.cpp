@@ -4,9 +4,9 @@
 #include <optional>
 #include <unordered_map>
 
+#include "base/stopwatch.h"
 #include "scene/import/primitive_append.h"
 #include "scene/import/tangents.h"
-#include "base/stopwatch.h"
 
 namespace scene::obj {
 
