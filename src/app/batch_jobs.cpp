@@ -2,15 +2,14 @@
 
 #include <bit>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/frame_output.h"
 #include "base/input_error.h"
+#include "base/input_file.h"
 #include "scene/json_place.h"
 
 namespace app {
@@ -20,6 +19,8 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 constexpr int BATCH_FILE_VERSION = 1;
+// A job file lists renders: a few kilobytes even for thousands of jobs.
+constexpr uint64_t MAX_FILE_BYTES = 16u << 20;
 
 // Where job paths are relative to: the job file's folder (models, scenes) and the output folder.
 struct Folders {
@@ -136,16 +137,18 @@ void read_fields(const json& object, const scene::JsonPlace& at, const Folders& 
 
 std::vector<BatchJob> parse_batch_file(const fs::path& path, const SceneOptions& base,
                                        const fs::path& output_dir) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw base::InputError(path.string() + ": cannot read file");
-    std::stringstream text;
-    text << in.rdbuf();
+    std::optional<base::InputFile> in = base::InputFile::open(path);
+    std::vector<uint8_t> bytes;
+    if (!in || in->size() > MAX_FILE_BYTES || !in->read_all(bytes))
+        throw base::InputError(path.string() + (in && in->size() > MAX_FILE_BYTES
+                                                    ? ": file too large for a job file (16 MiB at most)"
+                                                    : ": cannot read file"));
+    const std::string text(bytes.begin(), bytes.end());
     const Folders folders{path.parent_path(), output_dir};
     const scene::JsonPlace file(path.string());
     json root;
     try {
-        root = json::parse(text.str());
+        root = json::parse(text);
     } catch (const json::parse_error& e) {
         throw base::InputError(path.string() + ": not valid JSON (" + e.what() + ")");
     }

@@ -16,6 +16,7 @@
 #include <zlib.h>
 
 #include "base/input_error.h"
+#include "base/input_file.h"
 #include "base/output_file.h"
 #include "image/png_chunks.h"
 
@@ -146,12 +147,15 @@ void write_png(const std::filesystem::path& path, const Rgba8Image& image) {
 
 Rgba8Image read_png(const std::filesystem::path& path) {
     const std::string name = path.string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw base::InputError(name + ": cannot read file");
+    std::optional<base::InputFile> file = base::InputFile::open(path);
+    if (!file) {
+        throw base::InputError(name + ": cannot read file"); // missing, a folder, a FIFO or a device
     }
-    const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) {
+    if (file->size() > INT_MAX) { // stb takes an int length
+        throw base::InputError(name + ": corrupt PNG (file too large)");
+    }
+    std::vector<uint8_t> bytes;
+    if (!file->read_all(bytes)) {
         throw base::InputError(name + ": cannot read file");
     }
     if (!is_png(bytes)) {
@@ -168,9 +172,6 @@ Rgba8Image read_png(const std::filesystem::path& path) {
         throw base::InputError(name + ": image too large (" + std::to_string(header_width) + "x" +
                                std::to_string(header_height) + ", limit " + std::to_string(MAX_DIMENSION) +
                                "x" + std::to_string(MAX_DIMENSION) + ")");
-    }
-    if (bytes.size() > INT_MAX) { // stb takes an int length
-        throw base::InputError(name + ": corrupt PNG (file too large)");
     }
     if (!png_chunks_fit(bytes)) {
         throw base::InputError(name + ": corrupt PNG (a chunk runs past the end of the file)");

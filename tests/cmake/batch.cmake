@@ -43,6 +43,9 @@ vkphong_bad_batch_test(samples "samples.json: jobs[0].samples: must be 1, 2, 4 o
 # A value of the wrong type, and a file that is not an object, in the wording of every JSON input.
 vkphong_bad_batch_test(wrong_type "wrong_type.json: jobs[1].recompute_tangents: expected a boolean, got string")
 vkphong_bad_batch_test(not_an_object "not_an_object.json: expected an object, got array")
+add_test(NAME batch.device_job_file
+         COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_LINE=error: /dev/zero: cannot read file"
+                 -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} batch /dev/zero --output-dir ${BATCH_OUT}/bad)
 vkphong_bad_batch_test(same_output "same_output.json: jobs[1].output: the same as jobs[0]'s")
 vkphong_bad_batch_test(no_pattern
   "no_pattern.json: jobs[0].output: with --frames 2 the path needs one %d-style frame number, e.g. out_%04d.png")

@@ -43,6 +43,11 @@ vkphong_diff_test(truncated_png 2 "error: [^\n]*truncated.png: corrupt PNG \\("
   ${DIFF_DATA}/truncated.png ${DIFF_DATA}/reference.png)
 vkphong_diff_test(missing_file 2 "error: [^\n]*missing.png: cannot read file\n"
   ${DIFF_DATA}/reference.png ${DIFF_DATA}/missing.png)
+# Inputs that are not regular files are refused at the open (base::InputFile): a folder beside an
+# image, and a device that would read without end.
+vkphong_diff_test(folder_and_image 2 "^error: [^\n]*/data/diff: cannot read file\n$"
+  ${DIFF_DATA} ${DIFF_DATA}/reference.png)
+vkphong_diff_test(device_input 2 "^error: /dev/zero: cannot read file\n$" /dev/zero ${DIFF_DATA}/reference.png)
 
 # The heatmap is written even though the images differ, then compared with the expected one.
 vkphong_diff_test(heatmap_written 1 "FAIL: max-channel: 10 > 0\n"

@@ -4,9 +4,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <initializer_list>
-#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.h"
+#include "base/input_file.h"
 #include "interface.h"
 #include "scene/json_nesting.h"
 #include "scene/json_place.h"
@@ -343,18 +342,18 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
 
 SceneConfig parse_scene_file(const std::filesystem::path& file) {
     const std::string name = file.string();
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(file, error)) {
+    std::optional<base::InputFile> in = base::InputFile::open(file);
+    if (!in) {
         throw base::InputError(name + ": cannot open file");
     }
-    if (std::filesystem::file_size(file, error) > MAX_FILE_BYTES) {
+    if (in->size() > MAX_FILE_BYTES) {
         throw base::InputError(name + ": file too large for a scene file");
     }
-    std::ifstream in(file, std::ios::binary);
-    if (!in.is_open()) {
+    std::vector<uint8_t> bytes;
+    if (!in->read_all(bytes)) {
         throw base::InputError(name + ": cannot open file");
     }
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::string text(bytes.begin(), bytes.end());
     SceneConfig config = parse_scene_json(text, name);
     if (!config.model.empty()) {
         config.model = file.parent_path() / config.model; // an absolute model path stays as it is

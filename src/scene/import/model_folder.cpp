@@ -1,14 +1,12 @@
 #include "scene/import/model_folder.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <utility>
 
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include "base/input_error.h"
+#include "base/input_file.h"
 
 namespace scene::import {
 
@@ -19,24 +17,6 @@ bool lies_in(const std::filesystem::path& file, const std::filesystem::path& fol
     std::filesystem::path inside = file.lexically_relative(folder);
     return !inside.empty() && *inside.begin() != "..";
 }
-
-// An open file descriptor, closed when it goes.
-class Descriptor {
-public:
-    explicit Descriptor(int fd) : fd_(fd) {}
-    ~Descriptor() {
-        if (fd_ >= 0) {
-            ::close(fd_);
-        }
-    }
-    Descriptor(const Descriptor&) = delete;
-    Descriptor& operator=(const Descriptor&) = delete;
-    int get() const { return fd_; }
-    void take(Descriptor& other) { std::swap(fd_, other.fd_); } // other is left with ours (-1)
-
-private:
-    int fd_;
-};
 
 // Where the open file is, links resolved: the kernel's answer (/proc/self/fd), or without /proc the
 // path's resolution now, taken only if it still names the descriptor's file.
@@ -56,23 +36,20 @@ std::optional<std::filesystem::path> descriptor_path(int fd, const std::filesyst
     return path;
 }
 
+// The file at `path` (base::InputFile's rule: a regular file, opened without blocking); with a
+// non-empty `folder`, it must lie in it after resolving links. The check is made on the open
+// descriptor, which is then read: a link swapped after the check cannot change what is read.
 enum class Opened { ok, cannot_open, outside };
-
-// Opens a regular file for reading; with a non-empty `folder`, the file the descriptor reached must
-// lie in it after resolving links. The check is made on the open descriptor, which is then read:
-// a link swapped after the check cannot change what is read.
-Opened open_inside(const std::filesystem::path& path, const std::filesystem::path& folder, Descriptor& out,
-                   uint64_t& size) {
-    // O_NONBLOCK: a FIFO named as a texture must not block the open; it is refused below anyway.
-    Descriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
-    struct stat status {};
-    if (file.get() < 0 || ::fstat(file.get(), &status) != 0 || !S_ISREG(status.st_mode)) {
+Opened open_inside(const std::filesystem::path& path, const std::filesystem::path& folder,
+                   std::optional<base::InputFile>& out) {
+    out = base::InputFile::open(path);
+    if (!out) {
         return Opened::cannot_open;
     }
     if (!folder.empty()) {
         std::error_code ec;
         std::filesystem::path resolved_folder = std::filesystem::canonical(folder, ec);
-        std::optional<std::filesystem::path> resolved = descriptor_path(file.get(), path);
+        std::optional<std::filesystem::path> resolved = descriptor_path(out->descriptor(), path);
         if (ec || !resolved) {
             return Opened::cannot_open;
         }
@@ -80,24 +57,7 @@ Opened open_inside(const std::filesystem::path& path, const std::filesystem::pat
             return Opened::outside;
         }
     }
-    size = uint64_t(status.st_size);
-    out.take(file);
     return Opened::ok;
-}
-
-bool read_exactly(int fd, uint8_t* data, uint64_t size) {
-    while (size > 0) {
-        ssize_t got = ::read(fd, data, size_t(std::min<uint64_t>(size, 1u << 30)));
-        if (got < 0 && errno == EINTR) {
-            continue;
-        }
-        if (got <= 0) {
-            return false;
-        }
-        data += got;
-        size -= uint64_t(got);
-    }
-    return true;
 }
 
 // The whole file at `path`, with the opened file checked to lie in `folder` (empty: anywhere); nullopt
@@ -105,21 +65,20 @@ bool read_exactly(int fd, uint8_t* data, uint64_t size) {
 std::optional<std::vector<uint8_t>> read_inside(const Context& ctx, const std::string& where,
                                                 const std::filesystem::path& path, uint64_t max_bytes,
                                                 const std::filesystem::path& folder) {
-    Descriptor file(-1);
-    uint64_t size = 0;
-    Opened opened = open_inside(path, folder, file, size);
+    std::optional<base::InputFile> file;
+    Opened opened = open_inside(path, folder, file);
     if (opened == Opened::outside) {
         ctx.fail(where, outside_folder_message(path.filename().string()));
     }
     if (opened != Opened::ok) {
         return std::nullopt;
     }
-    if (size > max_bytes) {
-        ctx.fail(where, "'" + path.filename().string() + "' is " + std::to_string(size) +
+    if (file->size() > max_bytes) {
+        ctx.fail(where, "'" + path.filename().string() + "' is " + std::to_string(file->size()) +
                             " bytes, over the limit of " + std::to_string(max_bytes));
     }
-    std::vector<uint8_t> bytes(size);
-    if (!read_exactly(file.get(), bytes.data(), size)) {
+    std::vector<uint8_t> bytes;
+    if (!file->read_all(bytes)) {
         return std::nullopt;
     }
     return bytes;
@@ -183,15 +142,14 @@ std::optional<std::vector<uint8_t>> ModelFolder::read(const Context& ctx, const 
 
 bool ModelFolder::read_prefix(const std::filesystem::path& path, uint64_t length,
                               std::vector<unsigned char>& out, std::string& err) const {
-    Descriptor file(-1);
-    uint64_t size = 0;
-    Opened opened = open_inside(path, contained_in_, file, size);
+    std::optional<base::InputFile> file;
+    Opened opened = open_inside(path, contained_in_, file);
     if (opened == Opened::outside) {
         err = outside_folder_message(path.filename().string());
         return false;
     }
     out.assign(length, 0);
-    if (opened != Opened::ok || size < length || !read_exactly(file.get(), out.data(), length)) {
+    if (opened != Opened::ok || file->size() < length || !file->read_exactly(out.data(), length)) {
         err = "read failed";
         return false;
     }
