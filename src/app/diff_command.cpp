@@ -111,6 +111,13 @@ int run_diff(const DiffOptions& options) {
     if (!options.junit.empty() || !options.report.empty())
         throw base::InputError(std::string(options.junit.empty() ? "--report" : "--junit") +
                                ": only for two folders (EXPECTED_DIR ACTUAL_DIR)");
+    // The heatmap is written through the output rules, which would replace an input in place.
+    for (const std::string& input : {options.a, options.b}) {
+        std::error_code error;
+        if (!options.heatmap.empty() && std::filesystem::equivalent(options.heatmap, input, error))
+            throw base::InputError("--heatmap: " + options.heatmap + " is " + input +
+                                   ", one of the images compared");
+    }
     const image::Rgba8Image a = image::read_png(options.a);
     const image::Rgba8Image b = image::read_png(options.b);
     if (a.width != b.width || a.height != b.height) {

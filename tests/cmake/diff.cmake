@@ -49,6 +49,18 @@ vkphong_diff_test(folder_and_image 2 "^error: [^\n]*/data/diff: cannot read file
   ${DIFF_DATA} ${DIFF_DATA}/reference.png)
 vkphong_diff_test(device_input 2 "^error: /dev/zero: cannot read file\n$" /dev/zero ${DIFF_DATA}/reference.png)
 
+# A heatmap that names one of its inputs (here through a second path) is refused, and the input
+# stays as it was.
+configure_file(${DIFF_DATA}/reference.png ${DIFF_OUT}/own_input.png COPYONLY)
+add_test(NAME diff.heatmap_over_input
+         COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2
+                 "-DEXPECT_STDERR_LINE=error: --heatmap: ${DIFF_OUT}/./own_input.png is ${DIFF_OUT}/own_input.png, one of the images compared"
+                 -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} diff ${DIFF_OUT}/own_input.png ${DIFF_DATA}/off_by_ten.png
+                    --heatmap ${DIFF_OUT}/./own_input.png)
+add_test(NAME diff.heatmap_over_input_unchanged
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${DIFF_OUT}/own_input.png ${DIFF_DATA}/reference.png)
+set_tests_properties(diff.heatmap_over_input PROPERTIES FIXTURES_SETUP heatmap_over_input)
+set_tests_properties(diff.heatmap_over_input_unchanged PROPERTIES FIXTURES_REQUIRED heatmap_over_input)
 # The heatmap is written even though the images differ, then compared with the expected one.
 vkphong_diff_test(heatmap_written 1 "FAIL: max-channel: 10 > 0\n"
   ${DIFF_DATA}/reference.png ${DIFF_DATA}/off_by_ten.png --heatmap ${DIFF_OUT}/heatmap.png)
