@@ -28,10 +28,6 @@ struct Folders {
     fs::path output;
 };
 
-std::string string_field(const json& value, const scene::JsonPlace& at) {
-    return at.string(value);
-}
-
 double number_field(const json& value, const scene::JsonPlace& at, double min, double max) {
     const double number = at.number(value);
     at.require(number >= min && number <= max,
@@ -43,10 +39,6 @@ uint32_t count_field(const json& value, const scene::JsonPlace& at, uint32_t min
     at.require(value.is_number_integer() && value.get<int64_t>() >= min && value.get<int64_t>() <= max,
                "must be a whole number from " + std::to_string(min) + " to " + std::to_string(max));
     return value.get<uint32_t>();
-}
-
-bool bool_field(const json& value, const scene::JsonPlace& at) {
-    return at.boolean(value);
 }
 
 // A check of the render option it maps to, its message's "--option: " replaced by the JSON path.
@@ -66,19 +58,19 @@ using FieldReader = std::function<void(const json&, const scene::JsonPlace&, con
 const std::map<std::string, FieldReader>& job_fields() {
     static const std::map<std::string, FieldReader> fields = {
         {"model", [](const json& v, const scene::JsonPlace& p, const Folders& f,
-                     BatchJob& job) { job.options.model = (f.jobs / string_field(v, p)).string(); }},
+                     BatchJob& job) { job.options.model = (f.jobs / p.string(v)).string(); }},
         {"scene", [](const json& v, const scene::JsonPlace& p, const Folders& f,
-                     BatchJob& job) { job.options.scene_file = (f.jobs / string_field(v, p)).string(); }},
+                     BatchJob& job) { job.options.scene_file = (f.jobs / p.string(v)).string(); }},
         {"output",
          [](const json& v, const scene::JsonPlace& p, const Folders& f, BatchJob& job) {
-             const std::string output = string_field(v, p);
+             const std::string output = p.string(v);
              if (output.empty() || output == "-")
                  p.fail("must name a file (a raw stream is for `vkphong render -o -`)");
              job.options.output = (f.output / output).string();
          }},
         {"size",
          [](const json& v, const scene::JsonPlace& p, const Folders&, BatchJob& job) {
-             job.options.size = string_field(v, p);
+             job.options.size = p.string(v);
              check_as_field(p, [&] { parse_size(job.options.size); });
          }},
         {"time", [](const json& v, const scene::JsonPlace& p, const Folders&,
@@ -89,23 +81,23 @@ const std::map<std::string, FieldReader>& job_fields() {
                    BatchJob& job) { job.options.fps = number_field(v, p, 0.001, 10000.0); }},
         {"debug",
          [](const json& v, const scene::JsonPlace& p, const Folders&, BatchJob& job) {
-             job.options.debug = string_field(v, p);
+             job.options.debug = p.string(v);
              check_as_field(p, [&] { parse_debug_view(job.options.debug); });
          }},
         {"shading",
          [](const json& v, const scene::JsonPlace& p, const Folders&, BatchJob& job) {
-             job.options.shading = string_field(v, p);
+             job.options.shading = p.string(v);
              if (job.options.shading != "phong" && job.options.shading != "blinn")
                  p.fail("must be \"phong\" or \"blinn\"");
          }},
         {"lights", [](const json& v, const scene::JsonPlace& p, const Folders&,
-                      BatchJob& job) { job.options.lights = string_field(v, p); }},
+                      BatchJob& job) { job.options.lights = p.string(v); }},
         {"camera", [](const json& v, const scene::JsonPlace& p, const Folders&,
                       BatchJob& job) { job.options.camera = count_field(v, p, 0, 1000000); }},
         {"recompute_tangents", [](const json& v, const scene::JsonPlace& p, const Folders&,
-                                  BatchJob& job) { job.options.recompute_tangents = bool_field(v, p); }},
+                                  BatchJob& job) { job.options.recompute_tangents = p.boolean(v); }},
         {"allow_external_uris", [](const json& v, const scene::JsonPlace& p, const Folders&,
-                                   BatchJob& job) { job.options.allow_external_uris = bool_field(v, p); }},
+                                   BatchJob& job) { job.options.allow_external_uris = p.boolean(v); }},
         {"samples",
          [](const json& v, const scene::JsonPlace& p, const Folders&, BatchJob& job) {
              job.options.samples = count_field(v, p, 1, 8);
@@ -114,12 +106,12 @@ const std::map<std::string, FieldReader>& job_fields() {
          }},
         {"shadows",
          [](const json& v, const scene::JsonPlace& p, const Folders&, BatchJob& job) {
-             job.options.shadows = string_field(v, p);
+             job.options.shadows = p.string(v);
              if (job.options.shadows != "on" && job.options.shadows != "off")
                  p.fail("must be \"on\" or \"off\"");
          }},
         {"animation", [](const json& v, const scene::JsonPlace& p, const Folders&,
-                         BatchJob& job) { job.options.animation = string_field(v, p); }},
+                         BatchJob& job) { job.options.animation = p.string(v); }},
     };
     return fields;
 }
