@@ -157,12 +157,25 @@ target_compile_definitions(vkphong_app PRIVATE VKPHONG_VERSION="${PROJECT_VERSIO
   VKPHONG_SOURCE_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets"
   VKPHONG_ASSETS_FROM_BINDIR="${VKPHONG_ASSETS_FROM_BINDIR}")
 
+# `vkphong --version` names the commit it was built from; the header is rewritten only when that
+# changes, so only app/version.cpp recompiles after a commit.
+set(VKPHONG_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(VKPHONG_MAINTAINER "vkphong developers <vkphong@users.noreply.github.com>")
+add_custom_target(vkphong_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT_DIR=${VKPHONG_GENERATED}
+          -DVERSION=${PROJECT_VERSION} -DMAINTAINER=${VKPHONG_MAINTAINER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/write_revision.cmake
+  BYPRODUCTS ${VKPHONG_GENERATED}/vkphong_revision.h ${VKPHONG_GENERATED}/package_version.txt
+             ${VKPHONG_GENERATED}/changelog
+  VERBATIM)
+add_dependencies(vkphong_app vkphong_revision)
+target_include_directories(vkphong_app PRIVATE ${VKPHONG_GENERATED})
+
 add_executable(vkphong src/app/main.cpp)
 target_link_libraries(vkphong PRIVATE vkphong_app)
 vkphong_warnings(vkphong)
 
-install(TARGETS vkphong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vkphong/assets)
+include(cmake/packaging.cmake)
 
 # --- Fuzzing: libFuzzer targets in fuzz/, clang only; tools/fuzz.sh builds and runs them.
 option(VKPHONG_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
@@ -171,6 +184,11 @@ if(VKPHONG_FUZZ)
 endif()
 # --- End of fuzzing block.
 
+# Off only for tools/demo.sh's first build, which installs no GoogleTest.
+option(VKPHONG_TESTS "Build the tests (needs GoogleTest)" ON)
+if(NOT VKPHONG_TESTS)
+  return()
+endif()
 enable_testing()
 add_subdirectory(tests)
 

@@ -1,20 +1,29 @@
 #!/usr/bin/env bash
-# Shared first step of tools/demo.sh and tools/test.sh: installs the Debian 12 packages the build
-# and the tests need (only those missing), then configures and builds Release in build/ with
-# warnings as errors. Idempotent: a second run installs nothing and rebuilds only what changed.
+# Shared first step of tools/demo.sh and tools/test.sh: installs the Debian 12 packages that are
+# missing, then configures and builds Release in build/ with warnings as errors. Idempotent: a
+# second run installs nothing and rebuilds only what changed.
+#   VKPHONG_SETUP=demo  (tools/demo.sh) only what building and running vkphong needs, and only the
+#                       vkphong target; a first configure leaves the tests out (no GoogleTest)
+#   otherwise           (tools/test.sh) everything the tests need too, and every target
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+mode="${VKPHONG_SETUP:-test}"
 packages=(
   build-essential cmake ninja-build pkg-config
-  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev
+  libvulkan-dev mesa-vulkan-drivers glslang-tools glslang-dev
   libglfw3-dev libglm-dev libtinygltf-dev libstb-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev zlib1g-dev
+  libcli11-dev nlohmann-json3-dev zlib1g-dev
   libdraco-dev libmeshoptimizer-dev libwebp-dev libtinyobjloader-dev libturbojpeg0-dev libspng-dev
   libimgui-dev
-  xvfb xauth chromium python3
-  clang libclang-rt-14-dev valgrind
 )
+if [[ $mode != demo ]]; then
+  packages+=(
+    vulkan-validationlayers libgtest-dev
+    xvfb xauth chromium python3
+    clang libclang-rt-14-dev valgrind lintian
+  )
+fi
 
 missing=()
 for package in "${packages[@]}"; do
@@ -40,5 +49,13 @@ fi
 
 # Configured on every run (a second or two when nothing changed), so that a build/ made before an
 # option was set here gets it as well.
-cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DVKPHONG_WERROR=ON >/dev/null
-cmake --build "$root/build"
+if [[ $mode == demo ]]; then
+  tests=()
+  [[ -f "$root/build/CMakeCache.txt" ]] || tests=(-DVKPHONG_TESTS=OFF)
+  cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DVKPHONG_WERROR=ON "${tests[@]}" >/dev/null
+  cmake --build "$root/build" --target vkphong
+else
+  cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DVKPHONG_WERROR=ON -DVKPHONG_TESTS=ON \
+    >/dev/null
+  cmake --build "$root/build"
+fi

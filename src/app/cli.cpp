@@ -4,10 +4,13 @@
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <string_view>
 
+#include "app/cli_docs.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/scene_options.h"
+#include "app/version.h"
 #include "base/input_error.h"
 #include "base/stop_signal.h"
 #include "vk/check.h"
@@ -19,7 +22,9 @@ int run(int argc, const char* const* argv) {
                   "Exit codes: 0 ok, 1 images differ (diff), 2 bad input, 3 validation errors, "
                   "4 no usable Vulkan device or a Vulkan failure, 130/143 stopped by SIGINT/SIGTERM.",
                   "vkphong"};
-    root.set_version_flag("--version", "vkphong " VKPHONG_VERSION);
+    root.set_version_flag("--version", version_line(),
+                          "Print the version and git revision and exit; with -v also the Vulkan loader, "
+                          "device, driver and glslang versions");
     root.require_subcommand(1);
     CommandAction selected;
     register_render_command(root, selected);
@@ -28,6 +33,23 @@ int run(int argc, const char* const* argv) {
     register_info_command(root, selected);
     register_diff_command(root, selected);
     register_batch_command(root, selected);
+
+    // Whole command lines of their own, answered before parsing: CLI11's --version would stop at
+    // "--version" and never see the -v after it, and the printers are for the build, not --help.
+    const std::string_view first = argc > 1 ? argv[1] : "";
+    const std::string_view second = argc == 3 ? argv[2] : "";
+    if (first == "--version" && (second == "-v" || second == "--verbose")) {
+        std::cout << version_line() << "\n" << runtime_versions();
+        return 0;
+    }
+    if (argc == 2 && first == "--print-man-page") {
+        std::cout << man_page(root, version_line());
+        return 0;
+    }
+    if (argc == 2 && first == "--print-bash-completion") {
+        std::cout << bash_completion(root);
+        return 0;
+    }
 
     try {
         root.parse(argc, argv);

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
 namespace app {
 namespace {
 

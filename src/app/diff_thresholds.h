@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
+#include "app/cli_fwd.h"
+#include <nlohmann/json_fwd.hpp>
 
 #include "image/image_compare.h"
 

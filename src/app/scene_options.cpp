@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <regex>
+
+#include <CLI/CLI.hpp>
 
 #include "app/assets.h"
 #include "app/exit_codes.h"
@@ -25,6 +28,35 @@ const CLI::Validator finite_number(
                    : std::string("must be a finite number");
     },
     "FINITE");
+
+constexpr std::pair<const char*, scene::DebugView> DEBUG_VIEWS[] = {
+    {"normals", scene::DebugView::Normals},   {"tangents", scene::DebugView::Tangents},
+    {"uv", scene::DebugView::Uv},             {"diffuse", scene::DebugView::Diffuse},
+    {"specular", scene::DebugView::Specular}, {"lighting", scene::DebugView::Lighting},
+    {"shadow", scene::DebugView::Shadow}};
+
+std::optional<scene::DebugView> find_debug_view(const std::string& name) {
+    for (const auto& [view_name, view] : DEBUG_VIEWS) {
+        if (name == view_name)
+            return view;
+    }
+    return std::nullopt;
+}
+
+std::string unknown_debug_view(const std::string& name) {
+    return "unknown view '" + name + "' (expected normals, tangents, uv, diffuse, specular, lighting or shadow)";
+}
+
+// Checks --debug while parsing; its description, the set of names, is what --help, the man page
+// and the bash completion show.
+CLI::Validator debug_view_check() {
+    std::string names;
+    for (const auto& [view_name, view] : DEBUG_VIEWS)
+        names += (names.empty() ? "{" : ",") + std::string(view_name);
+    return CLI::Validator(
+        [](std::string& name) { return find_debug_view(name) ? std::string() : unknown_debug_view(name); },
+        names + "}");
+}
 
 } // namespace
 
@@ -49,8 +81,8 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
                        "enable only these light kinds: dir, point, spot (e.g. dir,spot)");
     command.add_option("--shading", options.shading, "phong (default, as the original) or blinn")
         ->check(CLI::IsMember({"phong", "blinn"}));
-    command.add_option("--debug", options.debug,
-                       "debug view: normals | tangents | uv | diffuse | specular | lighting | shadow");
+    command.add_option("--debug", options.debug, "debug view (a colour per fragment, docs/command-line.md)")
+        ->check(debug_view_check());
     command.add_option("--shadows", options.shadows,
                        "on | off: shadow maps for the directional and spot lights, and the point lights' "
                        "cube maps where the block's point is true (default: as the scene file's shadows "
@@ -86,20 +118,9 @@ void add_device_options(CLI::App& command, SceneOptions& options) {
 }
 
 scene::DebugView parse_debug_view(const std::string& name) {
-    static const std::pair<const char*, scene::DebugView> views[] = {
-        {"normals", scene::DebugView::Normals},
-        {"tangents", scene::DebugView::Tangents},
-        {"uv", scene::DebugView::Uv},
-        {"diffuse", scene::DebugView::Diffuse},
-        {"specular", scene::DebugView::Specular},
-        {"lighting", scene::DebugView::Lighting},
-        {"shadow", scene::DebugView::Shadow}};
-    for (const auto& [view_name, view] : views) {
-        if (name == view_name)
-            return view;
-    }
-    throw base::InputError("--debug: unknown view '" + name +
-                           "' (expected normals, tangents, uv, diffuse, specular, lighting or shadow)");
+    if (std::optional<scene::DebugView> view = find_debug_view(name))
+        return *view;
+    throw base::InputError("--debug: " + unknown_debug_view(name));
 }
 
 VkExtent2D parse_size(const std::string& text) {

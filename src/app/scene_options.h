@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
+#include "app/cli_fwd.h"
 #include <vulkan/vulkan.h>
 
 #include "scene/import/model_loader.h"

@@ -2,6 +2,8 @@
 
 #include <regex>
 
+#include <CLI/CLI.hpp>
+
 #include "base/input_error.h"
 
 namespace app {

@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
 #include "base/cpu_time.h"
 
 namespace app {

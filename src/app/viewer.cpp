@@ -14,6 +14,7 @@
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
 
 #include "app/memory_report.h"
 #include "app/panel.h"

@@ -102,7 +102,7 @@ set_tests_properties(cli.secure_mode_copy PROPERTIES TIMEOUT 30 SKIP_RETURN_CODE
 find_program(VALGRIND valgrind)
 if(VALGRIND AND NOT VKPHONG_SANITIZE)
   add_test(NAME cli.valgrind_version
-    COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+\n$"
+    COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ([0-9a-f]+(-dirty)?|unknown)\\)\n$"
             -P ${VKPHONG_EXPECT} -- ${VALGRIND} --error-exitcode=9 -q ${VKPHONG_EXE} --version)
   set_tests_properties(cli.valgrind_version PROPERTIES TIMEOUT 120)
 elseif(NOT VALGRIND)
@@ -110,8 +110,13 @@ elseif(NOT VALGRIND)
 endif()
 
 add_test(NAME cli.version
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+\n$"
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 "-DEXPECT_STDOUT=^vkphong [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ([0-9a-f]+(-dirty)?|unknown)\\)\n$"
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} --version)
+# -v adds what the program runs with: the loader, the device it would use with its driver, glslang.
+add_test(NAME cli.version_verbose
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0
+          "-DEXPECT_STDOUT=^vkphong [^\n]+\nVulkan loader 1\\.[0-9]+\\.[0-9]+\nVulkan devices:\n.*\nusing llvmpipe [^\n]+Mesa [^\n]+\ndevice Vulkan 1\\.3\\.[0-9]+\nglslang [0-9]+\\.[0-9]+\\.[0-9]+ [^\n]+\n$"
+          -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} --version -v)
 add_test(NAME cli.help
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=0 -DEXPECT_STDOUT_TEXT=--recompute-tangents
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --help)
@@ -133,11 +138,6 @@ string(REPEAT "a" 15000 long_name)
 add_test(NAME cli.frame_sequence_long_pattern
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_TEXT=0.png: cannot write file (File name too long)"
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 16x16 --frames 2 -o ${CLI_OUT}/${long_name}%d.png)
-
-# The installed executable finds the default scene from any working directory.
-add_test(NAME cli.install
-  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CLI_OUT}/prefix
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_check.cmake)
 
 # `vkphong bench`: the JSON report, headless and through the viewer's swapchain under Xvfb.
 foreach(mode headless window)

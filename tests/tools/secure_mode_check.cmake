@@ -29,6 +29,6 @@ if(auxv MATCHES "AT_SECURE")
 endif()
 execute_process(COMMAND ${copy} --version RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err
                 TIMEOUT 10)
-if(NOT result EQUAL 0 OR NOT out MATCHES "^vkphong [0-9]+\\.[0-9]+\\.[0-9]+\n$" OR NOT err STREQUAL "")
+if(NOT result EQUAL 0 OR NOT out MATCHES "^vkphong [0-9]+\\.[0-9]+\\.[0-9]+ \\(git ([0-9a-f]+(-dirty)?|unknown)\\)\n$" OR NOT err STREQUAL "")
   message(FATAL_ERROR "the secure-mode copy: exit '${result}', stdout '${out}', stderr '${err}'")
 endif()
