@@ -107,8 +107,7 @@ const std::map<std::string, FieldReader>& job_fields() {
         {"shadows",
          [](const json& v, const scene::JsonPlace& p, const Folders&, BatchJob& job) {
              job.options.shadows = p.string(v);
-             if (job.options.shadows != "on" && job.options.shadows != "off")
-                 p.fail("must be \"on\" or \"off\"");
+             check_as_field(p, [&] { check_shadow_choice(job.options.shadows); });
          }},
         {"animation", [](const json& v, const scene::JsonPlace& p, const Folders&,
                          BatchJob& job) { job.options.animation = p.string(v); }},

@@ -58,7 +58,27 @@ CLI::Validator debug_view_check() {
         names + "}");
 }
 
+// --shadows: on, off or a list of light kinds; the values shown are what completion offers.
+CLI::Validator shadow_choice_check() {
+    return CLI::Validator(
+        [](std::string& choice) {
+            try {
+                check_shadow_choice(choice);
+                return std::string();
+            } catch (const base::InputError& e) {
+                const std::string message = e.what(); // "--shadows: ...": CLI11 adds the name itself
+                return message.substr(message.find(": ") + 2);
+            }
+        },
+        "{on,off,dir,spot,point}");
+}
+
 } // namespace
+
+void check_shadow_choice(const std::string& choice) {
+    if (choice != "on" && choice != "off")
+        scene::parse_light_kinds(choice, "--shadows");
+}
 
 void add_scene_options(CLI::App& command, SceneOptions& options, bool with_output) {
     command.add_option("model", options.model, "glTF 2.0 model (.gltf or .glb) or OBJ model (.obj); default: the built-in scene");
@@ -84,10 +104,9 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_option("--debug", options.debug, "debug view (a colour per fragment, docs/command-line.md)")
         ->check(debug_view_check());
     command.add_option("--shadows", options.shadows,
-                       "on | off: shadow maps for the directional and spot lights, and the point lights' "
-                       "cube maps where the block's point is true (default: as the scene file's shadows "
-                       "block says; the built-in scene has one)")
-        ->check(CLI::IsMember({"on", "off"}));
+                       "on (every light casts) | off | the kinds that cast, e.g. dir,spot (default: as the "
+                       "scene file's shadows block says; the built-in scene has one)")
+        ->check(shadow_choice_check());
     command.add_option("--camera", options.camera, "view through the model's glTF camera N");
     command.add_option("--animation", options.animation,
                        "which glTF animations play on the scene clock: an index, a name, all or none "
@@ -175,10 +194,8 @@ LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {
         scene::apply_light_filter(loaded.config, options.lights);
     if (!options.shading.empty())
         loaded.config.shading = options.shading == "blinn" ? scene::Shading::Blinn : scene::Shading::Phong;
-    if (options.shadows == "on" && !loaded.config.shadows)
-        loaded.config.shadows = scene::ShadowConfig{};
-    else if (options.shadows == "off")
-        loaded.config.shadows.reset();
+    if (!options.shadows.empty())
+        scene::apply_shadow_choice(loaded.config, options.shadows);
     return loaded;
 }
 

@@ -30,7 +30,7 @@ struct SceneOptions {
     std::string lights;
     std::string shading;
     std::string debug;
-    std::string shadows; // on | off; empty: as the scene file says
+    std::string shadows; // on | off | kinds ("dir,spot"); empty: as the scene file says
     std::optional<uint32_t> camera;
     std::string animation; // --animation N|NAME|all|none; empty: the first animation
     bool recompute_tangents = false;
@@ -75,6 +75,9 @@ LoadedScene load_scene(const SceneOptions& options, const ModelSource& source);
 
 // A --debug view's name; throws base::InputError naming the option.
 scene::DebugView parse_debug_view(const std::string& name);
+
+// Throws InputError unless `choice` is a --shadows value: on, off or a list of light kinds.
+void check_shadow_choice(const std::string& choice);
 
 // WxH with both in 1..16384; throws base::InputError naming the option.
 VkExtent2D parse_size(const std::string& text);

@@ -38,6 +38,8 @@ vkphong_cli_failure(bad_debug 2 "error: --debug: unknown view 'depth'"
   ${VKPHONG_EXE} render --debug depth -o ${CLI_OUT}/bad_debug.png)
 vkphong_cli_failure(bad_lights 2 "error: --lights: unknown light kind 'sun'"
   ${VKPHONG_EXE} render --lights dir,sun -o ${CLI_OUT}/bad_lights.png)
+vkphong_cli_failure(bad_shadows 2 "error: --shadows: unknown light kind 'sun' (expected dir, point, spot)"
+  ${VKPHONG_EXE} render --shadows dir,sun -o ${CLI_OUT}/bad_shadows.png)
 vkphong_cli_failure(frames_without_pattern 2 "error: --output: with --frames 3 the path needs one %d-style frame number"
   ${VKPHONG_EXE} render --frames 3 -o ${CLI_OUT}/frames_without_pattern.png)
 vkphong_cli_failure(missing_model 2 "missing.gltf"

@@ -17,8 +17,9 @@
 # Descriptor keys (all optional but size): model (relative to the repo root, where a corpus model
 # is "../shared/corpus/..." and stands for CORPUS_DIR/... when CORPUS_DIR is given; none: the
 # built-in scene), size "WxH", time, scene (scene file, relative to the repo root), lights, shading,
-# debug, samples (MSAA, default 1), shadows ("on" or "off"), recompute_tangents (bool); and for cross-checks compare_with (the golden of another
-# case, instead of NAME's own) and expect ("match", the default, or "differ": the diff must
+# debug, samples (MSAA, default 1), shadows ("on", "off" or light kinds such as "dir,spot"),
+# recompute_tangents (bool); and for cross-checks compare_with (the golden of another case,
+# instead of NAME's own) and expect ("match", the default, or "differ": the diff must
 # exit 1, so a change the thresholds must catch is proven caught).
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/render_checked.cmake)

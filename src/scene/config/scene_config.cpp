@@ -212,22 +212,20 @@ void fit_to_model(SceneConfig& config, const Model& model, const Bounds* framed)
     }
 }
 
-void apply_light_filter(SceneConfig& config, const std::string& list) {
-    bool dir = false;
-    bool point = false;
-    bool spot = false;
+LightKinds parse_light_kinds(const std::string& list, const std::string& option) {
+    LightKinds kinds;
     std::string_view rest = list;
     while (true) {
         const size_t comma = rest.find(',');
         const std::string_view name = rest.substr(0, comma);
         if (name == "dir") {
-            dir = true;
+            kinds.dir = true;
         } else if (name == "point") {
-            point = true;
+            kinds.point = true;
         } else if (name == "spot") {
-            spot = true;
+            kinds.spot = true;
         } else {
-            throw base::InputError("--lights: unknown light kind '" + std::string(name) +
+            throw base::InputError(option + ": unknown light kind '" + std::string(name) +
                                    "' (expected dir, point, spot)");
         }
         if (comma == std::string_view::npos) {
@@ -235,15 +233,35 @@ void apply_light_filter(SceneConfig& config, const std::string& list) {
         }
         rest.remove_prefix(comma + 1);
     }
-    if (!dir) {
+    return kinds;
+}
+
+void apply_light_filter(SceneConfig& config, const std::string& list) {
+    const LightKinds kinds = parse_light_kinds(list, "--lights");
+    if (!kinds.dir) {
         config.directional.reset();
     }
-    if (!point) {
+    if (!kinds.point) {
         config.points.clear();
     }
-    if (!spot) {
+    if (!kinds.spot) {
         config.spot.reset();
     }
+}
+
+void apply_shadow_choice(SceneConfig& config, const std::string& choice) {
+    if (choice == "off") {
+        config.shadows.reset();
+        return;
+    }
+    const LightKinds kinds =
+        choice == "on" ? LightKinds{true, true, true} : parse_light_kinds(choice, "--shadows");
+    if (!config.shadows) {
+        config.shadows = ShadowConfig{};
+    }
+    config.shadows->directional = kinds.dir;
+    config.shadows->point = kinds.point;
+    config.shadows->spot = kinds.spot;
 }
 
 void use_model_camera(SceneConfig& config, const Model& model, uint32_t index) {

@@ -127,9 +127,23 @@ void fit_to_model(SceneConfig& config, const Model& model, const Bounds* framed 
 constexpr uint32_t ANIMATION_FRAMING_SAMPLES = 64;
 Bounds animated_bounds(const Model& model, const std::vector<uint32_t>& animations);
 
+// The light kinds a comma-separated list of dir, point, spot names. Throws InputError naming
+// `option` ("--lights") on an unknown name.
+struct LightKinds {
+    bool dir = false;
+    bool point = false;
+    bool spot = false;
+};
+LightKinds parse_light_kinds(const std::string& list, const std::string& option);
+
 // Enables only the light kinds named in a comma-separated list of dir, point, spot (--lights).
 // Throws InputError on an unknown name.
 void apply_light_filter(SceneConfig& config, const std::string& list);
+
+// --shadows: "off" turns shadows off; "on" makes every light kind cast; a list of kinds
+// ("dir,spot") makes those cast and no others. Map sizes and filtering stay as the scene file's
+// block (or, without one, its defaults) set them. Throws InputError on an unknown kind.
+void apply_shadow_choice(SceneConfig& config, const std::string& choice);
 
 // Replaces the camera with the model's glTF camera `index` (--camera N); throws InputError when
 // the model has no such camera.

@@ -20,8 +20,7 @@ struct ShadowConfig {
     float filter_radius = 1.0f; // PCF: texels between the 2x2 taps (each a bilinear 2x2): 1 covers 3x3 texels
     float bias = 1.0f;          // slope-scaled depth bias in texels, beyond the filter's own reach
     float normal_offset = 1.0f; // the receiver moves this many texels along its normal
-    // Off unless asked for: a shadows block written before point shadows renders as it did.
-    bool point = false;             // the lit point lights cast shadows (a cube map each)
+    bool point = true;              // the lit point lights cast shadows (a cube map each)
     uint32_t point_map_size = 512;  // texels per side of a cube face, for up to 4 casting lights
 };
 

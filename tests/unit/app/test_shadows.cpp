@@ -314,12 +314,13 @@ TEST(Shadows, CameraHeldFlashlightHasNoMap) {
 }
 
 TEST(Shadows, AnimatedModelRerendersItsMapsOnlyWhenThePoseChanges) {
-    // The directional light casts (front.json's flashlight is held at the camera: no map).
+    // The directional light and the point light cast, two renders a pose (front.json's flashlight
+    // is held at the camera: no map).
     const std::string data = std::string(VKPHONG_SOURCE_DIR) + "/tests/data/animation/";
-    // A paused clock draws the same pose again: the map stays.
-    EXPECT_EQ(map_renders(data + "front.json", {0.5, 0.5, 0.5}, data + "translate_linear.gltf"), 1u);
-    // A running clock moves the quad: the map again each frame.
-    EXPECT_EQ(map_renders(data + "front.json", {0.25, 0.5, 0.75}, data + "translate_linear.gltf"), 3u);
+    // A paused clock draws the same pose again: the maps stay.
+    EXPECT_EQ(map_renders(data + "front.json", {0.5, 0.5, 0.5}, data + "translate_linear.gltf"), 2u);
+    // A running clock moves the quad: both maps again each frame.
+    EXPECT_EQ(map_renders(data + "front.json", {0.25, 0.5, 0.75}, data + "translate_linear.gltf"), 6u);
 }
 
 TEST(Shadows, OrbitingPointLightRerendersItsCubeEachFrame) {

@@ -512,6 +512,49 @@ TEST(SceneLightFilter, UnknownKindIsAnError) {
     EXPECT_EQ(message(""), "--lights: unknown light kind '' (expected dir, point, spot)");
 }
 
+TEST(SceneShadowChoice, OnCastsFromEveryKindAndKeepsTheBlocksSizes) {
+    SceneConfig config = default_scene_config();
+    config.shadows = ShadowConfig{};
+    config.shadows->point = false;
+    config.shadows->map_size = 512;
+    apply_shadow_choice(config, "on");
+    ASSERT_TRUE(config.shadows);
+    EXPECT_TRUE(config.shadows->directional);
+    EXPECT_TRUE(config.shadows->spot);
+    EXPECT_TRUE(config.shadows->point);
+    EXPECT_EQ(config.shadows->map_size, 512u);
+
+    config.shadows.reset();
+    apply_shadow_choice(config, "on"); // no block: its defaults, every kind casting
+    ASSERT_TRUE(config.shadows);
+    EXPECT_TRUE(config.shadows->point);
+    EXPECT_EQ(config.shadows->map_size, ShadowConfig{}.map_size);
+}
+
+TEST(SceneShadowChoice, AListCastsFromThoseKindsOnlyAndOffRemovesTheBlock) {
+    SceneConfig config = default_scene_config();
+    apply_shadow_choice(config, "point,spot");
+    ASSERT_TRUE(config.shadows);
+    EXPECT_FALSE(config.shadows->directional);
+    EXPECT_TRUE(config.shadows->spot);
+    EXPECT_TRUE(config.shadows->point);
+    apply_shadow_choice(config, "dir");
+    EXPECT_TRUE(config.shadows->directional);
+    EXPECT_FALSE(config.shadows->spot);
+    EXPECT_FALSE(config.shadows->point);
+    apply_shadow_choice(config, "off");
+    EXPECT_FALSE(config.shadows);
+    EXPECT_EQ(error_of_call([&] { apply_shadow_choice(config, "dir,sun"); }),
+              "--shadows: unknown light kind 'sun' (expected dir, point, spot)");
+}
+
+TEST(SceneShadowChoice, ABlockCastsFromEveryKindByDefault) {
+    const ShadowConfig block;
+    EXPECT_TRUE(block.directional);
+    EXPECT_TRUE(block.spot);
+    EXPECT_TRUE(block.point);
+}
+
 TEST(SceneModelCamera, UsesTheGltfCamera) {
     Model model = cube_model(glm::vec3(-1.0f), glm::vec3(1.0f));
     Camera camera;
