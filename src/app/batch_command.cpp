@@ -35,6 +35,7 @@ struct BatchOptions {
     SceneOptions shared; // --device, --validation, --memory-budget, --verbose
     ShardOptions shard;
     bool fail_fast = false;
+    bool resume = false;
     bool json = false;
     bool quiet = false;
 };
@@ -45,6 +46,7 @@ struct JobOutcome {
     std::string error;
     double seconds = 0;
     bool model_reused = false;
+    uint32_t kept_frames = 0; // --resume: frames whose file was there already and was not drawn again
 };
 
 const char* status_name(JobOutcome::Status status) {
@@ -68,9 +70,9 @@ struct ModelKey {
 // The jobs of one shard, in order, on one device.
 class BatchRunner {
 public:
-    // Renders one job, as `render` would; throws what render would throw. Returns whether the job
-    // kept the model the job before it had loaded.
-    bool run(const BatchJob& job, Progress& progress) {
+    // Renders one job, as `render` would, except the frames `keep` says are there already; throws
+    // what render would throw. Returns whether the job kept the model the job before it had loaded.
+    bool run(const BatchJob& job, const std::vector<bool>& keep, Progress& progress) {
         FrameOutput output(job.options.output, job.options.frames, "output");
         // Another sample count needs other pipelines and targets: a new session, which uploads
         // the model again (the held one gave its pixels to the old session's GPU).
@@ -115,8 +117,18 @@ public:
         scene_ = std::move(next);
         held_ = key;
         last_shininess_ = next_shininess;
-        // No "wrote" lines: the summary lists the outputs.
-        render_frames(*session_, job.options, {0, job.options.frames}, output, progress, false);
+        // No "wrote" lines: the summary lists the outputs. Each run of frames still to draw in one go.
+        for (uint32_t begin = 0; begin < job.options.frames;) {
+            if (keep[begin]) {
+                ++begin;
+                continue;
+            }
+            uint32_t end = begin + 1;
+            while (end < job.options.frames && !keep[end])
+                ++end;
+            render_frames(*session_, job.options, {begin, end}, output, progress, false);
+            begin = end;
+        }
         output.finish();
         return reused;
     }
@@ -127,6 +139,20 @@ private:
     std::optional<float> last_shininess_;
     std::optional<HeadlessSession> session_;
 };
+
+// --resume: which frames of `job` have their file already. Files are written whole under a
+// temporary name and renamed into place, so a file that exists is complete. A stream keeps nothing.
+std::vector<bool> frames_to_keep(const BatchJob& job, bool resume) {
+    std::vector<bool> keep(job.options.frames, false);
+    const FrameOutput output(job.options.output, job.options.frames, "output");
+    if (!resume || output.is_stream())
+        return keep;
+    for (uint32_t i = 0; i < job.options.frames; ++i) {
+        std::error_code error;
+        keep[i] = fs::is_regular_file(output.path(i), error);
+    }
+    return keep;
+}
 
 size_t count(const std::vector<JobOutcome>& outcomes, JobOutcome::Status status) {
     return static_cast<size_t>(std::count_if(outcomes.begin(), outcomes.end(),
@@ -145,6 +171,7 @@ nlohmann::json summary_json(const std::vector<BatchJob>& jobs, const std::vector
                         {"status", status_name(o.status)},
                         {"error", o.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.error)},
                         {"model_reused", o.model_reused},
+                        {"kept_frames", o.kept_frames},
                         {"seconds", o.seconds}});
     }
     return {{"jobs", list},
@@ -165,6 +192,8 @@ void print_text_summary(const std::vector<BatchJob>& jobs, const std::vector<Job
                   << jobs[o.index].options.output;
         if (!o.error.empty())
             std::cout << " (" << o.error << ")";
+        else if (o.kept_frames > 0)
+            std::cout << " (kept " << o.kept_frames << " of " << jobs[o.index].options.frames << " frames)";
         std::cout << "\n";
     }
     char total[32];
@@ -181,10 +210,13 @@ int run_batch(const BatchOptions& options) {
     const ItemRange range = shard_range(jobs.size(), shard);
 
     std::vector<JobOutcome> outcomes;
+    std::vector<std::vector<bool>> keep; // per outcome, per frame
     uint64_t frames = 0;
     for (uint64_t i = range.begin; i < range.end; ++i) {
         outcomes.push_back({static_cast<size_t>(i)});
-        frames += jobs[i].options.frames;
+        keep.push_back(frames_to_keep(jobs[i], options.resume));
+        outcomes.back().kept_frames = static_cast<uint32_t>(std::count(keep.back().begin(), keep.back().end(), true));
+        frames += jobs[i].options.frames - outcomes.back().kept_frames;
     }
     int code = EXIT_OK;
     {
@@ -192,12 +224,17 @@ int run_batch(const BatchOptions& options) {
         base::DeferStop defer; // SIGINT/SIGTERM: finish the frame being drawn and its file, then stop
         Progress progress(frames, !options.quiet);
         bool stop = false;
-        for (JobOutcome& outcome : outcomes) {
+        for (size_t n = 0; n < outcomes.size(); ++n) {
+            JobOutcome& outcome = outcomes[n];
             if (stop)
                 break; // --fail-fast: the rest stay "skipped"
+            if (outcome.kept_frames == jobs[outcome.index].options.frames) {
+                outcome.status = JobOutcome::Status::Ok; // --resume: every file is there; the model is not loaded
+                continue;
+            }
             const base::Stopwatch job_watch;
             try {
-                outcome.model_reused = runner.run(jobs[outcome.index], progress);
+                outcome.model_reused = runner.run(jobs[outcome.index], keep[n], progress);
                 outcome.status = JobOutcome::Status::Ok;
             } catch (const base::InputError& e) {
                 outcome.error = e.what();
@@ -236,6 +273,9 @@ void register_batch_command(CLI::App& root, CommandAction& selected) {
                         "folder the jobs' relative output paths are in (default: the working folder)");
     add_shard_options(*command, options->shard);
     command->add_flag("--fail-fast", options->fail_fast, "stop at the first job that fails");
+    command->add_flag("--resume", options->resume,
+                      "draw only the frames whose output file is missing (after a stopped or requeued run: "
+                      "files are written whole, so one that exists is complete)");
     command->add_flag("--json", options->json, "print the summary as one JSON object");
     command->add_flag("-q,--quiet", options->quiet, "no progress line on the terminal");
     add_device_options(*command, options->shared);

@@ -28,7 +28,8 @@ namespace {
 
 struct DiffOptions {
     std::string a;
-    std::string b;
+    std::string b;                   // the second image, or the first actual folder
+    std::vector<std::string> actual; // every positional after A: one image or one or more folders
     std::string heatmap;
     DiffThresholds thresholds;
     bool json = false;
@@ -85,8 +86,12 @@ int run_directory_diff(const DiffOptions& options) {
     std::optional<ReportImages> report_images;
     if (!options.report.empty())
         report_images = ReportImages{report_images_folder(options.report)};
-    DirectoryDiff diff{options.a, options.b, options.thresholds,
-                       compare_directories(options.a, options.b, options.thresholds, report_images)};
+    std::string actual_names;
+    for (const std::string& folder : options.actual)
+        actual_names += (actual_names.empty() ? "" : " ") + folder;
+    const std::vector<std::filesystem::path> actual(options.actual.begin(), options.actual.end());
+    DirectoryDiff diff{options.a, actual_names, options.thresholds,
+                       compare_directories(options.a, actual, options.thresholds, report_images)};
     if (!options.junit.empty())
         write_text_file(options.junit, junit_xml(diff));
     if (report_images)
@@ -105,7 +110,14 @@ int run_directory_diff(const DiffOptions& options) {
     return directory_exit_code(diff.results);
 }
 
-int run_diff(const DiffOptions& options) {
+int run_diff(DiffOptions options) {
+    options.b = options.actual.front();
+    if (options.actual.size() > 1) {
+        if (!std::filesystem::is_directory(options.a))
+            throw base::InputError(options.a + ": not a folder (with several actual folders the first argument "
+                                               "is the folder of expected images)");
+        return run_directory_diff(options);
+    }
     if (std::filesystem::is_directory(options.a) && std::filesystem::is_directory(options.b))
         return run_directory_diff(options);
     if (!options.junit.empty() || !options.report.empty())
@@ -143,11 +155,13 @@ int run_diff(const DiffOptions& options) {
 void register_diff_command(CLI::App& root, CommandAction& selected) {
     auto options = std::make_shared<DiffOptions>();
     CLI::App* command = root.add_subcommand(
-        "diff", "Compare two PNG images, or two folders of them paired by relative path: exit 0 within the "
+        "diff", "Compare two PNG images, or folders of them paired by relative path: exit 0 within the "
                 "thresholds, 1 if they differ (or an image is on one side only), 2 on bad input. "
                 "With no threshold flags the images must be identical.");
     command->add_option("A", options->a, "First image (PNG), or the folder of expected images")->required();
-    command->add_option("B", options->b, "Second image (PNG), same size, or the folder of actual images")
+    command->add_option("B", options->actual,
+                        "Second image (PNG), same size, or the folder of actual images; several folders "
+                        "(the shards of a batch) are compared as their union, each image in exactly one")
         ->required();
     command->add_option("--heatmap", options->heatmap,
                         "Write a false-colour PNG of the per-pixel difference (black: equal; blue to red: "

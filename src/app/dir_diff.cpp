@@ -107,11 +107,12 @@ struct Pair {
     std::string path;
     bool in_expected = false;
     bool in_actual = false;
+    size_t actual_folder = 0; // which actual folder holds it, when in_actual
 };
 
 class PairComparer {
 public:
-    PairComparer(const fs::path& expected, const fs::path& actual, const DiffThresholds& thresholds,
+    PairComparer(const fs::path& expected, const std::vector<fs::path>& actual, const DiffThresholds& thresholds,
                  const std::optional<ReportImages>& report_images)
         : expected_(expected), actual_(actual), thresholds_(thresholds), report_images_(report_images) {}
 
@@ -124,25 +125,29 @@ public:
             fs::create_directories(folder);
         if (!pair.in_actual || !pair.in_expected) {
             result.status = pair.in_actual ? PairResult::Status::Extra : PairResult::Status::Missing;
-            result.failures.push_back(pair.in_actual ? "not in the expected folder" : "not in the actual folder");
+            result.failures.push_back(pair.in_actual           ? "not in the expected folder"
+                                      : actual_.size() == 1 ? "not in the actual folder"
+                                                            : "not in any of the " + std::to_string(actual_.size()) +
+                                                                  " actual folders");
             if (report_images_)
                 copy_sources(pair, folder);
         } else {
-            judge_pair(result, folder);
+            judge_pair(result, pair, folder);
         }
         result.seconds = watch.seconds();
         return result;
     }
 
 private:
-    void judge_pair(PairResult& result, const fs::path& folder) const {
+    void judge_pair(PairResult& result, const Pair& pair, const fs::path& folder) const {
+        const fs::path& actual_root = actual_[pair.actual_folder];
         image::Rgba8Image a;
         std::optional<image::Rgba8Image> actual; // empty: the same file as `a`'s, byte for byte
         try {
             a = image::read_png(expected_ / result.path);
             // Most pairs in CI are the same file byte for byte: decode it once and compare it with itself.
-            if (!same_bytes(expected_ / result.path, actual_ / result.path))
-                actual = image::read_png(actual_ / result.path);
+            if (!same_bytes(expected_ / result.path, actual_root / result.path))
+                actual = image::read_png(actual_root / result.path);
             if (actual && (a.width != actual->width || a.height != actual->height))
                 throw base::InputError("sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                                        " vs " + std::to_string(actual->width) + "x" + std::to_string(actual->height));
@@ -150,7 +155,7 @@ private:
             result.status = PairResult::Status::Error;
             result.failures.push_back(e.what());
             if (report_images_)
-                copy_sources({result.path, true, true}, folder);
+                copy_sources(pair, folder);
             return;
         }
         const image::Rgba8Image& b = actual ? *actual : a;
@@ -164,7 +169,7 @@ private:
         if (result.status == PairResult::Status::Pass) {
             image::write_png(folder / "thumbnail.png", thumbnail(b));
         } else {
-            copy_sources({result.path, true, true}, folder);
+            copy_sources(pair, folder);
             image::write_png(folder / "heatmap.png", image::difference_heatmap(a, b));
         }
     }
@@ -177,11 +182,11 @@ private:
         if (pair.in_expected)
             copy(expected_ / pair.path, "expected.png");
         if (pair.in_actual)
-            copy(actual_ / pair.path, "actual.png");
+            copy(actual_[pair.actual_folder] / pair.path, "actual.png");
     }
 
     fs::path expected_;
-    fs::path actual_;
+    const std::vector<fs::path>& actual_;
     const DiffThresholds& thresholds_;
     const std::optional<ReportImages>& report_images_;
 };
@@ -199,16 +204,31 @@ const char* status_name(PairResult::Status status) {
     return "error";
 }
 
-std::vector<PairResult> compare_directories(const fs::path& expected, const fs::path& actual,
+std::vector<PairResult> compare_directories(const fs::path& expected, const std::vector<fs::path>& actual,
                                             const DiffThresholds& thresholds,
                                             const std::optional<ReportImages>& report_images) {
     std::map<std::string, Pair> by_path; // sorted, so results and report folders are stable
     for (const std::string& path : list_pngs(expected))
         by_path[path] = {path, true, false};
-    for (const std::string& path : list_pngs(actual)) {
-        Pair& pair = by_path[path];
-        pair.path = path;
-        pair.in_actual = true;
+    const bool shards = actual.size() > 1;
+    for (size_t folder = 0; folder < actual.size(); ++folder) {
+        std::error_code error;
+        if (shards && !fs::exists(actual[folder], error))
+            throw base::InputError(actual[folder].string() + ": no such folder (one of the " +
+                                   std::to_string(actual.size()) + " actual folders)");
+        const std::vector<std::string> listed = list_pngs(actual[folder]);
+        if (shards && listed.empty())
+            throw base::InputError(actual[folder].string() + ": no PNG in this folder (one of the " +
+                                   std::to_string(actual.size()) + " actual folders)");
+        for (const std::string& path : listed) {
+            Pair& pair = by_path[path];
+            if (pair.in_actual)
+                throw base::InputError(path + ": in two actual folders, " + actual[pair.actual_folder].string() +
+                                       " and " + actual[folder].string());
+            pair.path = path;
+            pair.in_actual = true;
+            pair.actual_folder = folder;
+        }
     }
     std::vector<Pair> pairs;
     for (auto& [path, pair] : by_path)

@@ -1,4 +1,5 @@
-// `vkphong diff EXPECTED_DIR ACTUAL_DIR`: the PNG files of two folders paired by relative path,
+// `vkphong diff EXPECTED_DIR ACTUAL_DIR...`: the PNG files of the expected folder paired by
+// relative path with those of one actual folder or the union of several (the shards of a batch),
 // each pair judged as in pair mode; an image on one side only is a failure.
 #pragma once
 #include <filesystem>
@@ -33,9 +34,10 @@ struct ReportImages {
 };
 
 // The results sorted by path. The pairs are compared on every hardware thread. Throws
-// base::InputError when a folder cannot be listed.
+// base::InputError when a folder cannot be listed; with several actual folders also when one is
+// absent or holds no PNG, and when an image is in two of them (naming both).
 std::vector<PairResult> compare_directories(const std::filesystem::path& expected,
-                                            const std::filesystem::path& actual,
+                                            const std::vector<std::filesystem::path>& actual,
                                             const DiffThresholds& thresholds,
                                             const std::optional<ReportImages>& report_images);
 
