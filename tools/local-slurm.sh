@@ -185,6 +185,7 @@ for _ in $(seq 1 300); do
 done
 [[ $state == idle ]] || die "cannot start Slurm: the node is '${state:-not known}' after 60 s, not idle"
 
+mkdir -p "$(dirname "$state_file")"
 printf 'VKPHONG_SLURM_DIR=%s\nSLURM_CONF=%s\nexport SLURM_CONF\n' "$dir" "$conf" >"$state_file"
 trap - EXIT
 echo "local-slurm: node localhost idle ($cpus CPUs), slurmctld on 127.0.0.1:$ctld_port, state in $state_file"
