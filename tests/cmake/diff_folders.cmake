@@ -69,3 +69,29 @@ if(Python3_Interpreter_FOUND AND CHROMIUM)
 else()
   message(NOTICE "No chromium or python3 (tools/setup.sh installs them): diff.report_in_browser is left out")
 endif()
+
+# Several actual folders (a batch's shards where they are): their union against the expected
+# folder; an image in two of them, and a folder that is absent or holds no PNG, are bad input.
+file(MAKE_DIRECTORY ${DIFF_FOLDERS}/shards/0/sub ${DIFF_FOLDERS}/shards/1 ${DIFF_FOLDERS}/shards/twice ${DIFF_FOLDERS}/shards/empty)
+configure_file(${DIFF_FOLDER_SOURCES}/reference.png ${DIFF_FOLDERS}/shards/0/same.png COPYONLY)
+configure_file(${DIFF_FOLDER_SOURCES}/off_by_ten.png ${DIFF_FOLDERS}/shards/0/sub/changed.png COPYONLY)
+configure_file(${DIFF_FOLDER_SOURCES}/reference.png ${DIFF_FOLDERS}/shards/1/gone.png COPYONLY)
+configure_file(${DIFF_FOLDER_SOURCES}/reference.png ${DIFF_FOLDERS}/shards/twice/same.png COPYONLY)
+vkphong_diff_test(shard_folders_union 1
+  "^FAIL sub/changed.png: max-channel: 10 > 0\n3 images: 2 passed, 1 failed, 0 missing, 0 extra, 0 unreadable\nFAIL\n$"
+  ${DIFF_FOLDERS}/expected ${DIFF_FOLDERS}/shards/0 ${DIFF_FOLDERS}/shards/1)
+vkphong_diff_test(shard_folders_missing 1
+  "^MISSING gone.png: not in any of the 2 actual folders\n"
+  ${DIFF_FOLDERS}/expected ${DIFF_FOLDERS}/shards/0 ${DIFF_FOLDERS}/same_b)
+vkphong_diff_test(shard_folders_twice 2
+  "^error: same.png: in two actual folders, ${DIFF_FOLDERS}/shards/0 and ${DIFF_FOLDERS}/shards/twice\n$"
+  ${DIFF_FOLDERS}/expected ${DIFF_FOLDERS}/shards/0 ${DIFF_FOLDERS}/shards/1 ${DIFF_FOLDERS}/shards/twice)
+vkphong_diff_test(shard_folders_absent 2
+  "^error: ${DIFF_FOLDERS}/shards/3: no such folder \\(one of the 3 actual folders\\)\n$"
+  ${DIFF_FOLDERS}/expected ${DIFF_FOLDERS}/shards/0 ${DIFF_FOLDERS}/shards/1 ${DIFF_FOLDERS}/shards/3)
+vkphong_diff_test(shard_folders_empty 2
+  "^error: ${DIFF_FOLDERS}/shards/empty: no PNG in this folder \\(one of the 2 actual folders\\)\n$"
+  ${DIFF_FOLDERS}/expected ${DIFF_FOLDERS}/shards/0 ${DIFF_FOLDERS}/shards/empty)
+vkphong_diff_test(shard_folders_need_expected_folder 2
+  "^error: ${DIFF_FOLDER_SOURCES}/reference.png: not a folder \\(with several actual folders the first argument is the folder of expected images\\)\n$"
+  ${DIFF_FOLDER_SOURCES}/reference.png ${DIFF_FOLDERS}/shards/0 ${DIFF_FOLDERS}/shards/1)
