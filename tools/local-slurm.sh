@@ -46,10 +46,19 @@ install_missing() {
   [[ $(id -u) == 0 ]] || die "cannot start Slurm: ${missing[*]} not installed and not root to install them"
   echo "local-slurm: installing ${missing[*]}" >&2
   export DEBIAN_FRONTEND=noninteractive
+  # The packages' own services must not start: the only daemons are the ones started below. Where
+  # no policy-rc.d exists, one that refuses every start is there for the install only.
+  local policy=/usr/sbin/policy-rc.d made_policy=0
+  if [[ ! -e $policy ]]; then
+    printf '#!/bin/sh\nexit 101\n' >"$policy" && chmod 755 "$policy" && made_policy=1
+  fi
+  local installed=1
   if ! apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null; then
     apt-get update -q >/dev/null && apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null ||
-      die "cannot start Slurm: apt-get could not install ${missing[*]}"
+      installed=0
   fi
+  ((made_policy)) && rm -f "$policy"
+  ((installed)) || die "cannot start Slurm: apt-get could not install ${missing[*]}"
 }
 
 # Starts a daemon in the foreground of its own session, output to its log, and records its PID.
