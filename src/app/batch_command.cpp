@@ -16,6 +16,7 @@
 #include "app/frame_output.h"
 #include "app/frame_sequence.h"
 #include "app/headless.h"
+#include "app/printable.h"
 #include "app/progress.h"
 #include "app/scene_options.h"
 #include "app/shard.h"
@@ -189,7 +190,7 @@ void print_text_summary(const std::vector<BatchJob>& jobs, const std::vector<Job
         char time[32];
         std::snprintf(time, sizeof time, "%.2f s", o.seconds);
         std::cout << "job " << o.index << ": " << status_name(o.status) << " " << time << " "
-                  << jobs[o.index].options.output;
+                  << printable(jobs[o.index].options.output);
         if (!o.error.empty())
             std::cout << " (" << o.error << ")";
         else if (o.kept_frames > 0)
@@ -254,7 +255,7 @@ int run_batch(const BatchOptions& options) {
     }
     const double seconds = watch.seconds();
     if (options.json)
-        std::cout << summary_json(jobs, outcomes, shard, seconds).dump(2) << "\n";
+        std::cout << dump_json(summary_json(jobs, outcomes, shard, seconds)) << "\n";
     else
         print_text_summary(jobs, outcomes, seconds);
     const int validation = exit_code_after_validation();

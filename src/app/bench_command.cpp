@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/headless.h"
+#include "app/printable.h"
 #include "app/scene_options.h"
 #include "app/startup.h"
 #include "app/viewer.h"
@@ -193,7 +194,7 @@ int run_bench(const BenchOptions& options) {
     result["stages"] = stages.json();
     result["heap_pages"] = base::heap_pages_setting();
     result["peak_rss_mib"] = peak_rss_mib();
-    std::cout << result.dump(2) << "\n";
+    std::cout << dump_json(result) << "\n";
     return exit_code_after_validation();
 }
 

@@ -18,6 +18,7 @@
 #include "app/diff_thresholds.h"
 #include "app/dir_diff.h"
 #include "app/exit_codes.h"
+#include "app/printable.h"
 #include "base/input_error.h"
 #include "base/output_file.h"
 #include "image/image_compare.h"
@@ -50,7 +51,7 @@ void print_json(const image::CompareMetrics& m, const image::Rgba8Image& a, cons
     out["thresholds"] = thresholds_json(options.thresholds);
     out["failed"] = verdict.failures;
     out["pass"] = verdict.pass();
-    std::cout << out.dump(2) << '\n';
+    std::cout << dump_json(out) << '\n';
 }
 
 void print_text(const image::CompareMetrics& m, const image::Rgba8Image& a, const DiffOptions& options,

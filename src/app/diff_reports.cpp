@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/printable.h"
+
 namespace app {
 namespace {
 
@@ -47,10 +49,11 @@ std::string metrics_line(const PairResult& r) {
            format_number(m.ssim);
 }
 
-// For XML and HTML text and attribute values alike.
+// For XML and HTML text and attribute values alike: printable first, as XML allows neither control
+// bytes nor invalid UTF-8 even as character references.
 std::string escape_markup(const std::string& text) {
     std::string out;
-    for (char c : text) {
+    for (char c : printable(text)) {
         switch (c) {
         case '&': out += "&amp;"; break;
         case '<': out += "&lt;"; break;
@@ -178,7 +181,7 @@ std::string text_summary(const DirectoryDiff& diff) {
         std::string label = status_name(r.status);
         for (char& c : label)
             c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-        out << label << " " << r.path << ": " << joined(r.failures) << "\n";
+        out << label << " " << printable(r.path) << ": " << joined(r.failures) << "\n";
     }
     const Counts counts = count(diff.results);
     out << counts_sentence(counts, diff.results.size()) << "\n" << (counts.not_passed() == 0 ? "PASS" : "FAIL") << "\n";
@@ -210,7 +213,7 @@ std::string json_summary(const DirectoryDiff& diff) {
         {"images", images},
         {"pass", c.not_passed() == 0},
     };
-    return out.dump(2) + "\n";
+    return dump_json(out) + "\n";
 }
 
 std::string junit_xml(const DirectoryDiff& diff) {

@@ -8,6 +8,7 @@
 #include "app/assets.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/printable.h"
 #include "scene/import/model_loader.h"
 
 namespace app {
@@ -149,18 +150,23 @@ nlohmann::json describe(const scene::Model& m) {
     return out;
 }
 
+// A string from the model (a name, a URI, an extension) as one printable line.
+std::string text(const nlohmann::json& value) {
+    return printable(value.get<std::string>());
+}
+
 std::string join(const nlohmann::json& names) {
     std::string s;
     for (const auto& n : names) {
-        s += (s.empty() ? "" : " ") + n.get<std::string>();
+        s += (s.empty() ? "" : " ") + text(n);
     }
     return s.empty() ? "none" : s;
 }
 
 void print_text(const nlohmann::json& d) {
     const auto& c = d["counts"];
-    std::cout << "model: " << d["model"].get<std::string>() << "\n"
-              << "format: " << d["format"].get<std::string>() << "\n"
+    std::cout << "model: " << text(d["model"]) << "\n"
+              << "format: " << text(d["format"]) << "\n"
               << "extensions used: " << join(d["extensions"]["used"]) << "\n"
               << "extensions required: " << join(d["extensions"]["required"]) << "\n"
               << "compression: " << join(d["compression"]) << "\n"
@@ -170,15 +176,15 @@ void print_text(const nlohmann::json& d) {
     std::cout << "primitives:\n";
     for (size_t i = 0; i < d["primitives"].size(); ++i) {
         const auto& p = d["primitives"][i];
-        std::cout << "  [" << i << "] mesh \"" << p["mesh"].get<std::string>() << "\": " << p["vertices"]
+        std::cout << "  [" << i << "] mesh \"" << text(p["mesh"]) << "\": " << p["vertices"]
                   << " vertices, " << p["triangles"] << " triangles, material " << p["material"]
-                  << ", tangents " << p["tangents"].get<std::string>() << "\n";
+                  << ", tangents " << text(p["tangents"]) << "\n";
     }
     std::cout << "materials: " << d["materials"].size() << "\n";
     for (size_t i = 0; i < d["materials"].size(); ++i) {
         const auto& m = d["materials"][i];
-        std::cout << "  [" << i << "] \"" << m["name"].get<std::string>()
-                  << "\": " << m["workflow"].get<std::string>() << ", maps: " << join(m["maps"]) << "\n";
+        std::cout << "  [" << i << "] \"" << text(m["name"])
+                  << "\": " << text(m["workflow"]) << ", maps: " << join(m["maps"]) << "\n";
     }
     std::cout << "textures: " << d["textures"].size() << "\n";
     for (size_t i = 0; i < d["textures"].size(); ++i) {
@@ -189,28 +195,28 @@ void print_text(const nlohmann::json& d) {
         const auto& img = d["images"][i];
         std::string use = img["srgb"].get<bool>() ? (img["linear"].get<bool>() ? "sRGB+linear" : "sRGB")
                                                   : (img["linear"].get<bool>() ? "linear" : "unused");
-        std::cout << "  [" << i << "] \"" << img["name"].get<std::string>() << "\": " << img["width"] << "x"
-                  << img["height"] << ", " << use << ", " << img["source"].get<std::string>() << "\n";
+        std::cout << "  [" << i << "] \"" << text(img["name"]) << "\": " << img["width"] << "x"
+                  << img["height"] << ", " << use << ", " << text(img["source"]) << "\n";
     }
     std::cout << "lights: " << d["lights"].size() << "\n";
     for (const auto& l : d["lights"]) {
-        std::cout << "  " << l["type"].get<std::string>() << " \"" << l["name"].get<std::string>()
+        std::cout << "  " << text(l["type"]) << " \"" << text(l["name"])
                   << "\" color " << l["color"].dump() << " at " << l["position"].dump() << "\n";
     }
     std::cout << "cameras: " << d["cameras"].size() << "\n";
     for (const auto& cam : d["cameras"]) {
-        std::cout << "  \"" << cam["name"].get<std::string>() << "\" yfov " << cam["yfov_deg"] << " deg at "
+        std::cout << "  \"" << text(cam["name"]) << "\" yfov " << cam["yfov_deg"] << " deg at "
                   << cam["position"].dump() << "\n";
     }
     std::cout << "animations: " << d["animations"].size() << "\n";
     for (size_t i = 0; i < d["animations"].size(); ++i) {
         const auto& a = d["animations"][i];
-        std::cout << "  [" << i << "] \"" << a["name"].get<std::string>() << "\": " << a["channels"]
+        std::cout << "  [" << i << "] \"" << text(a["name"]) << "\": " << a["channels"]
                   << " channels, " << a["duration"].get<double>() << " s, " << join(a["interpolations"]) << "\n";
     }
     std::cout << "skins: " << d["skins"].size() << "\n";
     for (const auto& skin : d["skins"]) {
-        std::cout << "  \"" << skin["name"].get<std::string>() << "\": " << skin["joints"] << " joints\n";
+        std::cout << "  \"" << text(skin["name"]) << "\": " << skin["joints"] << " joints\n";
     }
     std::cout << "bounds: " << d["bounds"]["min"].dump() << " .. " << d["bounds"]["max"].dump() << "\n";
 }
@@ -223,7 +229,7 @@ int run_info(const InfoOptions& opts) {
         opts.model.empty() ? default_model_path() : std::filesystem::path(opts.model);
     nlohmann::json description = describe(scene::load_model(path, load));
     if (opts.json) {
-        std::cout << description.dump(2) << "\n";
+        std::cout << dump_json(description) << "\n";
     } else {
         print_text(description);
     }

@@ -95,3 +95,10 @@ vkphong_diff_test(shard_folders_empty 2
 vkphong_diff_test(shard_folders_need_expected_folder 2
   "^error: ${DIFF_FOLDER_SOURCES}/reference.png: not a folder \\(with several actual folders the first argument is the folder of expected images\\)\n$"
   ${DIFF_FOLDER_SOURCES}/reference.png ${DIFF_FOLDERS}/shards/0 ${DIFF_FOLDERS}/shards/1)
+
+# File and material names with a newline, a control byte or invalid UTF-8: every report stays
+# well-formed and no name can forge a line of the text summary.
+add_test(NAME diff.odd_names
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/odd_names_check.sh ${VKPHONG_EXE}
+                 ${CMAKE_CURRENT_BINARY_DIR}/diff_odd_names)
+set_tests_properties(diff.odd_names PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ")

@@ -97,7 +97,10 @@ std::string write_scene_json(const SceneConfig& config, const std::filesystem::p
     }
     // Vectors on one line each: [x, y, z].
     static const std::regex vector(R"(\[\s+(-?[0-9.e+-]+),\s+(-?[0-9.e+-]+),\s+(-?[0-9.e+-]+)\s+\])");
-    return std::regex_replace(out.dump(2), vector, "[$1, $2, $3]") + "\n";
+    // A name from the model that is not UTF-8 is written with U+FFFD for its bad bytes.
+    return std::regex_replace(out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace), vector,
+                              "[$1, $2, $3]") +
+           "\n";
 }
 
 } // namespace scene
