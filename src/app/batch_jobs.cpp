@@ -4,10 +4,12 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
 #include "app/frame_output.h"
+#include "app/printable.h"
 #include "base/input_error.h"
 #include "base/input_file.h"
 #include "scene/json_place.h"
@@ -27,6 +29,18 @@ struct Folders {
     fs::path jobs;
     fs::path output;
 };
+
+// Every frame of every job is checked against the others' files (outputs_overlap below); this
+// bounds the check (at the limit about 70 MiB and 2 s) and a batch's length alike.
+constexpr uint64_t MAX_BATCH_FRAMES = 1'000'000;
+
+// A path from the job file. The system would end the name at a NUL byte, so two names that differ
+// only after one would be the same file.
+std::string path_field(const json& value, const scene::JsonPlace& at) {
+    std::string path = at.string(value);
+    at.require(path.find('\0') == std::string::npos, "must not contain a NUL byte");
+    return path;
+}
 
 double number_field(const json& value, const scene::JsonPlace& at, double min, double max) {
     const double number = at.number(value);
@@ -58,12 +72,12 @@ using FieldReader = std::function<void(const json&, const scene::JsonPlace&, con
 const std::map<std::string, FieldReader>& job_fields() {
     static const std::map<std::string, FieldReader> fields = {
         {"model", [](const json& v, const scene::JsonPlace& p, const Folders& f,
-                     BatchJob& job) { job.options.model = (f.jobs / p.string(v)).string(); }},
+                     BatchJob& job) { job.options.model = (f.jobs / path_field(v, p)).string(); }},
         {"scene", [](const json& v, const scene::JsonPlace& p, const Folders& f,
-                     BatchJob& job) { job.options.scene_file = (f.jobs / p.string(v)).string(); }},
+                     BatchJob& job) { job.options.scene_file = (f.jobs / path_field(v, p)).string(); }},
         {"output",
          [](const json& v, const scene::JsonPlace& p, const Folders& f, BatchJob& job) {
-             const std::string output = p.string(v);
+             const std::string output = path_field(v, p);
              if (output.empty() || output == "-")
                  p.fail("must name a file (a raw stream is for `vkphong render -o -`)");
              job.options.output = (f.output / output).string();
@@ -124,6 +138,65 @@ void read_fields(const json& object, const scene::JsonPlace& at, const Folders& 
     }
 }
 
+// The file a frame goes to as the system finds it: its folder made absolute, with links, "." and
+// ".." resolved as far as it exists (one lookup per folder), then the file's name. Two outputs
+// spelled differently (a pattern and a plain name, %d and %01d, a linked folder, absolute and
+// relative) are the same file exactly when these agree.
+class ResolvedFiles {
+public:
+    std::string operator()(const std::string& file) {
+        const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : working_folder_ / file;
+        auto [folder, added] = folders_.try_emplace(path.parent_path().string());
+        if (added) {
+            std::error_code error;
+            const fs::path canonical = fs::weakly_canonical(path.parent_path(), error);
+            folder->second = error ? path.parent_path().lexically_normal().string() : canonical.string();
+        }
+        return (fs::path(folder->second) / path.filename()).string();
+    }
+
+private:
+    const fs::path working_folder_ = fs::current_path();
+    std::map<std::string, std::string> folders_;
+};
+
+// Fails at the first job with a frame that an earlier job writes too, naming both.
+void outputs_overlap(const std::vector<BatchJob>& jobs, const scene::JsonPlace& file) {
+    struct Frame {
+        size_t job;
+        uint32_t index;
+    };
+    ResolvedFiles resolved;
+    const auto file_of = [&](const Frame& frame) {
+        const BatchJob& job = jobs[frame.job];
+        return resolved(FrameOutput(job.options.output, job.options.frames, "").path(frame.index));
+    };
+    // Hashes of the files, each with the frames that hash to it; a hit is compared in full.
+    std::unordered_multimap<size_t, Frame> written;
+    for (size_t j = 0; j < jobs.size(); ++j) {
+        const FrameOutput output(jobs[j].options.output, jobs[j].options.frames, "");
+        for (uint32_t i = 0; i < jobs[j].options.frames; ++i) {
+            const std::string name = resolved(output.path(i));
+            const size_t hash = std::hash<std::string>{}(name);
+            const auto [begin, end] = written.equal_range(hash);
+            for (auto it = begin; it != end; ++it) {
+                const Frame earlier = it->second;
+                if (earlier.job == j || file_of(earlier) != name)
+                    continue;
+                const scene::JsonPlace at = file.key("jobs").index(j).key("output");
+                if (jobs[j].options.frames == 1 && jobs[earlier.job].options.frames == 1)
+                    at.fail("the same as jobs[" + std::to_string(earlier.job) + "]'s");
+                const auto frame_of = [&](size_t job, uint32_t index) {
+                    return jobs[job].options.frames == 1 ? std::string() : " (frame " + std::to_string(index) + ")";
+                };
+                at.fail("writes " + printable(name) + frame_of(j, i) + ", as jobs[" + std::to_string(earlier.job) + "] does" +
+                        frame_of(earlier.job, earlier.index));
+            }
+            written.emplace(hash, Frame{j, i});
+        }
+    }
+}
+
 } // namespace
 
 std::vector<BatchJob> parse_batch_file(const fs::path& path, const SceneOptions& base,
@@ -154,7 +227,7 @@ std::vector<BatchJob> parse_batch_file(const fs::path& path, const SceneOptions&
     if (root.contains("defaults"))
         read_fields(root["defaults"], file.key("defaults"), folders, defaults);
     std::vector<BatchJob> jobs;
-    std::map<std::string, size_t> outputs; // output -> first job writing it
+    uint64_t frames = 0;
     for (size_t i = 0; i < root["jobs"].size(); ++i) {
         const scene::JsonPlace output = file.key("jobs").index(i).key("output");
         BatchJob job = defaults;
@@ -162,12 +235,14 @@ std::vector<BatchJob> parse_batch_file(const fs::path& path, const SceneOptions&
         if (job.options.output.empty())
             output.fail("missing (each job needs its own output)");
         check_as_field(output, [&] { FrameOutput(job.options.output, job.options.frames, ""); });
-        const auto [first, added] =
-            outputs.emplace(fs::path(job.options.output).lexically_normal().string(), i);
-        if (!added)
-            output.fail("the same as jobs[" + std::to_string(first->second) + "]'s");
+        frames += job.options.frames;
+        if (frames > MAX_BATCH_FRAMES)
+            file.key("jobs").index(i).fail("the jobs up to here have " + std::to_string(frames) +
+                                           " frames, more than a job file may (" +
+                                           std::to_string(MAX_BATCH_FRAMES) + ")");
         jobs.push_back(std::move(job));
     }
+    outputs_overlap(jobs, file);
     return jobs;
 }
 

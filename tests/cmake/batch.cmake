@@ -48,6 +48,19 @@ add_test(NAME batch.device_job_file
          COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_LINE=error: /dev/zero: cannot read file"
                  -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} batch /dev/zero --output-dir ${BATCH_OUT}/bad)
 vkphong_bad_batch_test(same_output "same_output.json: jobs[1].output: the same as jobs[0]'s")
+# Outputs are compared as files: a pattern's frame against a plain name, %d against %01d, names
+# that differ only after a NUL byte (which the system would cut off); and the frames a file may list.
+vkphong_bad_batch_test(overlap_pattern_plain
+  "overlap_pattern_plain.json: jobs[1].output: writes ${BATCH_OUT}/bad/a_1.png, as jobs[0] does (frame 1)")
+vkphong_bad_batch_test(overlap_widths
+  "overlap_widths.json: jobs[1].output: writes ${BATCH_OUT}/bad/w_0.png (frame 0), as jobs[0] does (frame 0)")
+vkphong_bad_batch_test(nul_output "nul_output.json: jobs[0].output: must not contain a NUL byte")
+vkphong_bad_batch_test(too_many_frames
+  "too_many_frames.json: jobs[1]: the jobs up to here have 1200000 frames, more than a job file may (1000000)")
+# A folder reached through a link, and an absolute path against a relative one.
+add_test(NAME batch.overlap_through_link
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/batch_overlap_check.sh ${VKPHONG_EXE} ${BATCH_OUT}/overlap)
+set_tests_properties(batch.overlap_through_link PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ")
 vkphong_bad_batch_test(no_pattern
   "no_pattern.json: jobs[0].output: with --frames 2 the path needs one %d-style frame number, e.g. out_%04d.png")
 add_test(NAME batch.bad_shard
