@@ -16,6 +16,8 @@
 
 #include "app/exit_codes.h"
 #include "base/input_error.h"
+#include "base/input_file.h"
+#include "base/output_file.h"
 #include "base/stopwatch.h"
 #include "image/image_file.h"
 
@@ -175,9 +177,17 @@ private:
     }
 
     void copy_sources(const Pair& pair, const fs::path& folder) const {
+        // Through the one output writer, so that what is already at the copy's path is treated
+        // as at any output (a read-only file is refused). An unreadable source is already this
+        // pair's failure.
         const auto copy = [&](const fs::path& from, const char* name) {
-            std::error_code ignored; // an unreadable source is already this pair's failure
-            fs::copy_file(from, folder / name, fs::copy_options::overwrite_existing, ignored);
+            std::optional<base::InputFile> source = base::InputFile::open(from);
+            std::vector<uint8_t> bytes;
+            if (!source || !source->read_all(bytes))
+                return;
+            base::OutputFile copied(folder / name);
+            copied.write(bytes);
+            copied.commit();
         };
         if (pair.in_expected)
             copy(expected_ / pair.path, "expected.png");

@@ -102,3 +102,7 @@ add_test(NAME diff.odd_names
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/odd_names_check.sh ${VKPHONG_EXE}
                  ${CMAKE_CURRENT_BINARY_DIR}/diff_odd_names)
 set_tests_properties(diff.odd_names PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ")
+add_test(NAME diff.report_copy_read_only
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_output_check.sh ${VKPHONG_EXE}
+                 ${CMAKE_CURRENT_BINARY_DIR}/diff_report_copy)
+set_tests_properties(diff.report_copy_read_only PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ")
