@@ -519,6 +519,9 @@ error("glb_bin_shorter_than_buffer", "buffers[0].byteLength: 64 is more than the
     lambda d: glb(d, buffer_length=64))
 
 # --- lenient: loads, with one warning ------------------------------------------------------------
+warning("image_bad_base64", "images[0].uri: data: URI is not valid base64; using a neutral 1x1 image")(
+    lambda d: d.json.update(images=[{"uri": "data:image/png;base64,@@@@"}], textures=[{"source": 0}],
+                            materials=[{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]))
 warning("position_without_bounds", "meshes[0].primitives[0].attributes.POSITION: accessor 0 has no min and max, "
         "which the spec requires here; bounds come from the data")(
     lambda d: (d.json["accessors"][0].pop("min"), d.json["accessors"][0].pop("max")))

@@ -1,5 +1,7 @@
 #include "scene/import/gltf/files.h"
 
+#include <nlohmann/json.hpp>
+
 namespace scene::gltf {
 
 namespace {
@@ -163,6 +165,20 @@ std::optional<std::string> percent_decode(std::string_view uri) {
 
 bool is_data_uri(std::string_view uri) {
     return uri.starts_with("data:");
+}
+
+bool detach_embedded_images(nlohmann::json& doc) {
+    bool detached = false;
+    if (!doc.contains("images") || !doc["images"].is_array())
+        return false;
+    for (nlohmann::json& image : doc["images"]) {
+        if (image.is_object() && image.contains("uri") && image["uri"].is_string() &&
+            is_data_uri(image["uri"].get_ref<const std::string&>())) {
+            image["uri"] = "data:image/png;base64,AA=="; // tinygltf refuses an empty payload
+            detached = true;
+        }
+    }
+    return detached;
 }
 
 std::optional<std::vector<uint8_t>> decode_data_uri(std::string_view uri) {

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
 #include <tiny_gltf.h>
 
 #include "scene/import/gltf/context.h"
@@ -36,6 +37,12 @@ bool is_data_uri(std::string_view uri);
 
 // The payload of a base64 data: URI; nullopt when it is not base64 or not well formed.
 std::optional<std::vector<uint8_t>> decode_data_uri(std::string_view uri);
+
+// Replaces every image's data: URI in `doc` with a one-byte placeholder and says whether there
+// was one. The images are fetched and decoded later from the URIs as written (check_document
+// returns them), so tinygltf need not decode them: it would refuse the whole file over an image
+// whose base64 is bad, where an undecodable image is only a warning.
+bool detach_embedded_images(nlohmann::json& doc);
 
 // The only files tinygltf may open: buffer files the loader has already vetted, keyed by the
 // string tinygltf asks for. Everything else "does not exist". Each is read through the folder.

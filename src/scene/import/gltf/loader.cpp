@@ -80,11 +80,13 @@ tinygltf::Model parse(gltf::Context& ctx, const std::vector<uint8_t>& bytes,
     info = gltf::describe_source(doc, glb);
     gltf::MeshoptPlan meshopt = gltf::plan_meshopt(ctx, doc, options.limits.max_total_bytes);
     // tinygltf parses an edited document where it would refuse or misread the file as written: it
-    // refuses the indices of Draco primitives (accessors without a bufferView), and it would copy a
-    // GLB's BIN chunk into meshopt's fallback buffers. A GLB is then parsed as its JSON alone and
+    // refuses the indices of Draco primitives (accessors without a bufferView) and a whole file over
+    // an embedded image it cannot decode, and it would copy a GLB's BIN chunk into meshopt's
+    // fallback buffers. A GLB is then parsed as its JSON alone and
     // decode_meshopt attaches its BIN chunk (one copy, as tinygltf makes).
     std::vector<gltf::DetachedIndices> draco_indices = gltf::detach_draco_indices(doc);
-    bool edited = !draco_indices.empty() || !meshopt.fallback_buffers.empty();
+    const bool embedded_images = gltf::detach_embedded_images(doc);
+    bool edited = !draco_indices.empty() || !meshopt.fallback_buffers.empty() || embedded_images;
     std::string edited_json;
     if (edited) {
         edited_json = gltf::json_with_placeholder_buffers(std::move(doc), meshopt);
