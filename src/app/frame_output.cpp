@@ -3,6 +3,7 @@
 #include <cctype>
 #include <iostream>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -23,6 +24,9 @@ bool is_standard_output(const std::string& path) {
 
 FrameOutput::FrameOutput(std::string output, uint32_t frames, std::string option)
     : output_(std::move(output)), frames_(frames) {
+    // Checked before any work: /dev/stdout of a closed descriptor 1 would only be a dangling link.
+    if (is_stream() && ::fcntl(STDOUT_FILENO, F_GETFD) == -1)
+        throw base::InputError(option + " -: standard output is closed");
     if (frames_ == 1 || is_stream())
         return;
     // One pass over the pattern (its length is the user's): literal text with %% for a percent

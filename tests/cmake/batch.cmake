@@ -78,4 +78,8 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/raw_stream_check.py ${VKPHONG_EXE}
                    ${BATCH_OUT}/raw -- --size 40x30 --frames 3 --fps 2 --validation)
   set_tests_properties(render.raw_stream_matches_png PROPERTIES PASS_REGULAR_EXPRESSION "PASS: 3 frames")
+  # A closed standard output is named as such, before anything renders.
+  add_test(NAME render.raw_stream_stdout_closed
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_LINE=error: --output -: standard output is closed"
+                   -P ${VKPHONG_EXPECT} -- sh -c "exec \"$0\" render --size 8x8 -o - >&-" ${VKPHONG_EXE})
 endif()
