@@ -28,6 +28,10 @@ vkphong_model_limit_test(accessor_count ${LIMITS_DATA}/huge_accessor_count.gltf
 # max_total_bytes, but 2.16 GB as vertices; refused before the vertices are allocated.
 vkphong_model_limit_test(zero_accessor_vertices ${LIMITS_DATA}/huge_zero_accessor.gltf
   "error: huge_zero_accessor.gltf: meshes[0].primitives[0]: 30000000 vertices and 30000000 indices take the model's vertices and indices over the limit of 2147483648 bytes")
+# One mesh of 300,000 zero positions (20 KB of JSON) drawn by 400 nodes: 120 million vertices a
+# frame, over max_drawn_vertices; refused while the draws are made, before rendering.
+vkphong_model_limit_test(drawn_vertices ${LIMITS_DATA}/instanced_vertices.gltf
+  "error: instanced_vertices.gltf: nodes[66].mesh: the scene draws more than 100000000 vertices a frame with this node (a mesh is drawn again by every node that uses it)")
 # A 65-byte grayscale PNG whose header says 32768x32768: over max_image_pixels (16384^2), refused
 # from the header before any pixel memory is allocated.
 vkphong_model_limit_test(image_pixels ${LIMITS_DATA}/huge_gray_image.gltf

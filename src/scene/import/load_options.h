@@ -9,6 +9,10 @@ struct LoadLimits {
     uint64_t max_total_bytes = 2ull << 30;           // buffers + decoded images together
     uint32_t max_nodes = 1u << 20;
     uint32_t max_joints = 1024; // per skin: the joint matrices are uploaded every frame
+    // Vertices one pass over the model draws (indices, summed over draws): a mesh is drawn again
+    // by every node that uses it, so a small file can ask for billions. Lavapipe draws some 13
+    // million a second, so the limit bounds a frame to several seconds there.
+    uint64_t max_drawn_vertices = 100'000'000;
 };
 
 struct LoadOptions {

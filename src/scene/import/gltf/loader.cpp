@@ -142,7 +142,7 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     gltf::check_spec_rules(ctx, model);
     gltf::build_materials(ctx, model, out);
     std::vector<std::vector<uint32_t>> meshes = gltf::build_meshes(ctx, model, options, out, t.tangents_ms);
-    gltf::build_scene(ctx, model, meshes, out);
+    gltf::build_scene(ctx, model, meshes, options.limits.max_drawn_vertices, out);
     gltf::build_morph_weights(model, out);
     gltf::build_animations(ctx, model, out);
     gltf::build_skins(ctx, model, options.limits, out);

@@ -154,7 +154,9 @@ void add_camera(const tinygltf::Model& model, const tinygltf::Node& node, const 
 } // namespace
 
 void build_scene(const Context& ctx, const tinygltf::Model& model,
-                 const std::vector<std::vector<uint32_t>>& mesh_primitives, Model& out) {
+                 const std::vector<std::vector<uint32_t>>& mesh_primitives, uint64_t max_drawn_vertices,
+                 Model& out) {
+    uint64_t drawn_vertices = 0;
     std::vector<int> parent = node_parents(ctx, model);
     out.rig.nodes.reserve(model.nodes.size());
     for (size_t i = 0; i < model.nodes.size(); ++i) {
@@ -173,6 +175,13 @@ void build_scene(const Context& ctx, const tinygltf::Model& model,
         if (node.mesh >= 0) {
             bool mirrored = glm::determinant(glm::mat3(world[index])) < 0.0f;
             for (uint32_t prim : mesh_primitives[size_t(node.mesh)]) {
+                drawn_vertices += out.primitives[prim].index_count;
+                if (drawn_vertices > max_drawn_vertices) {
+                    ctx.fail("nodes[" + std::to_string(index) + "].mesh",
+                             "the scene draws more than " + std::to_string(max_drawn_vertices) +
+                                 " vertices a frame with this node (a mesh is drawn again by every node "
+                                 "that uses it)");
+                }
                 out.draws.push_back(Draw{prim, world[index], mirrored, uint32_t(index)});
             }
         }

@@ -12,8 +12,10 @@ namespace scene::gltf {
 
 // Checks the hierarchy (no cycles, at most one parent, scene roots are roots), walks it with an
 // explicit stack (depth is unbounded in legal files), fills draws, lights, cameras, node and mesh
-// counts and the world-space bounds. mesh_primitives is build_meshes()' result.
+// counts and the world-space bounds. mesh_primitives is build_meshes()' result. Fails once the
+// draws come to more than max_drawn_vertices (LoadLimits), before they are all made.
 void build_scene(const Context& ctx, const tinygltf::Model& model,
-                 const std::vector<std::vector<uint32_t>>& mesh_primitives, Model& out);
+                 const std::vector<std::vector<uint32_t>>& mesh_primitives, uint64_t max_drawn_vertices,
+                 Model& out);
 
 } // namespace scene::gltf
