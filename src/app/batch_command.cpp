@@ -78,7 +78,7 @@ public:
         // Another sample count needs other pipelines and targets: a new session, which uploads
         // the model again (the held one gave its pixels to the old session's GPU).
         const uint32_t samples = job.options.samples == 0 ? 1 : job.options.samples;
-        if (session_ && uint32_t(session_->samples()) != samples) {
+        if (session_ && uint32_t(session_->offscreen().samples()) != samples) {
             session_.reset();
             held_.reset();
         }

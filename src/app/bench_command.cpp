@@ -66,7 +66,7 @@ nlohmann::json load_json(const LoadedScene& scene, double load_ms) {
 }
 
 // Pipeline creation for this model with an empty in-memory cache, then again with that cache filled.
-nlohmann::json pipeline_json(const HeadlessSession& session, const LoadedScene& scene) {
+nlohmann::json pipeline_json(const render::OffscreenSession& session, const LoadedScene& scene) {
     vk::PipelineCache cache(session.context(), false);
     double cold = 0, warm = 0;
     for (double* ms : {&cold, &warm}) {
@@ -87,15 +87,16 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     StageLog::Mark session_start = stages.mark();
     HeadlessSession session(scene, std::move(started.context));
     stages.end("session", session_start);
-    result["device"] = session.context().properties.deviceName;
-    result["driver"] = session.context().driver_info;
-    result["samples"] = session.samples();
-    result["upload_ms"] = session.timings().upload.upload_ms;
-    const render::UploadSplit& split = session.timings().upload.images;
+    const render::OffscreenSession& offscreen = session.offscreen();
+    result["device"] = offscreen.context().properties.deviceName;
+    result["driver"] = offscreen.context().driver_info;
+    result["samples"] = offscreen.samples();
+    result["upload_ms"] = offscreen.timings().upload.upload_ms;
+    const render::UploadSplit& split = offscreen.timings().upload.images;
     result["upload_images_ms"] = {{"fill", {{"wall", split.fill_ms}, {"cpu", split.fill_cpu_ms}}},
                                   {"copy", {{"wall", split.copy_ms}, {"cpu", split.copy_cpu_ms}}}};
     result["device_setup_ms"] = stages.find("device")->wall_ms();
-    result["pipelines_ms"] = pipeline_json(session, scene);
+    result["pipelines_ms"] = pipeline_json(offscreen, scene);
 
     StageLog::Mark frame_start = stages.mark();
     render::DrawStats stats = session.draw(options.scene.time, false);
@@ -110,12 +111,12 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
         if (i < options.warmup)
             continue;
         wall.push_back(frame.ms());
-        animation.push_back(session.timings().animation_ms);
-        morph.push_back(session.timings().morph_ms);
-        if (auto gpu_ms = session.last_gpu_ms())
+        animation.push_back(offscreen.timings().animation_ms);
+        morph.push_back(offscreen.timings().morph_ms);
+        if (auto gpu_ms = offscreen.last_gpu_ms())
             gpu.push_back(*gpu_ms);
     }
-    if (auto statistics = session.last_statistics()) {
+    if (auto statistics = offscreen.last_statistics()) {
         VkExtent2D size = scene.size;
         result["pipeline_statistics"] = {
             {"rasterised_triangles", statistics->clipped_primitives},
@@ -124,7 +125,7 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
              double(statistics->fragment_invocations) / (double(size.width) * size.height)}};
     }
     // 1 for a still scene: the maps are drawn once and then only looked up.
-    result["shadow_map_renders"] = session.renderer().shadow_map_renders();
+    result["shadow_map_renders"] = offscreen.renderer().shadow_map_renders();
     double median_frame = summarise(wall)["median"].get<double>();
     result["frame_ms"] = {{"wall", summarise(wall)}, {"gpu", summarise(gpu)}};
     // CPU time of each frame's pose (animation sampling and node matrices), inside the wall time.

@@ -39,7 +39,7 @@ int run_render(const RenderOptions& render) {
         StageLog::Mark stage_start = stages.mark();
         HeadlessSession session(scene, std::move(started.context));
         stages.end("session", stage_start);
-        upload_split = session.timings().upload.images;
+        upload_split = session.offscreen().timings().upload.images;
         stage_start = stages.mark();
         base::DeferStop defer; // SIGINT/SIGTERM: finish the frame being drawn and its file, then stop
         Progress progress(range.end - range.begin, !render.quiet);

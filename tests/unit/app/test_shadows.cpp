@@ -287,7 +287,8 @@ MapUse map_use(const std::string& scene_file, const std::initializer_list<double
         app::HeadlessSession session(loaded, context);
         for (double t : times)
             session.draw(t, true);
-        use = {session.renderer().shadow_map_renders(), session.renderer().shadow_map_layers()};
+        const render::Renderer& renderer = session.offscreen().renderer();
+        use = {renderer.shadow_map_renders(), renderer.shadow_map_layers()};
     }
     EXPECT_EQ(messages.load(), 0u) << "the validation layer reported messages (see stderr)";
     return use;
