@@ -1,7 +1,7 @@
-// The fixture of the headless tests that find a model's pixels (test_animation_render.cpp,
-// test_skin_render.cpp): the model drawn at 320x180 from tests/data/animation/front.json's fixed
-// camera at (0, 0, 4) on a black background, under the validation layer, whose messages fail the
-// test; and where a world-space point lands in the image.
+// The fixtures of the offscreen tests that find a model's pixels (animated, morphed and skinned
+// models): the model drawn at 320x180 from tests/data/animation/front.json's fixed camera at
+// (0, 0, 4) on a black background, under the validation layer, whose messages fail the test; and
+// where a world-space point lands in the image.
 #pragma once
 #include <atomic>
 #include <memory>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/headless.h"
+#include "offscreen_frames.h"
 #include "scene/eval/frame_state.h"
 
 namespace test {
@@ -24,32 +24,23 @@ protected:
         double x = 0, y = 0;
     };
 
-    // `options` names the model (under tests/data) and any debug view or animation.
-    void open(app::SceneOptions options) {
-        options.model = DATA + options.model;
-        options.scene_file = DATA + "animation/front.json";
-        options.size = std::to_string(WIDTH) + "x" + std::to_string(HEIGHT);
-        scene_ = app::load_scene(options);
-        vk::ContextOptions context = app::context_options(options);
-        context.validation_messages = &messages_;
-        session_ = std::make_unique<app::HeadlessSession>(scene_, context);
+    // `model` (under tests/data) drawn with `debug`, its animations as `animation` selects them.
+    void open(const std::string& model, scene::DebugView debug, const std::string& animation = {}) {
+        scene_ = test::load_scene(DATA + "animation/front.json", DATA + model, animation);
+        debug_ = debug;
+        frames_ = std::make_unique<OffscreenFrames>(scene_, debug, VkExtent2D{WIDTH, HEIGHT}, messages_);
     }
     void TearDown() override {
-        session_.reset();
+        frames_.reset();
         EXPECT_EQ(messages_.load(), 0u) << "the validation layer reported messages (see stderr)";
     }
 
-    image::Rgba8Image drawn_at(double seconds) {
-        session_->draw(seconds, true);
-        image::Rgba8Image image;
-        session_->read_pixels(image);
-        return image;
-    }
+    image::Rgba8Image drawn_at(double seconds) { return frames_->draw(scene_.config, debug_, seconds); }
 
     // Where a world-space point lands in the image (Vulkan's clip space: y down).
     Pixel projected(glm::vec3 world) const {
         scene::FrameState frame =
-            scene::evaluate_frame(scene_.config, 0.0f, float(WIDTH) / float(HEIGHT), scene_.debug);
+            scene::evaluate_frame(scene_.config, 0.0f, float(WIDTH) / float(HEIGHT), debug_);
         glm::vec4 clip = frame.camera.projection * frame.camera.view * glm::vec4(world, 1.0f);
         return {(clip.x / clip.w * 0.5 + 0.5) * WIDTH, (clip.y / clip.w * 0.5 + 0.5) * HEIGHT};
     }
@@ -76,9 +67,26 @@ protected:
         EXPECT_NEAR(y / double(pixels), expected.y, 1.0) << what;
     }
 
-    std::atomic<uint32_t> messages_{0};
-    app::LoadedScene scene_;
-    std::unique_ptr<app::HeadlessSession> session_;
+    std::atomic<uint32_t> messages_{0}; // outlives the frames: the layer reports until the end
+    test::Scene scene_;                 // the frames keep a reference to its model
+    scene::DebugView debug_ = scene::DebugView::None;
+    std::unique_ptr<OffscreenFrames> frames_;
+};
+
+// The quads of tests/data/animation (made by make_animation_cases.py, white in the diffuse view,
+// whatever the lights) and where they are at each tested time.
+class AnimatedQuad : public FrontView {
+protected:
+    void open(const std::string& model, const std::string& animation = {}) {
+        FrontView::open("animation/" + model, scene::DebugView::Diffuse, animation);
+    }
+
+    // The quad's pixels at `seconds` are centred on `world`.
+    void expect_quad_at(double seconds, glm::vec3 world) {
+        expect_pixels_centred_at(
+            drawn_at(seconds), [](const uint8_t* p) { return p[0] > 128; }, world,
+            "the quad at t = " + std::to_string(seconds));
+    }
 };
 
 } // namespace test

@@ -349,26 +349,14 @@ ScratchDir::~ScratchDir() {
 }
 
 QuadSession::QuadSession(const std::filesystem::path& gltf, const scene::SceneConfig& config,
-                         std::atomic<uint32_t>& validation_messages, uint32_t size, uint32_t samples) {
-    scene_.model = scene::load_gltf(gltf, scene::LoadOptions{});
-    scene_.config = config;
-    scene_.size = {size, size};
-    scene_.samples = samples;
-    app::SceneOptions options;
-    options.validation = true; // these tests exist to run clean under the layer, whatever the environment
-    vk::ContextOptions context = app::context_options(options);
-    context.validation_messages = &validation_messages; // this session's own count
-    session_ = std::make_unique<app::HeadlessSession>(scene_, context);
-}
-
-QuadSession::~QuadSession() = default;
+                         std::atomic<uint32_t>& validation_messages, uint32_t size,
+                         VkSampleCountFlagBits samples)
+    : scene_{scene::load_gltf(gltf, scene::LoadOptions{}), config, {}},
+      frames_(scene_, scene::DebugView::None, {size, size}, validation_messages, samples) {}
 
 image::Rgba8Image QuadSession::render(const scene::SceneConfig& config, const std::string& label) {
     EXPECT_EQ(config.shininess, scene_.config.shininess) << "the shininess override is fixed at upload";
-    scene_.config = config;
-    image::Rgba8Image image;
-    session_->draw(0.0, true);
-    session_->read_pixels(image);
+    image::Rgba8Image image = frames_.draw(config, scene::DebugView::None, 0.0);
     if (const char* keep = std::getenv("VKPHONG_TEST_KEEP"); keep && *keep) {
         const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vkphong_lighting";
         std::filesystem::create_directories(dir);

@@ -1,21 +1,19 @@
-// A textured quad written as a glTF file, rendered through app::HeadlessSession, and the image the
-// shading definition predicts for it, pixel by pixel (lighting_reference.h).
+// A textured quad written as a glTF file, rendered through render::OffscreenSession, and the image
+// the shading definition predicts for it, pixel by pixel (lighting_reference.h).
 #pragma once
 #include <array>
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "app/headless.h"
-#include "app/scene_options.h"
 #include "image/image_file.h"
 #include "lighting_reference.h"
+#include "offscreen_frames.h"
 #include "scene/config/scene_config.h"
 
 namespace lighting {
@@ -106,18 +104,16 @@ private:
 class QuadSession {
 public:
     QuadSession(const std::filesystem::path& gltf, const scene::SceneConfig& config,
-                std::atomic<uint32_t>& validation_messages, uint32_t size = 64, uint32_t samples = 1);
-    ~QuadSession();
-    QuadSession(const QuadSession&) = delete;
-    QuadSession& operator=(const QuadSession&) = delete;
+                std::atomic<uint32_t>& validation_messages, uint32_t size = 64,
+                VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
     // Renders a frame; with VKPHONG_TEST_KEEP set also writes it to
     // $TMPDIR/vkphong_lighting/<test>_<label>.png for a person to look at.
     image::Rgba8Image render(const scene::SceneConfig& config, const std::string& label);
 
 private:
-    app::LoadedScene scene_; // HeadlessSession keeps a reference: declared first, destroyed last
-    std::unique_ptr<app::HeadlessSession> session_;
+    test::Scene scene_; // the frames keep a reference to its model: declared first, destroyed last
+    test::OffscreenFrames frames_;
 };
 
 } // namespace lighting

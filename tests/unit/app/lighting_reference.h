@@ -1,5 +1,5 @@
 // The shading definition (docs/lighting.md) re-derived on the CPU in double precision, plus the
-// pixel-centre rays of a scene::CameraConfig: what test_lighting.cpp holds the shaders to. Written
+// pixel-centre rays of a scene::CameraConfig: what the Lighting tests hold the shaders to. Written
 // from the definition, not from phong.frag, so that a slip in the shader cannot hide in both.
 #pragma once
 #include <cstdint>

@@ -33,7 +33,8 @@ image::Rgba8Image render_oblique(uint32_t samples, const lighting::ScratchDir& d
     config.camera.position = {1.1f, 0.6f, 2.4f}; // every edge of the quad slants across the pixel grid
     image::Rgba8Image image;
     {
-        lighting::QuadSession session(lighting::write_quad({}, dir.path()), config, messages, SIZE, samples);
+        lighting::QuadSession session(lighting::write_quad({}, dir.path()), config, messages, SIZE,
+                                      VkSampleCountFlagBits(samples));
         image = session.render(config, "samples" + std::to_string(samples));
     }
     EXPECT_EQ(messages.load(), 0u) << "the validation layer reported messages (see stderr)";

@@ -18,8 +18,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/headless.h"
 #include "lighting_reference.h"
+#include "offscreen_frames.h"
 
 namespace {
 
@@ -34,25 +34,20 @@ struct Frame {
     scene::SceneConfig config;
 };
 
-// Renders a scene file of MODELS at t = 0 under validation (the counter must stay at 0).
+// Renders a scene file of MODELS at t = 0 under validation (the counter must stay at 0), its
+// shadows as --shadows `shadows` sets them (empty: as the file has them).
 Frame render(const std::string& scene_file, scene::DebugView debug, const std::string& shadows) {
-    app::SceneOptions options;
-    options.scene_file = (MODELS / scene_file).string();
-    options.size = std::to_string(SIZE) + "x" + std::to_string(SIZE);
-    options.shadows = shadows;
-    app::LoadedScene loaded = app::load_scene(options);
-    loaded.debug = debug;
+    test::Scene scene = test::load_scene(MODELS / scene_file);
+    if (!shadows.empty())
+        scene::apply_shadow_choice(scene.config, shadows);
     std::atomic<uint32_t> messages{0};
     Frame frame;
     {
-        vk::ContextOptions context = app::context_options(options);
-        context.validation_messages = &messages;
-        app::HeadlessSession session(loaded, context);
-        session.draw(0.0, true);
-        session.read_pixels(frame.image);
+        test::OffscreenFrames frames(scene, debug, {SIZE, SIZE}, messages);
+        frame.image = frames.draw(scene.config, debug, 0.0);
     }
     EXPECT_EQ(messages.load(), 0u) << "the validation layer reported messages (see stderr)";
-    frame.config = loaded.config;
+    frame.config = scene.config;
     return frame;
 }
 
@@ -270,37 +265,33 @@ struct MapUse {
     uint32_t layers = 0; // of the directional and spot maps' image
 };
 
-// A still scene renders its maps once; a moving light re-renders its own map every frame.
-MapUse map_use(const std::string& scene_file, const std::initializer_list<double>& times,
-               const std::string& model = "") {
-    app::SceneOptions options;
-    options.scene_file = scene_file;
-    options.model = model;
-    options.shadows = model.empty() ? "" : "on";
-    options.size = "64x64";
-    app::LoadedScene loaded = app::load_scene(options);
+// A still scene renders its maps once; a moving light re-renders its own map every frame. A model
+// given beside the scene file is drawn with --shadows on.
+MapUse map_use(const std::filesystem::path& scene_file, const std::initializer_list<double>& times,
+               const std::filesystem::path& model = {}) {
+    test::Scene scene = test::load_scene(scene_file, model);
+    if (!model.empty())
+        scene::apply_shadow_choice(scene.config, "on");
     std::atomic<uint32_t> messages{0};
-    vk::ContextOptions context = app::context_options(options);
-    context.validation_messages = &messages;
     MapUse use;
     {
-        app::HeadlessSession session(loaded, context);
+        test::OffscreenFrames frames(scene, scene::DebugView::None, {64, 64}, messages);
         for (double t : times)
-            session.draw(t, true);
-        const render::Renderer& renderer = session.offscreen().renderer();
+            frames.draw(scene.config, scene::DebugView::None, t);
+        const render::Renderer& renderer = frames.session().renderer();
         use = {renderer.shadow_map_renders(), renderer.shadow_map_layers()};
     }
     EXPECT_EQ(messages.load(), 0u) << "the validation layer reported messages (see stderr)";
     return use;
 }
 
-uint64_t map_renders(const std::string& scene_file, const std::initializer_list<double>& times,
-                     const std::string& model = "") {
+uint64_t map_renders(const std::filesystem::path& scene_file, const std::initializer_list<double>& times,
+                     const std::filesystem::path& model = {}) {
     return map_use(scene_file, times, model).renders;
 }
 
 TEST(Shadows, StillSceneRendersItsMapsOnce) {
-    const MapUse use = map_use((MODELS / "pole_spot.json").string(), {0.0, 1.0, 2.0, 3.0});
+    const MapUse use = map_use(MODELS / "pole_spot.json", {0.0, 1.0, 2.0, 3.0});
     EXPECT_EQ(use.renders, 1u);
     EXPECT_EQ(use.layers, 2u); // its placed spot casts: the directional layer and the spot's
 }
@@ -309,7 +300,7 @@ TEST(Shadows, CameraHeldFlashlightHasNoMap) {
     // The built-in scene: its flashlight follows the orbiting camera, so it casts nothing the
     // camera can see and has no map, not even an unused layer; the directional map does not
     // depend on the camera (1 render).
-    const MapUse use = map_use("", {0.0, 1.0, 2.0});
+    const MapUse use = map_use({}, {0.0, 1.0, 2.0});
     EXPECT_EQ(use.renders, 1u);
     EXPECT_EQ(use.layers, 1u);
 }
@@ -329,8 +320,8 @@ TEST(Shadows, OrbitingPointLightRerendersItsCubeEachFrame) {
     // light's cube every frame.
     const auto file = std::filesystem::temp_directory_path() / ("vkphong-point-shadows-" + std::to_string(getpid()) + ".json");
     std::ofstream(file) << R"({ "version": 1, "shadows": { "point": true, "point_map_size": 64 } })";
-    EXPECT_EQ(map_renders(file.string(), {0.0, 1.0, 2.0}), 4u);
-    EXPECT_EQ(map_renders(file.string(), {1.0, 1.0, 1.0}), 2u); // a still frame renders each once
+    EXPECT_EQ(map_renders(file, {0.0, 1.0, 2.0}), 4u);
+    EXPECT_EQ(map_renders(file, {1.0, 1.0, 1.0}), 2u); // a still frame renders each once
     std::filesystem::remove(file);
 }
 

@@ -1,4 +1,4 @@
-// Skinned models drawn headless (tests/data/skins, made by make_skin_cases.py): the strip's
+// Skinned models drawn offscreen (tests/data/skins, made by make_skin_cases.py): the strip's
 // green half, bent 90 degrees by its bone at t = 1, is where the joint matrix puts it (pixel
 // centroid within 1 px of the projected position), and a normal-mapped strip's lighting turns
 // with the bone (the debug normals view, where the tangent must turn with it too); a morphed
@@ -13,12 +13,7 @@ namespace {
 
 class SkinnedStrip : public test::FrontView {
 protected:
-    void open(const std::string& model, const std::string& debug) {
-        app::SceneOptions options;
-        options.model = "skins/" + model;
-        options.debug = debug;
-        FrontView::open(options);
-    }
+    void open(const std::string& model, scene::DebugView debug) { FrontView::open("skins/" + model, debug); }
 
     // The green (bone) half's pixels at `seconds` are centred on `world`.
     void expect_green_half_at(double seconds, glm::vec3 world) {
@@ -36,7 +31,7 @@ protected:
 };
 
 TEST_F(SkinnedStrip, BoneBends90DegreesAtOneSecond) {
-    open("strip.gltf", "diffuse"); // the vertex colours, whatever the lights
+    open("strip.gltf", scene::DebugView::Diffuse); // the vertex colours, whatever the lights
     expect_green_half_at(0.0, {0.25f, 0, 0});
     const float a = glm::radians(45.0f);
     expect_green_half_at(0.5, {0.25f * std::cos(a), 0.25f * std::sin(a), 0});
@@ -46,13 +41,13 @@ TEST_F(SkinnedStrip, BoneBends90DegreesAtOneSecond) {
 TEST_F(SkinnedStrip, MorphTargetsBlendBeforeSkinning) {
     // The green half is the second primitive (its skin vertices do not start at vertex 0) and its
     // morph target moves it 0.1 along the bone before the bone turns it.
-    open("strip_morphed.gltf", "diffuse");
+    open("strip_morphed.gltf", scene::DebugView::Diffuse);
     expect_green_half_at(0.0, {0.35f, 0, 0});
     expect_green_half_at(1.0, {0, 0.35f, 0});
 }
 
 TEST_F(SkinnedStrip, NormalMappedLightingTurnsWithTheBone) {
-    open("strip_normal_map.gltf", "normals");
+    open("strip_normal_map.gltf", scene::DebugView::Normals);
     // World normal (0.6, 0, 0.8) at rest, shown as n * 0.5 + 0.5 in bytes: (204, 128, 230).
     image::Rgba8Image rest = drawn_at(0.0);
     const std::array<int, 3> tilted_x{204, 128, 230};
