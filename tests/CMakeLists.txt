@@ -109,6 +109,8 @@ vkphong_unit_tests(image vkphong_image)
 target_link_libraries(image_tests PRIVATE PkgConfig::TURBOJPEG)
 vkphong_unit_tests(vk vkphong_vk)
 vkphong_unit_tests(render vkphong_render)
+# The lighting quad is written as glTF (nlohmann's JSON) with PNG textures (image's writer).
+target_link_libraries(render_tests PRIVATE vkphong_image nlohmann_json::nlohmann_json)
 vkphong_unit_tests(app vkphong_app)
 target_link_libraries(app_tests PRIVATE PkgConfig::IMGUI) # the panel's clear planning reads ImGui draw lists
 
