@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <climits>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -12,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include <stb_image.h>
 #include <zlib.h>
 
 #include "base/input_error.h"
 #include "base/input_file.h"
 #include "base/output_file.h"
 #include "image/png_chunks.h"
+#include "image/texture_codec.h"
 
 namespace image {
 namespace {
@@ -128,11 +127,6 @@ void encode_png(base::OutputFile& file, const Rgba8Image& image) {
     write_chunk(file, "IEND", {});
 }
 
-std::string stb_reason() {
-    const char* reason = stbi_failure_reason();
-    return reason != nullptr ? reason : "unknown reason";
-}
-
 } // namespace
 
 void write_png(const std::filesystem::path& path, const Rgba8Image& image) {
@@ -151,9 +145,6 @@ Rgba8Image read_png(const std::filesystem::path& path) {
     if (!file) {
         throw base::InputError(name + ": cannot read file"); // missing, a folder, a FIFO or a device
     }
-    if (file->size() > INT_MAX) { // stb takes an int length
-        throw base::InputError(name + ": corrupt PNG (file too large)");
-    }
     std::vector<uint8_t> bytes;
     if (!file->read_all(bytes)) {
         throw base::InputError(name + ": cannot read file");
@@ -161,8 +152,8 @@ Rgba8Image read_png(const std::filesystem::path& path) {
     if (!is_png(bytes)) {
         throw base::InputError(name + ": not a PNG file");
     }
-    // IHDR must come first (PNG specification, 5.6): the size is checked before stb allocates, and
-    // reported as such (stb's own limit would only say "unknown image type").
+    // IHDR must come first (PNG specification, 5.6): the size is checked before anything is
+    // allocated, and reported as such.
     if (bytes.size() < 24 || std::memcmp(&bytes[12], "IHDR", 4) != 0) {
         throw base::InputError(name + ": corrupt PNG (no IHDR chunk)");
     }
@@ -177,20 +168,18 @@ Rgba8Image read_png(const std::filesystem::path& path) {
         throw base::InputError(name + ": corrupt PNG (a chunk runs past the end of the file)");
     }
 
-    int width = 0;
-    int height = 0;
-    int channels = 0;
-    std::unique_ptr<stbi_uc, void (*)(void*)> decoded(
-        stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4),
-        stbi_image_free);
-    if (!decoded) {
-        throw base::InputError(name + ": corrupt PNG (" + stb_reason() + ")");
-    }
+    // libspng, as for textures: it inflates only what the image needs, so an IDAT that inflates to
+    // gigabytes behind a 1x1 header costs nothing.
+    const std::optional<TextureHeader> header = read_texture_header(bytes, "image/png");
     Rgba8Image image;
-    image.width = static_cast<uint32_t>(width);
-    image.height = static_cast<uint32_t>(height);
-    const size_t size = size_t{image.width} * image.height * 4;
-    image.pixels.assign(decoded.get(), decoded.get() + size);
+    if (header) {
+        image.width = header->width;
+        image.height = header->height;
+        image.pixels.resize(size_t{image.width} * image.height * 4);
+    }
+    if (!header || !decode_texture(bytes, *header, image.pixels)) {
+        throw base::InputError(name + ": corrupt PNG (libspng cannot decode it)");
+    }
     return image;
 }
 

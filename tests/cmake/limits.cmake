@@ -28,6 +28,10 @@ vkphong_model_limit_test(accessor_count ${LIMITS_DATA}/huge_accessor_count.gltf
 # max_total_bytes, but 2.16 GB as vertices; refused before the vertices are allocated.
 vkphong_model_limit_test(zero_accessor_vertices ${LIMITS_DATA}/huge_zero_accessor.gltf
   "error: huge_zero_accessor.gltf: meshes[0].primitives[0]: 30000000 vertices and 30000000 indices take the model's vertices and indices over the limit of 2147483648 bytes")
+# Three images of 16384x10000 (one 69-byte PNG header, named three times): 1.83 GiB of pixels, under
+# the limit, but 2.44 GiB with the mip chain each keeps; refused from the headers, before decoding.
+vkphong_model_limit_test(image_mips ${LIMITS_DATA}/three_tall_images.gltf
+  "error: three_tall_images.gltf: images[2]: decoded images with their mips, image files and buffers exceed the limit of 2147483648 bytes")
 # One mesh of 300,000 zero positions (20 KB of JSON) drawn by 400 nodes: 120 million vertices a
 # frame, over max_drawn_vertices; refused while the draws are made, before rendering.
 vkphong_model_limit_test(drawn_vertices ${LIMITS_DATA}/instanced_vertices.gltf
@@ -71,3 +75,12 @@ vkphong_limit_test(args.frames_zero "error: --frames:" render --frames 0 -o ${LI
 vkphong_limit_test(args.fps_negative "error: --fps:" render --fps -1 --frames 2
   -o ${LIMITS_OUT}/args.fps_negative.png)
 vkphong_limit_test(args.fps_nan "error: --fps:" render --fps nan --frames 2 -o ${LIMITS_OUT}/args.fps_nan.png)
+
+# Memory that grows with references: many images naming one large file read it once.
+add_test(NAME limits.image_file_references
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/image_refs_memory.sh ${VKPHONG_EXE} ${LIMITS_OUT}/image_refs)
+set_tests_properties(limits.image_file_references PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ")
+# A small image whose compressed data inflates without end is decoded as far as its header asks.
+add_test(NAME limits.png_inflate_bomb
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/png_bomb_check.sh ${VKPHONG_EXE} ${LIMITS_OUT}/png_bomb)
+set_tests_properties(limits.png_inflate_bomb PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ")

@@ -41,6 +41,28 @@ bool decode_one(const EncodedImage& encoded, const image::TextureHeader& header,
 
 } // namespace
 
+std::optional<EncodedImage> ImageFiles::read(const Context& ctx, const std::string& where,
+                                             const std::filesystem::path& file) {
+    std::error_code error;
+    const std::filesystem::path key = std::filesystem::weakly_canonical(file, error);
+    auto found = read_.find(error ? file : key);
+    if (found == read_.end()) {
+        std::optional<std::vector<uint8_t>> bytes = folder_.read(ctx, where, file, limits_.max_total_bytes);
+        if (!bytes)
+            return std::nullopt;
+        bytes_used_ += bytes->size();
+        if (bytes_used_ > limits_.max_total_bytes)
+            ctx.fail(where, "the image files and buffers read so far exceed the limit of " +
+                                std::to_string(limits_.max_total_bytes) + " bytes");
+        found = read_.emplace(error ? file : key, std::make_shared<const std::vector<uint8_t>>(std::move(*bytes)))
+                    .first;
+    }
+    EncodedImage image;
+    image.file = found->second;
+    image.bytes = *image.file;
+    return image;
+}
+
 void decode_fetched_images(Context& ctx, std::vector<std::optional<EncodedImage>>& encoded,
                            const LoadOptions& options, uint64_t bytes_used, Model& out) {
     std::vector<bool> normal_map(out.images.size(), false);
@@ -81,9 +103,11 @@ void decode_fetched_images(Context& ctx, std::vector<std::optional<EncodedImage>
                                             " pixels exceed the limit of " +
                                             std::to_string(options.limits.max_image_pixels));
         }
-        bytes_used += used ? pixels * 4 : 0;
+        // What a used image keeps: its pixels and a mip chain for each way it is sampled.
+        const uint64_t chains = uint64_t(out.images[i].used_as_srgb) + uint64_t(out.images[i].used_as_linear);
+        bytes_used += used ? pixels * 4 + chains * mip_chain_bytes(header->width, header->height) : 0;
         if (bytes_used > options.limits.max_total_bytes) {
-            ctx.fail(item("images", i), "decoded images and buffers exceed the limit of " +
+            ctx.fail(item("images", i), "decoded images with their mips, image files and buffers exceed the limit of " +
                                             std::to_string(options.limits.max_total_bytes) + " bytes");
         }
         out.images[i].width = header->width;

@@ -123,16 +123,22 @@ void halve(const uint8_t* src, uint32_t sw, uint8_t* dst, uint32_t dw, uint32_t 
 
 } // namespace
 
-base::PixelBytes build_mip_chain(std::span<const uint8_t> rgba, uint32_t width, uint32_t height, bool srgb) {
-    size_t total = 0;
-    uint32_t levels = 0;
-    for (uint32_t w = width, h = height; w > 1 || h > 1; ++levels) {
+uint64_t mip_chain_bytes(uint32_t width, uint32_t height) {
+    uint64_t total = 0;
+    for (uint32_t w = width, h = height; w > 1 || h > 1;) {
         w = w > 1 ? w / 2 : 1;
         h = h > 1 ? h / 2 : 1;
-        total += size_t(w) * h * 4;
+        total += uint64_t(w) * h * 4;
     }
+    return total;
+}
+
+base::PixelBytes build_mip_chain(std::span<const uint8_t> rgba, uint32_t width, uint32_t height, bool srgb) {
+    uint32_t levels = 0;
+    while (mip_size(width, levels) > 1 || mip_size(height, levels) > 1)
+        ++levels;
     const ChannelCodec codec(srgb);
-    base::PixelBytes chain(total); // every byte written below
+    base::PixelBytes chain(size_t(mip_chain_bytes(width, height))); // every byte written below
     const uint8_t* src = rgba.data();
     uint8_t* dst = chain.data();
     for (uint32_t level = 1; level <= levels; ++level) {

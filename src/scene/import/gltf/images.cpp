@@ -13,7 +13,7 @@ namespace {
 
 // The image's encoded bytes, or nullopt (with a warning) when they cannot be had.
 std::optional<import::EncodedImage> fetch(Context& ctx, const tinygltf::Model& model, size_t index,
-                                          const import::ModelFolder& folder, const LoadOptions& options) {
+                                          const import::ModelFolder& folder, import::ImageFiles& files) {
     const tinygltf::Image& image = model.images[index];
     std::string path = item("images", index);
     import::EncodedImage out;
@@ -28,29 +28,29 @@ std::optional<import::EncodedImage> fetch(Context& ctx, const tinygltf::Model& m
         out.bytes = std::span<const uint8_t>(data.data() + view.byteOffset, view.byteLength);
         return out;
     }
-    std::optional<std::vector<uint8_t>> bytes;
     if (is_data_uri(image.uri)) {
-        bytes = decode_data_uri(image.uri);
+        std::optional<std::vector<uint8_t>> bytes = decode_data_uri(image.uri);
         if (!bytes) {
             ctx.warn(path + ".uri", "data: URI is not valid base64; using a neutral 1x1 image");
+            return std::nullopt;
         }
-    } else {
-        // The JSON pre-pass already refused bad encodings and URIs outside the folder; the folder
-        // checks the file it opens once more.
-        std::string decoded = percent_decode(image.uri).value_or(image.uri);
-        if (std::optional<std::filesystem::path> file = folder.resolve(decoded)) {
-            bytes = folder.read(ctx, path + ".uri", *file, options.limits.max_total_bytes);
-        }
-        if (!bytes) {
-            ctx.warn(path + ".uri", "cannot read '" + decoded + "'; using a neutral 1x1 image");
-        }
+        out.file = std::make_shared<const std::vector<uint8_t>>(std::move(*bytes));
+        out.bytes = *out.file;
+        return out;
     }
-    if (!bytes) {
+    // The JSON pre-pass already refused bad encodings and URIs outside the folder; the folder
+    // checks the file it opens once more.
+    std::string decoded = percent_decode(image.uri).value_or(image.uri);
+    std::optional<import::EncodedImage> read;
+    if (std::optional<std::filesystem::path> file = folder.resolve(decoded)) {
+        read = files.read(ctx, path + ".uri", *file);
+    }
+    if (!read) {
+        ctx.warn(path + ".uri", "cannot read '" + decoded + "'; using a neutral 1x1 image");
         return std::nullopt;
     }
-    out.owned = std::move(*bytes);
-    out.bytes = out.owned;
-    return out;
+    read->mime_type = out.mime_type;
+    return read;
 }
 
 const tinygltf::Value* texture_extension(const tinygltf::Texture& texture, const char* name) {
@@ -94,8 +94,9 @@ uint32_t texture_image(const Context& ctx, const tinygltf::Model& model, size_t 
 void decode_images(Context& ctx, const tinygltf::Model& model, const import::ModelFolder& folder,
                    const LoadOptions& options, uint64_t bytes_used, Model& out) {
     std::vector<std::optional<import::EncodedImage>> encoded(out.images.size());
+    import::ImageFiles files(folder, options.limits, bytes_used);
     for (size_t i = 0; i < out.images.size(); ++i) {
-        encoded[i] = fetch(ctx, model, i, folder, options);
+        encoded[i] = fetch(ctx, model, i, folder, files);
     }
     import::decode_fetched_images(ctx, encoded, options, bytes_used, out);
 }

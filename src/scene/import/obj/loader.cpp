@@ -76,32 +76,29 @@ private:
     std::vector<obj::MtlFile> files_;
 };
 
-// Each map's bytes, or nullopt with a warning (the decoder then uses the neutral 1x1 image).
+// Each map's bytes, or nullopt with a warning (the decoder then uses the neutral 1x1 image); the
+// files read are added to bytes_used.
 std::vector<std::optional<import::EncodedImage>> fetch_images(import::Context& ctx,
                                                               const std::vector<obj::ImageSource>& sources,
                                                               const import::ModelFolder& folder,
-                                                              const LoadOptions& options) {
+                                                              const LoadOptions& options, uint64_t& bytes_used) {
     std::vector<std::optional<import::EncodedImage>> encoded(sources.size());
+    import::ImageFiles files(folder, options.limits, bytes_used);
     for (size_t i = 0; i < sources.size(); ++i) {
         const obj::ImageSource& source = sources[i];
         import::Context mtl_ctx;
         mtl_ctx.file_name = source.mtl;
-        std::optional<std::vector<uint8_t>> bytes;
         if (source.file) {
-            bytes = folder.read(mtl_ctx, source.use, *source.file, options.limits.max_total_bytes);
+            encoded[i] = files.read(mtl_ctx, source.use, *source.file);
         }
-        if (!bytes) {
+        if (!encoded[i]) {
             mtl_ctx.warn(source.use, (source.file ? "cannot read '" + source.written + "'"
                                                   : "'" + source.written +
                                                         "' is outside the model's folder (--allow-external-uris "
                                                         "allows it)") +
                                          "; using a neutral 1x1 image");
             ctx.warnings.push_back(std::move(mtl_ctx.warnings.front()));
-            continue;
         }
-        encoded[i].emplace();
-        encoded[i]->owned = std::move(*bytes);
-        encoded[i]->bytes = encoded[i]->owned;
     }
     return encoded;
 }
@@ -146,8 +143,9 @@ Model load_obj(const std::filesystem::path& file, const LoadOptions& options, Lo
     }
     t.validate_ms = stage.lap_ms() - t.tangents_ms;
 
-    std::vector<std::optional<import::EncodedImage>> encoded = fetch_images(ctx, sources, folder, options);
     uint64_t bytes_used = out.vertices.size() * sizeof(Vertex) + out.indices.size() * sizeof(uint32_t);
+    std::vector<std::optional<import::EncodedImage>> encoded =
+        fetch_images(ctx, sources, folder, options, bytes_used);
     import::decode_fetched_images(ctx, encoded, options, bytes_used, out);
     t.decode_ms = stage.lap_ms();
 
