@@ -4,12 +4,12 @@
 #include <cstdlib>
 #include <iostream>
 #include <optional>
-#include <regex>
 
 #include <CLI/CLI.hpp>
 
 #include "app/assets.h"
 #include "app/exit_codes.h"
+#include "base/decimal.h"
 #include "base/input_error.h"
 #include "render/attachments.h"
 
@@ -143,12 +143,10 @@ scene::DebugView parse_debug_view(const std::string& name) {
 }
 
 VkExtent2D parse_size(const std::string& text) {
-    static const std::regex pattern("([0-9]{1,6})x([0-9]{1,6})");
-    std::smatch match;
-    if (!std::regex_match(text, match, pattern))
+    const std::optional<std::pair<uint32_t, uint32_t>> size = base::parse_digit_pair(text, 'x', 6);
+    if (!size)
         throw base::InputError("--size: expected WxH such as 1280x720, got '" + text + "'");
-    uint32_t width = static_cast<uint32_t>(std::stoul(match[1]));
-    uint32_t height = static_cast<uint32_t>(std::stoul(match[2]));
+    const auto [width, height] = *size;
     if (width == 0 || height == 0 || width > MAX_TARGET_SIZE || height > MAX_TARGET_SIZE)
         throw base::InputError("--size: " + text + " is out of range (1x1 to " +
                                std::to_string(MAX_TARGET_SIZE) + "x" + std::to_string(MAX_TARGET_SIZE) + ")");

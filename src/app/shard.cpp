@@ -1,9 +1,8 @@
 #include "app/shard.h"
 
-#include <regex>
-
 #include <CLI/CLI.hpp>
 
+#include "base/decimal.h"
 #include "base/input_error.h"
 
 namespace app {
@@ -12,11 +11,11 @@ namespace {
 constexpr uint32_t MAX_SHARDS = 1000000;
 
 uint32_t parse_count(const std::string& text, const std::string& name, uint32_t min) {
-    static const std::regex digits("[0-9]{1,7}");
-    if (!std::regex_match(text, digits) || std::stoul(text) < min || std::stoul(text) > MAX_SHARDS)
+    const std::optional<uint32_t> count = base::parse_digits(text, 7);
+    if (!count || *count < min || *count > MAX_SHARDS)
         throw base::InputError(name + ": expected a whole number from " + std::to_string(min) + " to " +
                                std::to_string(MAX_SHARDS) + ", got '" + text + "'");
-    return static_cast<uint32_t>(std::stoul(text));
+    return *count;
 }
 
 Shard checked(Shard shard) {
@@ -39,11 +38,11 @@ void add_shard_options(CLI::App& command, ShardOptions& options) {
 
 Shard resolve_shard(const ShardOptions& options, const std::function<const char*(const char*)>& environment) {
     if (!options.shard.empty()) {
-        static const std::regex pattern("([0-9]{1,7})/([0-9]{1,7})");
-        std::smatch match;
-        if (!std::regex_match(options.shard, match, pattern))
+        const size_t slash = options.shard.find('/');
+        if (!base::parse_digit_pair(options.shard, '/', 7))
             throw base::InputError("--shard: expected INDEX/COUNT such as 0/4, got '" + options.shard + "'");
-        return checked({parse_count(match[1], "--shard", 0), parse_count(match[2], "--shard", 1), "--shard"});
+        return checked({parse_count(options.shard.substr(0, slash), "--shard", 0),
+                        parse_count(options.shard.substr(slash + 1), "--shard", 1), "--shard"});
     }
     if (const char* index = environment("JOB_COMPLETION_INDEX")) {
         uint32_t count = 0;
