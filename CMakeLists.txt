@@ -147,7 +147,7 @@ add_dependencies(vkphong_app vkphong_shaders)
 target_include_directories(vkphong_app PRIVATE ${SHADER_OUT})
 target_link_libraries(vkphong_app PRIVATE PkgConfig::IMGUI)
 # The files that define command-line options (those that include CLI11) spend most of their
-# compile time in CLI11's headers and run their own code once per command: -O1 halves what they
+# compile time in CLI11's headers and run their own code once per command: -O1 cuts what they
 # cost to compile (7.4 s to 4.9 s a file), which a first build pays eleven times over.
 file(GLOB VKPHONG_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 foreach(source ${VKPHONG_APP_SOURCES})
