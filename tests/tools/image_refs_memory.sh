@@ -21,5 +21,6 @@ head -c 20000000 /dev/zero >big.png
 /usr/bin/time -o time.txt -f '%M' "$vkphong" info refs.gltf >/dev/null 2>warnings.txt || fail "info failed: $(tail -1 warnings.txt)"
 peak_kib=$(tail -1 time.txt)
 [[ $(grep -c "is not an image" warnings.txt) == 40 ]] || fail "expected 40 warnings: $(head -3 warnings.txt)"
-((peak_kib < 160 * 1024)) || fail "peak ${peak_kib} KiB, over 160 MiB (one read is 20 MB)"
+# 29 MiB in Release, 149 MiB under ASan (its shadow memory and allocator); 40 reads hold 800 MB.
+((peak_kib < 300 * 1024)) || fail "peak ${peak_kib} KiB, over 300 MiB (one read is 20 MB)"
 echo "PASS: 40 references to one 20 MB file peak at $((peak_kib / 1024)) MiB"

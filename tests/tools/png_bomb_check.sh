@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A 1x1 PNG whose IDAT inflates to 500 MB: `diff` decodes only the pixels the header asks for and
-# peaks far below what inflating the whole stream would take. The file is made here.
+# peaks far below what inflating the whole stream would take (510 MB with stb_image). The file is
+# made here.
 #   png_bomb_check.sh VKPHONG WORK_DIR
 set -euo pipefail
 vkphong=$1 work=$2
@@ -18,5 +19,7 @@ PY
 /usr/bin/time -o time.txt -f '%M' "$vkphong" diff bomb.png bomb.png >out.txt || { echo "FAIL: diff failed"; exit 1; }
 peak_kib=$(tail -1 time.txt)
 grep -qx PASS out.txt || { echo "FAIL: $(cat out.txt)"; exit 1; }
-((peak_kib < 100 * 1024)) || { echo "FAIL: peak ${peak_kib} KiB, over 100 MiB"; exit 1; }
+# 9 MiB in Release, 124 MiB under ASan (its shadow memory and allocator); inflating the whole stream
+# would hold 500 MB more.
+((peak_kib < 200 * 1024)) || { echo "FAIL: peak ${peak_kib} KiB, over 200 MiB"; exit 1; }
 echo "PASS: a 1x1 PNG inflating to 500 MB peaks at $((peak_kib / 1024)) MiB"
