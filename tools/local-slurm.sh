@@ -7,6 +7,8 @@
 #                                           slurmd, wait until the node is idle, write STATE_FILE
 #   tools/local-slurm.sh stop STATE_FILE    end the daemons that start started, by their PIDs, and
 #                                           remove its folder
+#   tools/local-slurm.sh install            only install what is missing (tools/setup.sh calls it,
+#                                           so the tests themselves need no network)
 #
 # STATE_FILE is shell: `. STATE_FILE` sets SLURM_CONF (what sbatch, squeue and scontrol read) and
 # VKPHONG_SLURM_DIR. Nothing outside that folder is configured: the system's /etc/slurm and
@@ -19,9 +21,10 @@ die() {
   exit 1
 }
 
-[[ $# -eq 2 && ($1 == start || $1 == stop) ]] || die "usage: $0 start|stop STATE_FILE"
+[[ ($# -eq 2 && ($1 == start || $1 == stop)) || ($# -eq 1 && $1 == install) ]] ||
+  die "usage: $0 start|stop STATE_FILE, or $0 install"
 action=$1
-state_file=$2
+state_file=${2:-}
 
 # A free TCP port on 127.0.0.1: nothing answers a connection to it.
 free_port() {
@@ -106,6 +109,11 @@ stop_cluster() {
     fi
   done
 }
+
+if [[ $action == install ]]; then
+  install_missing
+  exit 0
+fi
 
 if [[ $action == stop ]]; then
   [[ -f $state_file ]] || exit 0

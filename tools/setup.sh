@@ -41,6 +41,15 @@ if ((${#missing[@]})); then
   "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
+# The one-node Slurm the tests start (label slurm): its packages too, so that no test downloads.
+if [[ $mode != demo ]]; then
+  if [[ $(id -u) -eq 0 ]]; then
+    "$root/tools/local-slurm.sh" install
+  elif command -v sudo >/dev/null; then
+    sudo "$root/tools/local-slurm.sh" install
+  fi
+fi
+
 # The Vulkan loader wants a private runtime directory.
 if [[ -z "${XDG_RUNTIME_DIR:-}" || ! -d "${XDG_RUNTIME_DIR}" ]]; then
   export XDG_RUNTIME_DIR="/tmp/vkphong-runtime-$(id -u)"

@@ -3,9 +3,9 @@
 # then the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer (Debug, in
 # build-asan/), then a deterministic run of every fuzz target (clang, build-fuzz/). Every build treats
 # warnings as errors.
-# The Release pass includes the tests on a one-node Slurm (label slurm): CTest's fixture starts it
-# with tools/local-slurm.sh, which installs the Slurm and munge packages where they are missing
-# (as root), and stops it afterwards.
+# The Release pass includes the tests on a one-node Slurm (label slurm): tools/setup.sh installs
+# its packages (tools/local-slurm.sh install), CTest's fixture starts it with tools/local-slurm.sh
+# and stops it afterwards.
 # VKPHONG_TEST_RELEASE_ONLY=1 skips the sanitizer and fuzz passes for a quick local run.
 #
 #   tools/test.sh --quick [CTEST_ARGS...]   the inner loop: the Release build, then its unit and
