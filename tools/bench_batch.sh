@@ -1,5 +1,5 @@
 #!/bin/sh
-# Issue 15's figures (BENCHMARKS.md): 50 jobs in one `vkphong batch` against 50 `vkphong render`
+# The batch figures of BENCHMARKS.md: 50 jobs in one `vkphong batch` against 50 `vkphong render`
 # processes (wall time, peak RSS, identical outputs); a 200-frame sequence in one run against 4
 # shards run at once; a folder diff of 500 pairs of 1280x720 images with JUnit and the HTML report.
 #

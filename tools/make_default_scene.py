@@ -88,7 +88,7 @@ SHININESS = {
 }
 
 # ---------------------------------------------------------------------------
-# Small numeric helpers (all deterministic, no global random state)
+# Small numeric functions (all deterministic, no global random state)
 # ---------------------------------------------------------------------------
 
 
