@@ -26,11 +26,15 @@ die() {
 action=$1
 state_file=${2:-}
 
-# A free TCP port on 127.0.0.1: nothing answers a connection to it.
+# A free TCP port on 127.0.0.1: nothing answers a connection to it. Chosen below the kernel's
+# ephemeral range, so that no outgoing connection (the daemons' own among them) can take it as its
+# source port between the choice and the daemon's bind.
 free_port() {
-  local port
+  local port ephemeral_start
+  read -r ephemeral_start _ </proc/sys/net/ipv4/ip_local_port_range
+  ((ephemeral_start > 12000)) || die "no port range below the ephemeral ports ($ephemeral_start)"
   for _ in $(seq 1 200); do
-    port=$((20000 + RANDOM % 40000))
+    port=$((10000 + RANDOM % (ephemeral_start - 10000)))
     if ! (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; then
       echo "$port"
       return

@@ -16,7 +16,11 @@ set_tests_properties(batch.readme_examples_in_step batch.resume_after_sigterm PR
 # they reach is batch.resume_after_sigterm's.
 if(NOT VKPHONG_SANITIZE)
   set(SLURM_STATE ${SHARDED_OUT}/slurm-cluster.env)
-  add_test(NAME slurm.cluster_start COMMAND bash ${CMAKE_SOURCE_DIR}/tools/local-slurm.sh start ${SLURM_STATE})
+  # A second try where the first start fails (its reason and the daemons' logs stay in the output):
+  # one slurmd exit right after its start was seen once in many runs and not explained.
+  add_test(NAME slurm.cluster_start
+           COMMAND sh -c "bash \"$0\" start \"$1\" || { echo 'local-slurm: trying once more'; bash \"$0\" start \"$1\"; }"
+                   ${CMAKE_SOURCE_DIR}/tools/local-slurm.sh ${SLURM_STATE})
   add_test(NAME slurm.cluster_stop COMMAND bash ${CMAKE_SOURCE_DIR}/tools/local-slurm.sh stop ${SLURM_STATE})
   set_tests_properties(slurm.cluster_start PROPERTIES FIXTURES_SETUP slurm TIMEOUT 600)
   set_tests_properties(slurm.cluster_stop PROPERTIES FIXTURES_CLEANUP slurm TIMEOUT 60)
