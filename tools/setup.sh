@@ -4,7 +4,8 @@
 # second run installs nothing and rebuilds only what changed.
 #   VKPHONG_SETUP=demo  (tools/demo.sh) only what building and running vkphong needs, and only the
 #                       vkphong target; a first configure leaves the tests out (no GoogleTest)
-#   otherwise           (tools/test.sh) everything the tests need too, and every target
+#   otherwise           (tools/test.sh) everything the tests need too (the .deb test runs cpack,
+#                       whose dpkg-shlibdeps step needs dpkg-dev and file), and every target
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,7 +22,8 @@ if [[ $mode != demo ]]; then
   packages+=(
     vulkan-validationlayers libgtest-dev
     xvfb xauth chromium python3
-    clang libclang-rt-14-dev valgrind lintian
+    clang libclang-rt-14-dev valgrind
+    lintian dpkg-dev file
   )
 fi
 
