@@ -10,12 +10,17 @@ namespace {
 
 constexpr uint32_t MAX_SHARDS = 1000000;
 
-uint32_t parse_count(const std::string& text, const std::string& name, uint32_t min) {
-    const std::optional<uint32_t> count = base::parse_digits(text, 7);
+// `count`, read from `text`, when it is a number from min to MAX_SHARDS; else the error naming `name`.
+uint32_t count_in_range(std::optional<uint32_t> count, const std::string& text, const std::string& name,
+                        uint32_t min) {
     if (!count || *count < min || *count > MAX_SHARDS)
         throw base::InputError(name + ": expected a whole number from " + std::to_string(min) + " to " +
                                std::to_string(MAX_SHARDS) + ", got '" + text + "'");
     return *count;
+}
+
+uint32_t parse_count(const std::string& text, const std::string& name, uint32_t min) {
+    return count_in_range(base::parse_digits(text, 7), text, name, min);
 }
 
 Shard checked(Shard shard) {
@@ -38,11 +43,12 @@ void add_shard_options(CLI::App& command, ShardOptions& options) {
 
 Shard resolve_shard(const ShardOptions& options, const std::function<const char*(const char*)>& environment) {
     if (!options.shard.empty()) {
-        const size_t slash = options.shard.find('/');
-        if (!base::parse_digit_pair(options.shard, '/', 7))
+        const std::optional<std::pair<uint32_t, uint32_t>> shard = base::parse_digit_pair(options.shard, '/', 7);
+        if (!shard)
             throw base::InputError("--shard: expected INDEX/COUNT such as 0/4, got '" + options.shard + "'");
-        return checked({parse_count(options.shard.substr(0, slash), "--shard", 0),
-                        parse_count(options.shard.substr(slash + 1), "--shard", 1), "--shard"});
+        const size_t slash = options.shard.find('/');
+        return checked({count_in_range(shard->first, options.shard.substr(0, slash), "--shard", 0),
+                        count_in_range(shard->second, options.shard.substr(slash + 1), "--shard", 1), "--shard"});
     }
     if (const char* index = environment("JOB_COMPLETION_INDEX")) {
         uint32_t count = 0;
