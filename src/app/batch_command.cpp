@@ -223,6 +223,7 @@ int run_batch(const BatchOptions& options) {
     {
         BatchRunner runner;
         base::DeferStop defer; // SIGINT/SIGTERM: finish the frame being drawn and its file, then stop
+        base::StopCutsLongFrames cut; // ... unless the frame is still drawing a second later
         Progress progress(frames, !options.quiet);
         bool stop = false;
         for (size_t n = 0; n < outcomes.size(); ++n) {

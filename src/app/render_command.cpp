@@ -42,6 +42,7 @@ int run_render(const RenderOptions& render) {
         upload_split = session.offscreen().timings().upload.images;
         stage_start = stages.mark();
         base::DeferStop defer; // SIGINT/SIGTERM: finish the frame being drawn and its file, then stop
+        base::StopCutsLongFrames cut; // ... unless the frame is still drawing a second later
         Progress progress(range.end - range.begin, !render.quiet);
         render_frames(session, options, range, output, progress, !progress.active(), [&] {
             stages.end("first_frame", stage_start); // includes the pipelines' first use

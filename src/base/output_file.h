@@ -44,7 +44,7 @@ private:
     int fd_ = -1;
     int error_ = 0; // the first write error (errno)
     std::vector<uint8_t> buffer_;
-    DeferStop defer_; // no signal ends the process while a temporary file exists
+    FileBeingWritten writing_; // no signal ends the process while the file is half written
 };
 
 } // namespace base

@@ -1,7 +1,12 @@
 #include "base/stop_signal.h"
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
 
 namespace base {
 namespace {
@@ -9,6 +14,15 @@ namespace {
 volatile std::sig_atomic_t pending_signal = 0;
 std::atomic<int> defer_depth{0}; // lock-free, so the handler may read it
 static_assert(std::atomic<int>::is_always_lock_free);
+int frame_cutters = 0;  // StopCutsLongFrames alive (main thread only)
+int files_written = 0;  // FileBeingWritten alive (main thread only)
+std::optional<std::chrono::steady_clock::time_point> stop_seen; // by end_if_stop_overdue
+
+constexpr std::chrono::seconds FRAME_GRACE{1};
+
+const char* signal_name(int signal) {
+    return signal == SIGINT ? "SIGINT" : "SIGTERM";
+}
 
 void take_default_action(int signal) {
     std::signal(signal, SIG_DFL);
@@ -47,6 +61,40 @@ DeferStop::~DeferStop() {
         take_default_action(pending_signal);
 }
 
+StopCutsLongFrames::StopCutsLongFrames() {
+    ++frame_cutters;
+}
+
+StopCutsLongFrames::~StopCutsLongFrames() {
+    --frame_cutters;
+}
+
+FileBeingWritten::FileBeingWritten() {
+    ++files_written;
+}
+
+FileBeingWritten::~FileBeingWritten() {
+    --files_written;
+}
+
+void end_if_stop_overdue() {
+    int signal = pending_signal;
+    if (signal == 0 || frame_cutters == 0 || files_written != 0) {
+        stop_seen.reset();
+        return;
+    }
+    auto now = std::chrono::steady_clock::now();
+    if (!stop_seen)
+        stop_seen = now;
+    if (now - *stop_seen < FRAME_GRACE)
+        return;
+    // The driver's threads are still drawing, so nothing is torn down: the kernel frees it all.
+    std::cout.flush();
+    std::fprintf(stderr, "error: stopped by %s while drawing a frame (not finished %lld s after the signal)\n",
+                 signal_name(signal), static_cast<long long>(FRAME_GRACE.count()));
+    std::_Exit(128 + signal);
+}
+
 int pending_stop_signal() {
     return pending_signal;
 }
@@ -56,7 +104,7 @@ void throw_if_stopped(const std::string& context) {
     if (signal == 0)
         return;
     pending_signal = 0;
-    throw Stopped(signal, std::string("stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") + context);
+    throw Stopped(signal, std::string("stopped by ") + signal_name(signal) + context);
 }
 
 } // namespace base

@@ -22,6 +22,36 @@ public:
     DeferStop& operator=(const DeferStop&) = delete;
 };
 
+// While one exists, a frame the GPU is still drawing when SIGINT or SIGTERM comes gets a second to
+// finish (end_if_stop_overdue); render and batch hold one, since an unfinished frame leaves them
+// nothing to tidy. Without one (the viewer), the frame always finishes.
+class StopCutsLongFrames {
+public:
+    StopCutsLongFrames();
+    ~StopCutsLongFrames();
+    StopCutsLongFrames(const StopCutsLongFrames&) = delete;
+    StopCutsLongFrames& operator=(const StopCutsLongFrames&) = delete;
+};
+
+// Held by an output file while it is half written (a temporary file exists, or a device or FIFO
+// has part of it): defers the stop as DeferStop does, and no frame is cut short meanwhile.
+class FileBeingWritten {
+public:
+    FileBeingWritten();
+    ~FileBeingWritten();
+    FileBeingWritten(const FileBeingWritten&) = delete;
+    FileBeingWritten& operator=(const FileBeingWritten&) = delete;
+
+private:
+    DeferStop defer_;
+};
+
+// Called between slices of a wait for the GPU to finish a frame. When a stop has been pending for a
+// second, a StopCutsLongFrames exists and no FileBeingWritten does, ends the process with
+// "error: stopped by SIGNAME while drawing a frame (not finished 1 s after the signal)" and exit
+// 128 + signal (earlier output flushed first), so that one long frame does not hold a stop back.
+void end_if_stop_overdue();
+
 // Thrown to stop a command on a pending signal; the front end prints one "error:" line and exits
 // 128 + signal.
 class Stopped : public std::runtime_error {

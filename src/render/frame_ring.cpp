@@ -1,5 +1,6 @@
 #include "render/frame_ring.h"
 
+#include "base/stop_signal.h"
 #include "vk/check.h"
 
 namespace render {
@@ -25,7 +26,15 @@ void FrameRing::wait(Slot& slot) {
     if (!slot.in_flight)
         return;
     VkFence fence = slot.fence.get();
-    VK_CHECK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    // In slices, so that a stop need not wait for a frame that takes minutes. Only the first slice
+    // goes through VK_CALL: fault injection counts calls, and the number of slices is a matter of time.
+    constexpr uint64_t SLICE_NS = 50'000'000;
+    VkResult result = VK_CALL(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, SLICE_NS));
+    while (result == VK_TIMEOUT) {
+        base::end_if_stop_overdue();
+        result = vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, SLICE_NS);
+    }
+    VK_CHECK_RESULT(result, "vkWaitForFences");
     VK_CHECK(vkResetFences(context_.device(), 1, &fence));
     slot.in_flight = false;
 }

@@ -2,7 +2,7 @@
 # docs/command-line.md, "Output files"). The cases on their own, without vkphong, are
 # tests/unit/base/test_output_file.cpp.
 set(OUTPUT_PATHS_OUT ${CMAKE_CURRENT_BINARY_DIR}/output_paths)
-foreach(case devices fifo sigterm sigint)
+foreach(case devices fifo sigterm sigint long_frame)
   add_test(NAME output_paths.${case}
     COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${OUTPUT_PATHS_OUT}/${case} -DCASE=${case}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/output_paths.cmake)
@@ -19,4 +19,4 @@ add_test(NAME output_paths.directory
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2
           "-DEXPECT_STDERR=^error: ${out}: cannot write file \\(it is a directory\\)\n$"
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 16x16 -o ${out})
-set_tests_properties(output_paths.sigterm output_paths.sigint PROPERTIES TIMEOUT 120)
+set_tests_properties(output_paths.sigterm output_paths.sigint output_paths.long_frame PROPERTIES TIMEOUT 120)

@@ -4,6 +4,8 @@
 #                 that quits after one byte makes it exit 2 with "Broken pipe"
 #   CASE=sigterm, CASE=sigint   the signal mid-sequence: exit 143 / 130 with one error line; every
 #                 frame it reports is a complete PNG and no temporary file is left
+#   CASE=long_frame  SIGTERM during a frame that would take minutes (tests/tools/long_frame_model.py)
+#                 ends it a second later: exit 143, one error line, no output or temporary file
 #   cmake -DVKPHONG=<exe> -DOUT=<scratch dir> -DCASE=<case> -P output_paths.cmake
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
@@ -75,6 +77,17 @@ elseif(CASE STREQUAL "sigterm" OR CASE STREQUAL "sigint")
   endforeach()
   # Every frame it wrote is a complete PNG.
   run(0 "" "${V}for f in frames/*.png; do \"$V\" diff \"$f\" \"$f\" > /dev/null || exit 1; done")
+elseif(CASE STREQUAL "long_frame")
+  # The signal must come after loading (a signal then ends the process with no message, as the
+  # docs say), so it is sent later on each try until the error line shows it came during the frame.
+  run(143 "error: stopped by SIGTERM while drawing a frame \\(not finished 1 s after the signal\\)\n"
+      "${V}python3 '${CMAKE_CURRENT_LIST_DIR}/long_frame_model.py' long.gltf || exit 1
+       for delay in 2 4 8 16 32; do
+         \"$V\" render --validation long.gltf --size 256x256 -o long.png 2> stderr.txt &
+         pid=$!; sleep $delay; kill -TERM $pid; wait $pid; code=$?
+         [ -s stderr.txt ] && break
+       done
+       cat stderr.txt >&2; rm stderr.txt long.gltf; [ -z \"$(ls -A)\" ] || { ls -A >&2; exit 1; }; exit $code")
 else()
   message(FATAL_ERROR "output_paths.cmake: unknown CASE '${CASE}'")
 endif()
