@@ -130,9 +130,9 @@ get_property(command_line_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${command_line_tests} PROPERTIES FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
 
 # CTest labels, one kind each (`ctest -L unit`, `tools/test.sh --quick`): unit (GoogleTest), golden,
-# fuzz, corpus_ext and corpus (reading ../shared's models), slow (the fault-injection sweeps and
-# the soaks), slurm (the runs on a local Slurm cluster, tests/cmake/slurm.cmake) and cli for every
-# other command-line, viewer and tool test.
+# fuzz, corpus_ext and corpus (reading ../shared's models), slow (the fault-injection sweeps, the
+# soaks and the memory peaks of large inputs), slurm (the runs on a local Slurm cluster,
+# tests/cmake/slurm.cmake) and cli for every other command-line, viewer and tool test.
 get_property(corpus_tests GLOBAL PROPERTY VKPHONG_CORPUS_TESTS)
 set(corpus_regex "")
 foreach(pattern ${corpus_tests})

@@ -84,3 +84,13 @@ set_tests_properties(limits.image_file_references PROPERTIES PASS_REGULAR_EXPRES
 add_test(NAME limits.png_inflate_bomb
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/png_bomb_check.sh ${VKPHONG_EXE} ${LIMITS_OUT}/png_bomb)
 set_tests_properties(limits.png_inflate_bomb PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ")
+# Large textures inside the limits: render peaks under 2x max_total_bytes, and batch frees one
+# job's model before the next loads. Release only: under ASan the shadow memory and quarantine are
+# not the program's.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND NOT VKPHONG_SANITIZE)
+  add_test(NAME limits.texture_memory
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/texture_memory_check.py ${VKPHONG_EXE}
+            ${LIMITS_OUT}/texture_memory)
+  set_tests_properties(limits.texture_memory PROPERTIES PASS_REGULAR_EXPRESSION "PASS: " TIMEOUT 300 LABELS slow)
+endif()
