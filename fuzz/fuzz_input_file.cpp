@@ -23,7 +23,9 @@ void remove_temp_dir() {
     std::filesystem::remove_all(temp_dir(), ignored);
 }
 
-const std::filesystem::path& make_temp_dir() {
+} // namespace
+
+const std::filesystem::path& temp_folder() {
     std::filesystem::path& dir = temp_dir();
     if (dir.empty()) {
         dir = std::filesystem::temp_directory_path() / ("vkphong-fuzz-" + std::to_string(getpid()));
@@ -33,10 +35,8 @@ const std::filesystem::path& make_temp_dir() {
     return dir;
 }
 
-} // namespace
-
 std::filesystem::path write_input_file(const char* name, const uint8_t* data, size_t size) {
-    std::filesystem::path path = make_temp_dir() / name;
+    std::filesystem::path path = temp_folder() / name;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
     out.close();

@@ -7,6 +7,9 @@
 
 namespace fuzz {
 
+// This process's own temporary folder (made on first use, removed at exit).
+const std::filesystem::path& temp_folder();
+
 // Writes the input to `name` inside this process's own temporary folder and returns its path.
 // The folder is per process so that parallel libFuzzer jobs never read each other's inputs, and
 // it holds nothing else, so a model's relative URIs can only reach the input itself.

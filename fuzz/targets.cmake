@@ -1,7 +1,11 @@
 # The fuzz targets, shared by the libFuzzer build (fuzz/CMakeLists.txt) and the replay tests of the
 # normal build (tests/cmake/fuzz.cmake), so both always compile the same target sources.
-set(VKPHONG_FUZZ_TARGETS gltf_glb gltf_json scene_file png obj texture)
+set(VKPHONG_FUZZ_TARGETS gltf_glb gltf_json scene_file png obj texture output_pattern folder_diff)
 set(VKPHONG_FUZZ_DIR ${CMAKE_SOURCE_DIR}/fuzz)
+# The targets over command code compile only the app files they test: the app library would bring
+# the renderer and the window system into every fuzz build.
+set(VKPHONG_FUZZ_APP_SOURCES_output_pattern frame_output.cpp)
+set(VKPHONG_FUZZ_APP_SOURCES_folder_diff dir_diff.cpp diff_thresholds.cpp)
 
 # Helpers of all targets: writing the input to a file, loading bytes as a model. Defined once,
 # whichever of the two includes comes first.
@@ -15,6 +19,11 @@ endif()
 # vkphong_fuzz_executable(EXE TARGET [SOURCES...]): target TARGET's entry point plus SOURCES
 # (a main(), or none when libFuzzer provides it).
 function(vkphong_fuzz_executable exe target)
-  add_executable(${exe} ${VKPHONG_FUZZ_DIR}/fuzz_${target}.cpp ${ARGN})
+  list(TRANSFORM VKPHONG_FUZZ_APP_SOURCES_${target} PREPEND ${CMAKE_SOURCE_DIR}/src/app/ OUTPUT_VARIABLE app)
+  add_executable(${exe} ${VKPHONG_FUZZ_DIR}/fuzz_${target}.cpp ${app} ${ARGN})
   target_link_libraries(${exe} PRIVATE vkphong_fuzz_support)
+  if(app)
+    target_include_directories(${exe} PRIVATE ${VKPHONG_LAYER_INCLUDE}/app)
+    target_link_libraries(${exe} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  endif()
 endfunction()
