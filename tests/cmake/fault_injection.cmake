@@ -1,21 +1,36 @@
 # Each Vulkan call of a whole headless render and of a whole viewer run (start, frames, a
 # screenshot, shutdown) is made to fail in turn; every run must fail cleanly with nothing left
-# alive (tests/tools/fault_injection.cmake). In sanitizer builds LeakSanitizer is on
-# (VKPHONG_LSAN_VULKAN_ENVIRONMENT in tests/CMakeLists.txt).
+# alive (tests/tools/fault_injection.cmake). Each sweep is split into FAULT_SHARDS tests that
+# CTest runs in parallel (fault_injection.render.0 has calls 4, 8, ...). The Release build fails
+# every call; sanitizer builds, where a run costs four times as much, fail half of them (SAMPLE
+# 2: the calls N with N mod 8 below 4, runs of neighbouring calls) with LeakSanitizer on
+# (VKPHONG_LSAN_VULKAN_ENVIRONMENT in tests/CMakeLists.txt): the error paths are the Release
+# sweep's to prove, the sample is for memory errors and leaks on them.
 set(FAULT_OUT ${CMAKE_CURRENT_BINARY_DIR}/fault_injection)
-file(MAKE_DIRECTORY ${FAULT_OUT})
 set(FAULT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_injection.cmake)
-
-add_test(NAME fault_injection.render
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${FAULT_OUT}/render.png -P ${FAULT_SCRIPT}
-          -- ${VKPHONG_EXE} render --validation --size 32x32 -o ${FAULT_OUT}/render.png)
-# One X server for the whole sweep (xvfb-run per run would cost a second each).
-add_test(NAME fault_injection.view
-  COMMAND xvfb-run -a ${CMAKE_COMMAND} -DOUTPUT=${FAULT_OUT}/view.png -P ${FAULT_SCRIPT}
-          -- ${VKPHONG_EXE} view --validation --size 64x48 --frames 3 --screenshot ${FAULT_OUT}/view.png)
-set_tests_properties(fault_injection.view PROPERTIES RESOURCE_LOCK xvfb)
-set_tests_properties(fault_injection.render fault_injection.view PROPERTIES TIMEOUT 1500)
+set(FAULT_SHARDS 4)
+set(FAULT_SAMPLE 1)
 if(VKPHONG_SANITIZE)
-  set_tests_properties(fault_injection.render fault_injection.view PROPERTIES ENVIRONMENT
-    "${VKPHONG_LSAN_VULKAN_ENVIRONMENT}")
+  set(FAULT_SAMPLE 2)
 endif()
+math(EXPR last_shard "${FAULT_SHARDS} - 1")
+foreach(shard RANGE ${last_shard})
+  set(out ${FAULT_OUT}/${shard})
+  file(MAKE_DIRECTORY ${out})
+  set(sweep -DSHARDS=${FAULT_SHARDS} -DSHARD=${shard} -DSAMPLE=${FAULT_SAMPLE})
+  add_test(NAME fault_injection.render.${shard}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${out}/render.png ${sweep} -P ${FAULT_SCRIPT}
+            -- ${VKPHONG_EXE} render --validation --size 32x32 -o ${out}/render.png)
+  # One X server per shard for its whole sweep (xvfb-run per run would cost a second each), on a
+  # display number of its own: xvfb-run -a probes for a free one, which races when two start at
+  # once (the other viewer tests hold RESOURCE_LOCK xvfb instead).
+  math(EXPR display "80 + ${shard}")
+  add_test(NAME fault_injection.view.${shard}
+    COMMAND xvfb-run -n ${display} ${CMAKE_COMMAND} -DOUTPUT=${out}/view.png ${sweep} -P ${FAULT_SCRIPT}
+            -- ${VKPHONG_EXE} view --validation --size 64x48 --frames 3 --screenshot ${out}/view.png)
+  set_tests_properties(fault_injection.render.${shard} fault_injection.view.${shard} PROPERTIES TIMEOUT 1500)
+  if(VKPHONG_SANITIZE)
+    set_tests_properties(fault_injection.render.${shard} fault_injection.view.${shard} PROPERTIES ENVIRONMENT
+      "${VKPHONG_LSAN_VULKAN_ENVIRONMENT}")
+  endif()
+endforeach()

@@ -5,7 +5,12 @@
 # LeakSanitizer on, no leak (LSan's exit code is neither 0 nor 4). N runs from 1 until a run in
 # which no call was failed, which must then succeed.
 #
-#   cmake -DOUTPUT=<file the command writes> [-DMAX_CALLS=2000] -P fault_injection.cmake -- <command...>
+# With -DSHARDS=K -DSHARD=I only the calls N with N % K == I are failed, so that K tests share
+# one sweep; -DSAMPLE=S keeps one call in S of those (S = 1: all). Each shard ends with the run
+# in which no call was failed.
+#
+#   cmake -DOUTPUT=<file the command writes> [-DMAX_CALLS=2000] [-DSHARDS=K -DSHARD=I] [-DSAMPLE=S]
+#         -P fault_injection.cmake -- <command...>
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/validation_messages.cmake)
 
@@ -15,6 +20,18 @@ endif()
 if(NOT DEFINED MAX_CALLS)
   set(MAX_CALLS 2000)
 endif()
+if(NOT DEFINED SHARDS)
+  set(SHARDS 1)
+  set(SHARD 0)
+endif()
+if(NOT DEFINED SAMPLE)
+  set(SAMPLE 1)
+endif()
+math(EXPR stride "${SHARDS} * ${SAMPLE}")
+set(first ${SHARD}) # the calls are numbered from 1
+if(SHARD EQUAL 0)
+  set(first ${stride})
+endif()
 
 include(${CMAKE_CURRENT_LIST_DIR}/command_after_dashes.cmake)
 command_after_dashes(command fault_injection.cmake)
@@ -22,7 +39,7 @@ string(JOIN " " shown ${command})
 
 set(failed_runs 0)
 set(recovered_runs 0)
-foreach(n RANGE 1 ${MAX_CALLS})
+foreach(n RANGE ${first} ${MAX_CALLS} ${stride})
   file(REMOVE "${OUTPUT}")
   execute_process(COMMAND ${CMAKE_COMMAND} -E env VKPHONG_FAIL_VK_CALL=${n} ${command}
                   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
@@ -33,7 +50,7 @@ foreach(n RANGE 1 ${MAX_CALLS})
     if(NOT code EQUAL 0 OR NOT EXISTS "${OUTPUT}")
       message(FATAL_ERROR "the run without an injected failure did not succeed\n${report}")
     endif()
-    message(STATUS "${n} Vulkan calls: ${failed_runs} runs failed cleanly, ${recovered_runs} recovered")
+    message(STATUS "fewer than ${n} Vulkan calls: ${failed_runs} runs failed cleanly, ${recovered_runs} recovered")
     return()
   endif()
   if(code EQUAL 0)
