@@ -52,6 +52,36 @@ set(VKPHONG_LSAN_VULKAN_ENVIRONMENT
   "ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0"
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp")
 
+# The Vulkan drivers the rendering tests run on (docs/drivers.md), each chosen by pointing the
+# loader's VK_ICD_FILENAMES at its ICD file. lavapipe renders the goldens and runs the whole suite;
+# each other driver runs a twin of every test that renders, presents or validates on the GPU side
+# (the golden cases, the viewer's screenshot checks and the unit tests of vk, render and app), named
+# DRIVER.TEST and labelled driver.DRIVER. "auto": every driver whose ICD file is installed.
+set(VKPHONG_ICD_lavapipe /usr/share/vulkan/icd.d/lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json)
+set(VKPHONG_ICD_swiftshader /usr/lib/chromium/vk_swiftshader_icd.json) # Debian's chromium package
+set(VKPHONG_TEST_DRIVERS auto CACHE STRING "Vulkan drivers to test on: auto, or a list of lavapipe and swiftshader")
+set(test_drivers ${VKPHONG_TEST_DRIVERS})
+if(test_drivers STREQUAL "auto")
+  set(test_drivers)
+  foreach(driver lavapipe swiftshader)
+    if(EXISTS ${VKPHONG_ICD_${driver}})
+      list(APPEND test_drivers ${driver})
+    endif()
+  endforeach()
+endif()
+set(VKPHONG_TWIN_DRIVERS ${test_drivers})
+list(REMOVE_ITEM VKPHONG_TWIN_DRIVERS lavapipe)
+if(VKPHONG_SANITIZE AND VKPHONG_TWIN_DRIVERS)
+  # The leak suppressions and preloads are lavapipe's, and the other drivers are not built with
+  # the sanitizers: the sanitizer pass runs on lavapipe, the Release pass on every driver.
+  set(VKPHONG_TWIN_DRIVERS)
+endif()
+foreach(driver ${VKPHONG_TWIN_DRIVERS})
+  if(NOT DEFINED VKPHONG_ICD_${driver} OR NOT EXISTS ${VKPHONG_ICD_${driver}})
+    message(FATAL_ERROR "VKPHONG_TEST_DRIVERS names ${driver}, whose ICD file ${VKPHONG_ICD_${driver}} is not installed")
+  endif()
+endforeach()
+
 # Unit tests: one GoogleTest executable per layer (tests/unit/<layer>/, subfolders as in src/<layer>/),
 # each TEST a CTest test. Layers link only what they test, so scene tests need no Vulkan.
 function(vkphong_unit_tests layer)
@@ -70,12 +100,14 @@ function(vkphong_unit_tests layer)
   if(NOT sources)
     return()
   endif()
-  add_executable(${layer}_tests ${sources})
-  target_link_libraries(${layer}_tests PRIVATE ${ARGN} GTest::gtest_main)
-  target_compile_definitions(${layer}_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_library(${layer}_test_objects OBJECT ${sources})
+  target_link_libraries(${layer}_test_objects PUBLIC ${ARGN} GTest::gtest)
+  target_compile_definitions(${layer}_test_objects PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(VKPHONG_CORPUS_DIR)
-    target_compile_definitions(${layer}_tests PRIVATE VKPHONG_CORPUS_DIR="${VKPHONG_CORPUS_DIR}")
+    target_compile_definitions(${layer}_test_objects PRIVATE VKPHONG_CORPUS_DIR="${VKPHONG_CORPUS_DIR}")
   endif()
+  add_executable(${layer}_tests)
+  target_link_libraries(${layer}_tests PRIVATE ${layer}_test_objects GTest::gtest_main)
   # In sanitizer builds every layer's tests but app's check for leaks; those that load a Vulkan
   # driver with the driver preloaded (above). gtest_discover_tests hands its PROPERTIES on as one
   # flat list, so an ENVIRONMENT of more than one variable would lose all but the first: the
@@ -92,27 +124,40 @@ function(vkphong_unit_tests layer)
   gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "${layer}."
     PROPERTIES LABELS unit ENVIRONMENT VKPHONG_VALIDATION=1
                FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
+  # The layers that reach a Vulkan device once more per other driver: the same objects linked into
+  # DRIVER's own executable, whose tests run with the loader pointed at that driver.
+  if(layer MATCHES "^(vk|render|app)$")
+    foreach(driver ${VKPHONG_TWIN_DRIVERS})
+      add_executable(${layer}_tests_${driver})
+      target_link_libraries(${layer}_tests_${driver} PRIVATE ${layer}_test_objects GTest::gtest_main)
+      set_target_properties(${layer}_tests_${driver} PROPERTIES
+        CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;VK_ICD_FILENAMES=${VKPHONG_ICD_${driver}}")
+      gtest_discover_tests(${layer}_tests_${driver} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${driver}.${layer}."
+        PROPERTIES LABELS driver.${driver} ENVIRONMENT VKPHONG_VALIDATION=1
+                   FAIL_REGULAR_EXPRESSION "${VKPHONG_VALIDATION_MESSAGE_REGEX}")
+    endforeach()
+  endif()
 endfunction()
 vkphong_unit_tests(interface vkphong_scene)
-if(TARGET interface_tests)
-  target_compile_definitions(interface_tests PRIVATE VKPHONG_GLSLANG="${GLSLANG_VALIDATOR}")
+if(TARGET interface_test_objects)
+  target_compile_definitions(interface_test_objects PRIVATE VKPHONG_GLSLANG="${GLSLANG_VALIDATOR}")
 endif()
 vkphong_unit_tests(scene vkphong_scene)
 # The compressed-glTF tests make their files with the codecs' encoders (and PNGs with image's writer).
-target_link_libraries(scene_tests PRIVATE vkphong_image meshoptimizer::meshoptimizer PkgConfig::WEBP)
+target_link_libraries(scene_test_objects PUBLIC vkphong_image meshoptimizer::meshoptimizer PkgConfig::WEBP)
 if(NOT VKPHONG_CORPUS_DIR)
   vkphong_left_out(scene.Tangents.AgreeWithSuppliedOnCorpusModels) # under #ifdef VKPHONG_CORPUS_DIR
 endif()
 vkphong_unit_tests(base vkphong_base)
 vkphong_unit_tests(image vkphong_image)
 # The texture-codec tests make their JPEGs with libjpeg-turbo's encoder.
-target_link_libraries(image_tests PRIVATE PkgConfig::TURBOJPEG)
+target_link_libraries(image_test_objects PUBLIC PkgConfig::TURBOJPEG)
 vkphong_unit_tests(vk vkphong_vk)
 vkphong_unit_tests(render vkphong_render)
 # The lighting quad is written as glTF (nlohmann's JSON) with PNG textures (image's writer).
-target_link_libraries(render_tests PRIVATE vkphong_image nlohmann_json::nlohmann_json)
+target_link_libraries(render_test_objects PUBLIC vkphong_image nlohmann_json::nlohmann_json)
 vkphong_unit_tests(app vkphong_app)
-target_link_libraries(app_tests PRIVATE PkgConfig::IMGUI) # the panel's clear planning reads ImGui draw lists
+target_link_libraries(app_test_objects PUBLIC PkgConfig::IMGUI) # the panel's clear planning reads ImGui draw lists
 
 # Command-line and end-to-end tests: each feature keeps its own tests/cmake/*.cmake.
 set(VKPHONG_EXE $<TARGET_FILE:vkphong>)

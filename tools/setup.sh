@@ -21,7 +21,7 @@ packages=(
 if [[ $mode != demo ]]; then
   packages+=(
     vulkan-validationlayers libgtest-dev
-    xvfb xauth chromium python3
+    xvfb xauth chromium python3 # chromium: the report test's browser, and SwiftShader (the second driver)
     clang libclang-rt-14-dev valgrind
     lintian dpkg-dev file
   )

@@ -4,7 +4,7 @@
 #
 #   cmake -DVKPHONG_EXE=<vkphong> -DSOURCE_DIR=<repo root> -DDESCRIPTOR=<tests/scenes/NAME.json>
 #         -DWORK_DIR=<dir> [-DMODE=check|render|compare|repeat] [-DACTUAL=<png>]
-#         [-DCORPUS_DIR=<corpus folder>] -P tests/tools/golden_check.cmake
+#         [-DCORPUS_DIR=<corpus folder>] [-DCROSS_DRIVER=ON] -P tests/tools/golden_check.cmake
 #
 # MODE check (default): render into WORK_DIR/NAME.png, compare with the golden; on success both
 #   it and the heatmap are deleted, on failure they stay and their paths are printed.
@@ -18,7 +18,10 @@
 # is "../shared/corpus/..." and stands for CORPUS_DIR/... when CORPUS_DIR is given; none: the
 # built-in scene), size "WxH", time, scene (scene file, relative to the repo root), lights, shading,
 # debug, samples (MSAA, default 1), shadows ("on", "off" or light kinds such as "dir,spot"),
-# recompute_tangents (bool); and for cross-checks compare_with (the golden of another case,
+# recompute_tangents (bool); cross_driver_bad_share (the largest share of pixels more than 8 levels
+# off when another driver than the goldens' renders the case: the render is then made with
+# CROSS_DRIVER=ON, and the bound comes from tools/cross_driver.py's table, docs/drivers.md); and
+# for cross-checks compare_with (the golden of another case,
 # instead of NAME's own) and expect ("match", the default, or "differ": the diff must
 # exit 1, so a change the thresholds must catch is proven caught).
 cmake_minimum_required(VERSION 3.25)
@@ -49,7 +52,8 @@ if(json_error OR NOT kind STREQUAL "OBJECT")
 endif()
 
 # Unknown keys are an error, as in scene files: a typo must not silently render the default.
-set(known model size time scene lights shading debug samples shadows recompute_tangents compare_with expect)
+set(known model size time scene lights shading debug samples shadows recompute_tangents cross_driver_bad_share
+          compare_with expect)
 string(JSON count LENGTH "${json}")
 math(EXPR last "${count} - 1")
 foreach(i RANGE ${last})
@@ -79,6 +83,7 @@ get(shadows shadows)
 get(recompute recompute_tangents)
 get(compare_with compare_with)
 get(expect expect)
+get(cross_driver_bad_share cross_driver_bad_share)
 if(NOT size)
   message(FATAL_ERROR "${DESCRIPTOR}: 'size' is required (keep it small, e.g. 320x180)")
 endif()
@@ -92,6 +97,15 @@ if(expect STREQUAL "differ" AND NOT compare_with)
 endif()
 if(NOT compare_with)
   set(compare_with "${name}")
+endif()
+# Another driver than the goldens': the case's own measured bound on bad pixels, the rest as
+# above. A differ case keeps the same-driver thresholds, which its change must still exceed.
+if(CROSS_DRIVER AND expect STREQUAL "match")
+  if(cross_driver_bad_share STREQUAL "")
+    message(FATAL_ERROR "${DESCRIPTOR}: no cross_driver_bad_share for a render by another driver; "
+                        "measure it with tools/cross_driver.py")
+  endif()
+  set(GOLDEN_THRESHOLDS --threshold 8 --max-bad-share ${cross_driver_bad_share} --min-psnr 36 --min-ssim 0.99)
 endif()
 set(golden "${SOURCE_DIR}/tests/golden/${compare_with}.png")
 
