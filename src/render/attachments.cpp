@@ -9,8 +9,9 @@ VkSampleCountFlags supported_sample_counts(const vk::Context& context) {
 
 FrameAttachments::FrameAttachments(const vk::Context& context, VkExtent2D extent, VkFormat color_format,
                                    VkSampleCountFlagBits samples)
-    : extent_(extent), depth_(context, {extent, Renderer::DEPTH_FORMAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                        VK_IMAGE_ASPECT_DEPTH_BIT, 1, samples}) {
+    : extent_(extent),
+      depth_(context, {extent, context.depth_formats.attachment, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                       VK_IMAGE_ASPECT_DEPTH_BIT, 1, samples}) {
     if (samples != VK_SAMPLE_COUNT_1_BIT)
         msaa_ = vk::Image(context, {extent, color_format,
                                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,

@@ -65,8 +65,8 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
       pool_(vk::create_descriptor_pool(context.device(), gpu::FRAMES_IN_FLIGHT,
                                        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * gpu::FRAMES_IN_FLIGHT},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT}})),
-      lit_pipelines_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
-      light_cubes_(context, cache, layout_.get(), color_format, DEPTH_FORMAT, samples),
+      lit_pipelines_(context, cache, layout_.get(), color_format, context.depth_formats.attachment, samples),
+      light_cubes_(context, cache, layout_.get(), color_format, context.depth_formats.attachment, samples),
       shadow_maps_(context, cache, shadow_layouts_, depth_layout_.get()), joints_(context, nullptr), frames_(context) {
     static_assert(sizeof(gpu::DrawPush) >= sizeof(gpu::CubePush));
     VkDeviceSize alignment = context.properties.limits.minUniformBufferOffsetAlignment;

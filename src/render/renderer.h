@@ -43,8 +43,6 @@ struct Target {
 
 class Renderer {
 public:
-    static constexpr VkFormat DEPTH_FORMAT = VK_FORMAT_D32_SFLOAT;
-
     // `samples` above 1: targets carry a multisampled colour image and depth of that count.
     Renderer(const vk::Context& context, vk::PipelineCache& cache, VkFormat color_format,
              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);

@@ -18,12 +18,12 @@
 namespace render {
 namespace {
 
-constexpr VkFormat MAP_FORMAT = VK_FORMAT_D32_SFLOAT;
 constexpr VkShaderStageFlags BOTH_STAGES = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
-// Hardware comparison with bilinear filtering: each lookup is already a 2x2 PCF. Outside the map
-// the border's depth 1 compares as lit. Cube maps ignore the address modes (their edges filter
-// across faces).
+// Hardware comparison with bilinear filtering: each lookup is already a 2x2 PCF (allowed on any
+// format that supports depth comparison; filtering without comparison would need the format's
+// linear-filter feature, which lavapipe's depth formats lack). Outside the map the border's depth
+// 1 compares as lit. Cube maps ignore the address modes (their edges filter across faces).
 vk::OwnedSampler create_compare_sampler(VkDevice device) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = VK_FILTER_LINEAR;
@@ -96,7 +96,7 @@ ShadowMaps::ShadowMaps(const vk::Context& context, vk::PipelineCache& cache, con
 ShadowMaps::Layers ShadowMaps::create_layers(uint32_t size, uint32_t layers, bool cube) const {
     Layers out;
     vk::ImageDesc desc{{size, size},
-                       MAP_FORMAT,
+                       context_.depth_formats.shadow_map,
                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                        VK_IMAGE_ASPECT_DEPTH_BIT,
                        1,
@@ -109,7 +109,7 @@ ShadowMaps::Layers ShadowMaps::create_layers(uint32_t size, uint32_t layers, boo
         VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         info.image = out.image.handle();
         info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-        info.format = MAP_FORMAT;
+        info.format = context_.depth_formats.shadow_map;
         info.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, layer, 1};
         VkImageView view = VK_NULL_HANDLE;
         VK_CHECK(vkCreateImageView(context_.device(), &info, nullptr, &view));
@@ -153,7 +153,7 @@ vk::OwnedPipeline ShadowMaps::create_pipeline(const DepthKey& key) const {
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_vertex_attributes();
     desc.layout = depth_layout_;
-    desc.depth_format = MAP_FORMAT;
+    desc.depth_format = context_.depth_formats.shadow_map;
     desc.depth_bias = !distance; // a written depth takes no hardware bias: phong.frag biases the distance
     return vk::create_graphics_pipeline(context_, cache_.handle(), desc);
 }
@@ -288,7 +288,7 @@ void ShadowMaps::record_casters(VkCommandBuffer cmd, uint32_t slot, VkDescriptor
     VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    // D32_SFLOAT: the constant term is in units of the depth's own precision; the slope term in
+    // The constant term is in units of the map format's own precision; the slope term in
     // texels of depth slope is what keeps lit surfaces from shadowing themselves.
     if (!pass.distance)
         vkCmdSetDepthBias(cmd, 1.0f, 0.0f, pass.slope_bias);

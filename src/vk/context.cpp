@@ -181,6 +181,12 @@ void Context::choose_physical_device(const ContextOptions& options) {
     vkGetPhysicalDeviceProperties(physical_device_, &properties);
     queue_family_ = choice.queue_family;
     vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties);
+    depth_formats = choose_depth_formats([this](VkFormat format) {
+        VkFormatProperties3 features{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3};
+        VkFormatProperties2 format_properties{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_2, &features};
+        vkGetPhysicalDeviceFormatProperties2(physical_device_, format, &format_properties);
+        return features.optimalTilingFeatures;
+    });
 
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
     VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};

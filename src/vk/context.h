@@ -11,6 +11,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/format_choice.h"
 #include "vk/owned.h"
 
 namespace vk {
@@ -59,6 +60,7 @@ public:
     // that make the context on another thread and print it in their own order.
     std::string device_report;
     bool pipeline_statistics = false; // the pipelineStatisticsQuery feature is on (bench uses it)
+    DepthFormats depth_formats;       // what the device can render depth and shadow maps in
 
     // Records commands with `record`, submits them and waits for completion.
     void submit_once(const std::function<void(VkCommandBuffer)>& record) const;
