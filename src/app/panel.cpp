@@ -311,6 +311,8 @@ Panel::ImGuiSession::ImGuiSession(GLFWwindow* window) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr; // the layout is the same every start; no imgui.ini next to the model
+    // The viewer draws only when something changed: a blinking text cursor would need frames of its own.
+    ImGui::GetIO().ConfigInputTextCursorBlink = false;
     ImGui::StyleColorsDark();
     make_backgrounds_opaque(ImGui::GetStyle());
     // The viewer forwards its GLFW callbacks (InputSink), so the backend installs none of its own.

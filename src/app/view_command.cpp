@@ -1,5 +1,7 @@
 // `vkphong view`: the windowed viewer's command line (the viewer itself is app/viewer.cpp).
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,7 +29,7 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
 
     // What scripts, tests and soaks drive the viewer with, apart from what a person uses.
     const std::string automation = "Automation hooks (tests, soaks, screenshots)";
-    command->add_option("--frames", options->frames, "quit after N presented frames")
+    command->add_option("--frames", options->frames, "quit after N presented frames (each one drawn, at rest too)")
         ->check(CLI::Range(1u, 100000000u))
         ->group(automation);
     command
@@ -66,6 +68,27 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
         ->add_option("--cycle-every", options->cycle_every,
                      "every N frames the next of resize, minimise, R, Ctrl+R and P (soaks)")
         ->check(CLI::Range(1u, 100000000u))
+        ->group(automation);
+    command
+        ->add_option("--key-at", options->key_at,
+                     "SECONDS:KEY: type KEY that long after the first frame (a-z, 0-9, [, ], space, tab, esc, "
+                     "ctrl+KEY)")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                size_t colon = text.find(':');
+                char* end = nullptr;
+                double seconds = colon == std::string::npos ? -1.0 : std::strtod(text.c_str(), &end);
+                return end == text.c_str() + colon && std::isfinite(seconds) && seconds >= 0.0 &&
+                               parse_key_name(text.substr(colon + 1))
+                           ? std::string()
+                           : std::string("expected SECONDS:KEY, e.g. 2.5:space");
+            },
+            "SECONDS:KEY"))
+        ->group(automation);
+    command
+        ->add_option("--quit-after", options->quit_after,
+                     "close the window (as Esc) that many seconds after the first frame")
+        ->check(CLI::Range(0.0, 1.0e6))
         ->group(automation);
     command->callback([&selected, options, command] {
         options->paused = command->count("--time") > 0; // --time freezes time; Space releases it

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <thread>
 #include <utility>
 
 #define GLFW_INCLUDE_VULKAN
@@ -154,6 +155,70 @@ std::optional<std::string> hook_path(const std::string& hook, uint32_t presented
     return hook.substr(colon + 1);
 }
 
+// The presented-frame count before which frame-counted hooks (--frames, --resize-at, ...) are still
+// to come; until then the viewer draws every frame, as those hooks count frames (--cycle-every: always).
+uint32_t frame_hooks_end(const ViewOptions& options) {
+    if (options.cycle_every)
+        return UINT32_MAX;
+    uint32_t end = options.frames.value_or(0);
+    auto after = [&end](uint32_t frame) { end = std::max(end, frame); };
+    for (const std::vector<std::string>* hooks : {&options.resize_at, &options.drop_at, &options.save_scene_at}) {
+        for (const std::string& hook : *hooks) {
+            uint32_t frame = 0;
+            if (std::sscanf(hook.c_str(), "%u:", &frame) == 1)
+                after(frame);
+        }
+    }
+    for (std::optional<uint32_t> frame : {options.reload_shaders_at, options.iconify_at})
+        after(frame.value_or(0));
+    if (options.panel_edits_at)
+        after(*options.panel_edits_at + 1); // applied while drawing the frame after that many
+    return end;
+}
+
+// A --key-at hook: KEY typed SECONDS after the first frame was presented.
+struct TimedKey {
+    double at = 0;
+    std::string name;
+    KeyPress key;
+};
+
+std::vector<TimedKey> timed_keys(const std::vector<std::string>& hooks) {
+    std::vector<TimedKey> keys;
+    for (const std::string& hook : hooks) {
+        size_t colon = hook.find(':');
+        TimedKey key{std::stod(hook.substr(0, colon)), hook.substr(colon + 1), {}};
+        key.key = *parse_key_name(key.name); // the command line checked both parts
+        keys.push_back(key);
+    }
+    std::stable_sort(keys.begin(), keys.end(), [](const TimedKey& a, const TimedKey& b) { return a.at < b.at; });
+    return keys;
+}
+
+// glfwWaitEvents does not return for a signal: while the viewer lives, a thread waits for SIGINT or
+// SIGTERM and posts an empty event, so that the loop sees the stop at once.
+class SignalWake {
+public:
+    SignalWake()
+        : thread_([] {
+              while (base::wait_for_stop_signal())
+                  glfwPostEmptyEvent();
+          }) {}
+    ~SignalWake() {
+        base::release_stop_signal_wait();
+        thread_.join();
+    }
+    SignalWake(const SignalWake&) = delete;
+    SignalWake& operator=(const SignalWake&) = delete;
+
+private:
+    std::thread thread_;
+};
+
+// Frames drawn after an event while the panel is shown: ImGui sees a click or a key in one frame and
+// shows its effect (a header opened, the window resized to fit, a popup placed) in the next ones.
+constexpr uint32_t PANEL_SETTLE_FRAMES = 3;
+
 class Viewer {
 public:
     Viewer(const ViewOptions& options, ViewerStats* stats);
@@ -168,7 +233,14 @@ public:
     void finish();
 
 private:
-    bool ensure_swapchain(); // false while the window has no size (minimised)
+    VkExtent2D drawable_size() const; // the framebuffer's, 0x0 while the window is minimised
+    bool ensure_swapchain();          // false while there is nothing to draw on
+    bool time_runs() const { return !state_.paused && state_.time_speed != 0.0f; }
+    // Whether the next frame can differ from the last one without an event.
+    bool changing() const;
+    void wait_for_events();
+    void run_timed_hooks();
+    void report_keys();
     void reload_scene();
     void open_dropped();
     void reload_shaders();
@@ -187,6 +259,7 @@ private:
     std::string title_base_;
     // Declared in the order they are made; the destructor waits for the device before any goes.
     Window window_;
+    SignalWake signal_wake_; // before the window goes: it posts to GLFW
     vk::Context context_;
     vk::PipelineCache cache_;
     vk::Swapchain swapchain_;
@@ -210,6 +283,12 @@ private:
     Clock::time_point last_step_ = Clock::now();
     Clock::time_point last_present_;
     double restore_at_ = -1.0; // --iconify-at: when to restore the window
+    uint32_t frame_hooks_end_;
+    uint32_t frames_due_ = 0;     // frames still to draw for the last event
+    double first_present_ = -1.0; // glfwGetTime() of the first present: the timed hooks count from it
+    std::vector<TimedKey> keys_;  // --key-at, in time order
+    size_t next_key_ = 0;
+    std::vector<std::pair<const TimedKey*, Clock::time_point>> keys_sent_; // sent, not yet presented
     double title_clock_ = 0.0;
     uint32_t title_frames_ = 0;
 };
@@ -225,7 +304,8 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
       gpu_times_(context_, stats ? &stats->gpu_ms : nullptr),
       panel_gpu_times_(context_, stats ? &stats->panel_gpu_ms : nullptr, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT),
       animator_(scene_.model.rig, scene_.animations),
-      panel_(window_.get(), context_, cache_, swapchain_.format()) {
+      panel_(window_.get(), context_, cache_, swapchain_.format()), frame_hooks_end_(frame_hooks_end(options)),
+      keys_(timed_keys(options.key_at)) {
     renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
     for (vk::OwnedSemaphore& semaphore : image_available_)
         semaphore = vk::create_semaphore(context_.device());
@@ -257,15 +337,17 @@ bool Viewer::step() {
     GLFWwindow* window = window_.get();
     if (glfwWindowShouldClose(window))
         return false;
-    glfwPollEvents();
-    if (restore_at_ >= 0.0 && glfwGetTime() >= restore_at_) {
-        glfwRestoreWindow(window);
-        restore_at_ = -1.0;
-    }
-    if (!ensure_swapchain()) {
-        glfwWaitEventsTimeout(0.05); // minimised: sleep, don't spin
+    if (drawable_size().width > 0 && (state_.redraw || frames_due_ > 0 || changing()))
+        glfwPollEvents();
+    else
+        wait_for_events();
+    run_timed_hooks();
+    if (glfwWindowShouldClose(window))
+        return false;
+    if (std::exchange(state_.redraw, false))
+        frames_due_ = state_.panel ? PANEL_SETTLE_FRAMES : 1;
+    if (!ensure_swapchain())
         return true;
-    }
     if (state_.reload_requested)
         reload_scene();
     if (!state_.dropped.empty())
@@ -284,10 +366,15 @@ bool Viewer::step() {
     if (!state_.paused)
         state_.time += dt * state_.time_speed;
     poll_movement(window, state_, dt);
+    if (frames_due_ == 0 && !changing())
+        return true; // the same picture again: nothing to draw
     build_panel(dt);
 
     if (!draw_and_present())
         return true; // the next step recreates the swapchain
+    if (frames_due_ > 0)
+        --frames_due_;
+    report_keys();
     apply_test_hooks();
     report_memory(presented_);
     if (options_.frames && presented_ >= *options_.frames)
@@ -296,12 +383,76 @@ bool Viewer::step() {
     return true;
 }
 
-bool Viewer::ensure_swapchain() {
+VkExtent2D Viewer::drawable_size() const {
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_.get(), &width, &height);
-    if (width == 0 || height == 0 || glfwGetWindowAttrib(window_.get(), GLFW_ICONIFIED))
+    if (width <= 0 || height <= 0 || glfwGetWindowAttrib(window_.get(), GLFW_ICONIFIED))
+        return {0, 0};
+    return {uint32_t(width), uint32_t(height)};
+}
+
+bool Viewer::changing() const {
+    return time_runs() || moving(window_.get(), state_) || presented_ < frame_hooks_end_ || !swapchain_ok_;
+}
+
+// Nothing changes the picture: sleeps until a window event, the next timed hook or a stop signal
+// (SignalWake). The panel's graphs keep the values of the last frames drawn.
+void Viewer::wait_for_events() {
+    std::optional<double> deadline;
+    auto until = [&deadline](double at) { deadline = std::min(deadline.value_or(at), at); };
+    if (restore_at_ >= 0.0)
+        until(restore_at_);
+    if (first_present_ >= 0.0 && next_key_ < keys_.size())
+        until(first_present_ + keys_[next_key_].at);
+    if (first_present_ >= 0.0 && options_.quit_after)
+        until(first_present_ + *options_.quit_after);
+    const bool time_ran = time_runs();
+    const Clock::time_point start = Clock::now();
+    if (deadline)
+        glfwWaitEventsTimeout(std::max(0.0, *deadline - glfwGetTime()));
+    else
+        glfwWaitEvents();
+    // Paused time is nobody's frame: the first frame after it neither moves the fly camera nor
+    // advances a clock that Space just released by it. Minimised, time runs on.
+    if (!time_ran)
+        last_step_ += Clock::now() - start;
+}
+
+// The hooks timed from the first present: --key-at and --quit-after, and --iconify-at's restore.
+void Viewer::run_timed_hooks() {
+    const double now = glfwGetTime();
+    if (restore_at_ >= 0.0 && now >= restore_at_) {
+        glfwRestoreWindow(window_.get());
+        restore_at_ = -1.0;
+        state_.redraw = true;
+    }
+    if (first_present_ < 0.0)
+        return;
+    for (; next_key_ < keys_.size() && now >= first_present_ + keys_[next_key_].at; ++next_key_) {
+        send_key(window_.get(), keys_[next_key_].key);
+        keys_sent_.emplace_back(&keys_[next_key_], Clock::now());
+    }
+    if (options_.quit_after && now >= first_present_ + *options_.quit_after) {
+        std::cout << "quit after " << *options_.quit_after << " s: " << presented_ << " frames presented\n";
+        glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
+    }
+}
+
+// After a present: the frame that first shows the keys --key-at sent, and how long after each.
+void Viewer::report_keys() {
+    for (auto [key, sent] : keys_sent_) {
+        char ms[32];
+        std::snprintf(ms, sizeof(ms), "%.1f", std::chrono::duration<double, std::milli>(last_present_ - sent).count());
+        std::cout << "key " << key->name << " after " << key->at << " s: frame " << presented_ - 1 << " presented "
+                  << ms << " ms later" << std::endl; // a script may be waiting for the line
+    }
+    keys_sent_.clear();
+}
+
+bool Viewer::ensure_swapchain() {
+    const VkExtent2D size = drawable_size();
+    if (size.width == 0)
         return false;
-    VkExtent2D size{uint32_t(width), uint32_t(height)};
     if (swapchain_ok_ && size.width == swapchain_.extent().width && size.height == swapchain_.extent().height)
         return true;
     if (!swapchain_.recreate(size))
@@ -458,6 +609,10 @@ bool Viewer::draw_and_present() {
     gpu_times_.end(cmd, slot_);
     renderer_.submit(slot_, image_available_[slot_].get(), swapchain_.render_finished(index));
     bool present_ok = swapchain_.present(index);
+    const Clock::time_point presented_at = Clock::now();
+    if (stats_ && presented_ > 0)
+        stats_->frame_ms.push_back(std::chrono::duration<double, std::milli>(presented_at - last_present_).count());
+    last_present_ = presented_at;
     if (capture) {
         renderer_.wait_idle();
         std::string path = last_frame && !options_.screenshot.empty()
@@ -474,14 +629,10 @@ bool Viewer::draw_and_present() {
         }
         state_.screenshot_requested = false;
     }
-    if (stats_) {
-        auto presented_at = Clock::now();
-        if (presented_ > 0)
-            stats_->frame_ms.push_back(std::chrono::duration<double, std::milli>(presented_at - last_present_).count());
-        last_present_ = presented_at;
-    }
     if (!present_ok)
         swapchain_ok_ = false;
+    if (presented_ == 0)
+        first_present_ = glfwGetTime();
     ++presented_;
     slot_ = (slot_ + 1) % gpu::FRAMES_IN_FLIGHT;
     return true;
@@ -511,6 +662,7 @@ void Viewer::apply_test_hooks() {
         default:
             state_.screenshot_requested = true;
         }
+        state_.redraw = true;
     }
     for (const std::string& hook : options_.resize_at) {
         uint32_t at = 0, w = 0, h = 0;
@@ -518,15 +670,19 @@ void Viewer::apply_test_hooks() {
             glfwSetWindowSize(window_.get(), int(w), int(h));
     }
     for (const std::string& hook : options_.drop_at) {
-        if (std::optional<std::string> path = hook_path(hook, presented_))
+        if (std::optional<std::string> path = hook_path(hook, presented_)) {
             state_.dropped = *path;
+            state_.redraw = true;
+        }
     }
     for (const std::string& hook : options_.save_scene_at) {
         if (std::optional<std::string> path = hook_path(hook, presented_))
             save_scene(*path);
     }
-    if (options_.reload_shaders_at && *options_.reload_shaders_at == presented_)
+    if (options_.reload_shaders_at && *options_.reload_shaders_at == presented_) {
         state_.shader_reload_requested = true;
+        state_.redraw = true;
+    }
     if (options_.iconify_at && *options_.iconify_at == presented_) {
         glfwIconifyWindow(window_.get());
         restore_at_ = glfwGetTime() + 0.5;

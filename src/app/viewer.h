@@ -22,6 +22,8 @@ struct ViewOptions {
     std::vector<std::string> drop_at;          // test hook FRAME:PATH: as if PATH were dropped after that frame
     std::optional<uint32_t> panel_edits_at;    // test hook: the panel's test edits after that frame
     std::vector<std::string> save_scene_at;    // test hook FRAME:PATH: "Save scene" to PATH after that frame
+    std::vector<std::string> key_at;           // test hook SECONDS:KEY: KEY typed that long after the first frame
+    std::optional<double> quit_after;          // test hook: close as Esc does that long after the first frame
     bool paused = false;                       // start with time frozen at --time (Space releases it)
     std::string shader_dir;                    // GLSL sources for Ctrl+R (e.g. the checkout's shaders_glsl)
 };

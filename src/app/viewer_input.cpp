@@ -41,8 +41,15 @@ glm::vec3 fly_forward(const ViewerState& s) {
     return -glm::normalize(orbit_offset(s.yaw, s.pitch, 1.0f));
 }
 
-void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+// The Binding of `window`, its state told that an event came.
+Binding* event_for(GLFWwindow* window) {
     auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    b->state->redraw = true;
+    return b;
+}
+
+void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    auto* b = event_for(window);
     if ((b->sink && b->sink->key(window, key, scancode, action, mods)) || action != GLFW_PRESS)
         return;
     ViewerState& s = *b->state;
@@ -109,19 +116,19 @@ void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
 }
 
 void on_char(GLFWwindow* window, unsigned int codepoint) {
-    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    auto* b = event_for(window);
     if (b->sink)
         b->sink->character(window, codepoint);
 }
 
 void on_drop(GLFWwindow* window, int count, const char** paths) {
-    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    auto* b = event_for(window);
     if (count > 0)
         b->state->dropped = paths[0]; // one model at a time: the first file
 }
 
 void on_button(GLFWwindow* window, int button, int action, int mods) {
-    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    auto* b = event_for(window);
     // A release always reaches the viewer, so that a drag started over the scene ends.
     if (b->sink && b->sink->button(window, button, action, mods) && action == GLFW_PRESS)
         return;
@@ -136,7 +143,7 @@ void on_button(GLFWwindow* window, int button, int action, int mods) {
 }
 
 void on_cursor(GLFWwindow* window, double x, double y) {
-    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    auto* b = event_for(window);
     ViewerState& s = *b->state;
     float dx = float(x - b->last_x), dy = float(y - b->last_y);
     b->last_x = x;
@@ -153,7 +160,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
 }
 
 void on_scroll(GLFWwindow* window, double dx, double dy) {
-    auto* b = static_cast<Binding*>(glfwGetWindowUserPointer(window));
+    auto* b = event_for(window);
     if (b->sink && b->sink->scroll(window, dx, dy))
         return;
     if (b->state->auto_orbit)
@@ -161,7 +168,57 @@ void on_scroll(GLFWwindow* window, double dx, double dy) {
     b->state->distance = std::clamp(b->state->distance * std::pow(0.9f, float(dy)), 0.01f, 1.0e5f);
 }
 
+// Events that change what is on screen without input: the window was resized, exposed (its pixels
+// are gone), restored, focused, or the pointer left or entered it (the panel's hover).
+void on_window_size(GLFWwindow* window, int, int) {
+    event_for(window);
+}
+void on_window_flag(GLFWwindow* window, int) {
+    event_for(window);
+}
+void on_refresh(GLFWwindow* window) {
+    event_for(window);
+}
+
+constexpr int FLY_KEYS[] = {GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S, GLFW_KEY_D};
+
 } // namespace
+
+std::optional<KeyPress> parse_key_name(const std::string& name) {
+    KeyPress press;
+    std::string key = name;
+    if (key.rfind("ctrl+", 0) == 0) {
+        press.mods = GLFW_MOD_CONTROL;
+        key.erase(0, 5);
+    }
+    if (key.size() == 1 && key[0] >= 'a' && key[0] <= 'z')
+        press.key = GLFW_KEY_A + (key[0] - 'a');
+    else if (key.size() == 1 && key[0] >= '0' && key[0] <= '9')
+        press.key = GLFW_KEY_0 + (key[0] - '0');
+    else if (key == "[")
+        press.key = GLFW_KEY_LEFT_BRACKET;
+    else if (key == "]")
+        press.key = GLFW_KEY_RIGHT_BRACKET;
+    else if (key == "space")
+        press.key = GLFW_KEY_SPACE;
+    else if (key == "tab")
+        press.key = GLFW_KEY_TAB;
+    else if (key == "esc")
+        press.key = GLFW_KEY_ESCAPE;
+    else
+        return std::nullopt;
+    return press;
+}
+
+void send_key(GLFWwindow* window, KeyPress press) {
+    on_key(window, press.key, glfwGetKeyScancode(press.key), GLFW_PRESS, press.mods);
+    on_key(window, press.key, glfwGetKeyScancode(press.key), GLFW_RELEASE, press.mods);
+}
+
+bool moving(GLFWwindow* window, const ViewerState& s) {
+    return s.fly && std::any_of(std::begin(FLY_KEYS), std::end(FLY_KEYS),
+                                [window](int key) { return glfwGetKey(window, key) == GLFW_PRESS; });
+}
 
 void ViewerState::take_camera(const scene::SceneConfig& config) {
     scene::FrameState frame = scene::evaluate_frame(config, float(time), 1.0f, scene::DebugView::None);
@@ -204,6 +261,11 @@ void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig
     glfwSetScrollCallback(window, on_scroll);
     glfwSetCharCallback(window, on_char);
     glfwSetDropCallback(window, on_drop);
+    glfwSetFramebufferSizeCallback(window, on_window_size);
+    glfwSetWindowRefreshCallback(window, on_refresh);
+    glfwSetWindowFocusCallback(window, on_window_flag);
+    glfwSetWindowIconifyCallback(window, on_window_flag);
+    glfwSetCursorEnterCallback(window, on_window_flag);
 }
 
 void poll_movement(GLFWwindow* window, ViewerState& s, float dt) {

@@ -1,6 +1,7 @@
 // The viewer's interactive state: orbit / free-fly camera, light toggles, time and view modes,
 // driven by GLFW input. Pure state plus a GLFW binding; no Vulkan.
 #pragma once
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -32,6 +33,9 @@ struct ViewerState {
     bool reload_requested = false;        // R: the scene file and model
     bool shader_reload_requested = false; // Ctrl+R: the GLSL sources of --shader-dir
     int animation_steps = 0;              // ] adds one, [ takes one: the viewer moves its animation choice
+    // Set by every window event (input, resize, expose, focus, drop) and taken by the viewer: the
+    // picture may have changed, so it draws again even with nothing moving.
+    bool redraw = true;
 
     // Writes this frame's configuration, the scene's with the state applied, into `out`; copy
     // assignment into the same object each frame reuses its storage, so nothing is allocated.
@@ -51,10 +55,22 @@ public:
     virtual bool scroll(GLFWwindow* window, double dx, double dy) = 0;
 };
 
+// A key as the --key-at hook names it: a letter, a digit, `[`, `]`, `space`, `tab` or `esc`, after
+// an optional `ctrl+`.
+struct KeyPress {
+    int key = 0;
+    int mods = 0;
+};
+std::optional<KeyPress> parse_key_name(const std::string& name);
+
 // Installs GLFW callbacks that update `state` (kept as the window's user pointer), after `sink`
 // where there is one.
 void bind_input(GLFWwindow* window, ViewerState& state, const scene::SceneConfig& config,
                 InputSink* sink = nullptr);
+// A press and release of `key` through the callbacks bind_input installed, as if it were typed.
+void send_key(GLFWwindow* window, KeyPress key);
+// Whether continuous input is held: a movement key in fly mode, which moves the camera every frame.
+bool moving(GLFWwindow* window, const ViewerState& state);
 // Per-frame continuous input (WASD in fly mode), `dt` seconds since the last frame.
 void poll_movement(GLFWwindow* window, ViewerState& state, float dt);
 

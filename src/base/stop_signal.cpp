@@ -1,7 +1,10 @@
 #include "base/stop_signal.h"
 
 #include <atomic>
+#include <cerrno>
 #include <csignal>
+
+#include <semaphore.h>
 
 namespace base {
 namespace {
@@ -9,6 +12,13 @@ namespace {
 volatile std::sig_atomic_t pending_signal = 0;
 std::atomic<int> defer_depth{0}; // lock-free, so the handler may read it
 static_assert(std::atomic<int>::is_always_lock_free);
+
+// Posted by the handler (sem_post is async-signal-safe) for wait_for_stop_signal; made before main.
+struct WakeSemaphore {
+    sem_t sem;
+    WakeSemaphore() { sem_init(&sem, 0, 0); }
+} wake;
+std::atomic<bool> wait_released{false};
 
 void take_default_action(int signal) {
     std::signal(signal, SIG_DFL);
@@ -19,6 +29,9 @@ extern "C" void on_stop_signal(int signal) {
     pending_signal = signal;
     if (defer_depth.load() == 0)
         take_default_action(signal);
+    const int saved_errno = errno; // the interrupted code may be reading it
+    sem_post(&wake.sem);
+    errno = saved_errno;
 }
 
 } // namespace
@@ -45,6 +58,22 @@ DeferStop::DeferStop() {
 DeferStop::~DeferStop() {
     if (--defer_depth == 0 && pending_signal != 0)
         take_default_action(pending_signal);
+}
+
+bool wait_for_stop_signal() {
+    for (;;) {
+        if (sem_wait(&wake.sem) != 0)
+            continue; // EINTR
+        if (wait_released.exchange(false))
+            return false;
+        if (pending_signal != 0)
+            return true; // else a post left by a signal already taken
+    }
+}
+
+void release_stop_signal_wait() {
+    wait_released = true;
+    sem_post(&wake.sem);
 }
 
 int pending_stop_signal() {

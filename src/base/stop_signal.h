@@ -36,6 +36,12 @@ private:
 // The pending SIGINT or SIGTERM, or 0.
 int pending_stop_signal();
 
+// Blocks until SIGINT or SIGTERM arrives (true) or release_stop_signal_wait() is called (false): a
+// thread of its own waits here to wake a loop that blocks where a signal does not interrupt it (the
+// viewer waiting for window events). One waiting thread at a time.
+bool wait_for_stop_signal();
+void release_stop_signal_wait();
+
 // When a signal is pending: takes it (it no longer ends the process) and throws Stopped with
 // "stopped by SIGNAME" followed by `context` (e.g. " after 3 of 10 frames").
 void throw_if_stopped(const std::string& context = "");

@@ -21,8 +21,22 @@ add_test(NAME view.no_display
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=4 "-DEXPECT_STDERR_TEXT=vkphong view needs a display"
           -P ${VKPHONG_EXPECT}
           -- ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VKPHONG_EXE} view --frames 1)
+# Time frozen and nothing touching it, the viewer presents no frame; a key typed through --key-at
+# shows in the very next frame. Without the panel one frame per key, with it the panel's settling
+# frames (3: app/viewer.cpp) per event; the start's frames are the same kind, one event's worth.
+add_test(NAME view.idle_draws_nothing
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/idle -DPANEL=off -DKEYS=1 -DAFTER=1
+          -DMAX_START=2 "-DRENDER_ARGS=--lights;point,spot" -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_idle_check.cmake)
+add_test(NAME view.idle_draws_nothing_with_panel
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/idle_panel -DPANEL=on -DKEYS=n -DAFTER=3
+          -DMAX_START=6 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_idle_check.cmake)
+# SIGTERM reaches a viewer asleep in its wait for events.
+add_test(NAME view.idle_stops_on_sigterm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_signal_check.sh ${VKPHONG_EXE} ${VIEW_OUT}/signal)
 # xvfb-run -a picks a free display number by probing, which races when two start at once.
-set_tests_properties(view.screenshot_matches_render view.resize_and_minimise view.shader_reload PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+set_tests_properties(view.screenshot_matches_render view.resize_and_minimise view.shader_reload
+                     view.idle_draws_nothing view.idle_draws_nothing_with_panel view.idle_stops_on_sigterm
+                     PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
 if(NOT VKPHONG_SHADER_RELOAD)
   set_tests_properties(view.shader_reload PROPERTIES DISABLED TRUE) # the build has no glslang library
 endif()
