@@ -96,7 +96,6 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     result["upload_images_ms"] = {{"fill", {{"wall", split.fill_ms}, {"cpu", split.fill_cpu_ms}}},
                                   {"copy", {{"wall", split.copy_ms}, {"cpu", split.copy_cpu_ms}}}};
     result["device_setup_ms"] = stages.find("device")->wall_ms();
-    result["pipelines_ms"] = pipeline_json(offscreen, scene);
 
     StageLog::Mark frame_start = stages.mark();
     render::DrawStats stats = session.draw(options.scene.time, false);
@@ -143,6 +142,10 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     image::write_png(png, image);
     result["png_encode_ms"] = stage.lap_ms();
     std::filesystem::remove(png);
+    // What `render` of the scene peaks at; the pipeline timings below make two more renderers.
+    result["peak_rss_mib"] = peak_rss_mib();
+    result["pipelines_ms"] = pipeline_json(offscreen, scene);
+    result["peak_rss_with_pipeline_timing_mib"] = peak_rss_mib();
     return result;
 }
 
@@ -170,7 +173,7 @@ int run_bench(const BenchOptions& options) {
         view.paused = true;
         view.panel = options.panel;
         ViewerStats stats;
-        int code = run_viewer(view, &stats);
+        int code = run_viewer(view, std::move(started.scene), &stats); // the one load, as `view` makes it
         if (code != EXIT_OK)
             return code;
         // Period i ends with frame i + 1's present: both lists drop the warm-up frames.
@@ -194,7 +197,8 @@ int run_bench(const BenchOptions& options) {
     }
     result["stages"] = stages.json();
     result["heap_pages"] = base::heap_pages_setting();
-    result["peak_rss_mib"] = peak_rss_mib();
+    if (!headless)
+        result["peak_rss_mib"] = peak_rss_mib();
     std::cout << dump_json(result) << "\n";
     return exit_code_after_validation();
 }

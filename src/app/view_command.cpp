@@ -92,7 +92,7 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
         ->group(automation);
     command->callback([&selected, options, command] {
         options->paused = command->count("--time") > 0; // --time freezes time; Space releases it
-        selected = [options] { return run_viewer(*options); };
+        selected = [options] { return run_viewer(*options, load_scene(options->scene)); };
     });
 }
 

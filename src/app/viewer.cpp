@@ -221,7 +221,7 @@ constexpr uint32_t PANEL_SETTLE_FRAMES = 3;
 
 class Viewer {
 public:
-    Viewer(const ViewOptions& options, ViewerStats* stats);
+    Viewer(const ViewOptions& options, LoadedScene scene, ViewerStats* stats);
     ~Viewer();
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
@@ -293,8 +293,8 @@ private:
     uint32_t title_frames_ = 0;
 };
 
-Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
-    : options_(options), stats_(stats), scene_options_(options.scene), scene_(load_scene(scene_options_)),
+Viewer::Viewer(const ViewOptions& options, LoadedScene scene, ViewerStats* stats)
+    : options_(options), stats_(stats), scene_options_(options.scene), scene_(std::move(scene)),
       loaded_config_(scene_.config), title_base_("vkphong - " + scene_.model.path), window_(scene_.size, title_base_),
       context_(windowed_context_options(options.scene, window_.get())), cache_(context_),
       swapchain_(context_, parse_present_mode(options.present_mode)),
@@ -718,9 +718,9 @@ void Viewer::finish() {
 
 } // namespace
 
-int run_viewer(const ViewOptions& options, ViewerStats* stats) {
+int run_viewer(const ViewOptions& options, LoadedScene scene, ViewerStats* stats) {
     {
-        Viewer viewer(options, stats);
+        Viewer viewer(options, std::move(scene), stats);
         base::DeferStop defer; // from the first frame, SIGINT/SIGTERM close the viewer as Esc does
         while (base::pending_stop_signal() == 0 && viewer.step()) {
         }

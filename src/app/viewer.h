@@ -45,8 +45,8 @@ struct ViewerStats {
     std::vector<double> panel_cpu_ms;
 };
 
-// Runs the viewer (app/viewer.cpp) until the window closes or `frames` are presented; returns the
-// exit code. With `stats`, records each frame period and GPU time.
-int run_viewer(const ViewOptions& options, ViewerStats* stats = nullptr);
+// Runs the viewer (app/viewer.cpp) on `scene`, loaded from options.scene, until the window closes or
+// `frames` are presented; returns the exit code. With `stats`, records each frame period and GPU time.
+int run_viewer(const ViewOptions& options, LoadedScene scene, ViewerStats* stats = nullptr);
 
 } // namespace app

@@ -150,7 +150,14 @@ endforeach()
 add_test(NAME bench.report_window_panel
   COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DMODE=window -DPANEL=ON
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench_check.cmake)
-set_tests_properties(bench.report_window bench.report_window_panel PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+# Its peak memory is that of one load: within 2 % of `render`'s (headless) and `view`'s (window).
+foreach(mode headless window)
+  add_test(NAME bench.peak_memory_${mode}
+    COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DMODE=${mode} -DOUT=${CLI_OUT}/bench_memory_${mode}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench_memory_check.cmake)
+endforeach()
+set_tests_properties(bench.report_window bench.report_window_panel bench.peak_memory_window
+                     PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
 
 # MSAA counts: one outside 1/2/4/8 is refused by the parser; one the device lacks (lavapipe offers
 # 1 and 4) names the counts it has.
