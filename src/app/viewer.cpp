@@ -233,8 +233,7 @@ public:
     void finish();
 
 private:
-    VkExtent2D drawable_size() const; // the framebuffer's, 0x0 while the window is minimised
-    bool ensure_swapchain();          // false while there is nothing to draw on
+    bool ensure_swapchain(); // false while there is nothing to draw on (minimised)
     bool time_runs() const { return !state_.paused && state_.time_speed != 0.0f; }
     // Whether the next frame can differ from the last one without an event.
     bool changing() const;
@@ -278,6 +277,7 @@ private:
     ViewerState state_;
     scene::SceneConfig frame_config_; // reused every frame: assigning into it does not allocate
     bool swapchain_ok_ = false;
+    bool drawable_ = true; // the last step found the window drawable (not minimised)
     uint32_t presented_ = 0;
     uint32_t slot_ = 0;
     Clock::time_point last_step_ = Clock::now();
@@ -337,7 +337,8 @@ bool Viewer::step() {
     GLFWwindow* window = window_.get();
     if (glfwWindowShouldClose(window))
         return false;
-    if (drawable_size().width > 0 && (state_.redraw || frames_due_ > 0 || changing()))
+    // Minimised, the wait ends with the event of the restore (or --iconify-at's timer).
+    if (drawable_ && (state_.redraw || frames_due_ > 0 || changing()))
         glfwPollEvents();
     else
         wait_for_events();
@@ -346,7 +347,8 @@ bool Viewer::step() {
         return false;
     if (std::exchange(state_.redraw, false))
         frames_due_ = state_.panel ? PANEL_SETTLE_FRAMES : 1;
-    if (!ensure_swapchain())
+    drawable_ = ensure_swapchain();
+    if (!drawable_)
         return true;
     if (state_.reload_requested)
         reload_scene();
@@ -381,14 +383,6 @@ bool Viewer::step() {
         return false;
     update_title(dt);
     return true;
-}
-
-VkExtent2D Viewer::drawable_size() const {
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_.get(), &width, &height);
-    if (width <= 0 || height <= 0 || glfwGetWindowAttrib(window_.get(), GLFW_ICONIFIED))
-        return {0, 0};
-    return {uint32_t(width), uint32_t(height)};
 }
 
 bool Viewer::changing() const {
@@ -450,9 +444,11 @@ void Viewer::report_keys() {
 }
 
 bool Viewer::ensure_swapchain() {
-    const VkExtent2D size = drawable_size();
-    if (size.width == 0)
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_.get(), &width, &height);
+    if (width == 0 || height == 0 || glfwGetWindowAttrib(window_.get(), GLFW_ICONIFIED))
         return false;
+    VkExtent2D size{uint32_t(width), uint32_t(height)};
     if (swapchain_ok_ && size.width == swapchain_.extent().width && size.height == swapchain_.extent().height)
         return true;
     if (!swapchain_.recreate(size))
