@@ -20,6 +20,7 @@
 #include "app/progress.h"
 #include "app/scene_options.h"
 #include "app/shard.h"
+#include "base/cpu_time.h"
 #include "base/input_error.h"
 #include "base/stop_signal.h"
 #include "base/stopwatch.h"
@@ -41,6 +42,14 @@ struct BatchOptions {
     bool quiet = false;
 };
 
+// Where a job's time went (--json): its parts, then the frames' own (frame_sequence.h).
+struct JobTimes {
+    double load_ms = 0;  // the scene file, the model and its images (none when the model is reused)
+    double setup_ms = 0; // the session: the device (first job), the model's upload and the target
+    FrameTimes frames;
+    double cpu_ms = 0; // the whole process's CPU time over the job, lavapipe's threads included
+};
+
 struct JobOutcome {
     size_t index = 0; // in the job file
     enum class Status { Ok, Failed, Skipped } status = Status::Skipped;
@@ -48,6 +57,7 @@ struct JobOutcome {
     double seconds = 0;
     bool model_reused = false;
     uint32_t kept_frames = 0; // --resume: frames whose file was there already and was not drawn again
+    JobTimes times;
 };
 
 const char* status_name(JobOutcome::Status status) {
@@ -72,8 +82,9 @@ struct ModelKey {
 class BatchRunner {
 public:
     // Renders one job, as `render` would, except the frames `keep` says are there already; throws
-    // what render would throw. Returns whether the job kept the model the job before it had loaded.
-    bool run(const BatchJob& job, const std::vector<bool>& keep, Progress& progress) {
+    // what render would throw. Returns whether the job kept the model the job before it had loaded;
+    // adds where the time went to `times`.
+    bool run(const BatchJob& job, const std::vector<bool>& keep, Progress& progress, JobTimes& times) {
         FrameOutput output(job.options.output, job.options.frames, "output");
         // Another sample count needs other pipelines and targets: a new session, which uploads
         // the model again (the held one gave its pixels to the old session's GPU).
@@ -100,6 +111,7 @@ public:
             }
             return scene::load_model(path, load, timings);
         };
+        base::Stopwatch watch;
         auto next = std::make_unique<LoadedScene>(load_scene(job.options, source));
         if (reused && next->config.shininess != last_shininess_) {
             // Another material.shininess override needs another GPU model, and the held CPU model
@@ -107,6 +119,7 @@ public:
             reused = false;
             next->model = scene::load_model(key->path, load_options, &next->load_timings);
         }
+        times.load_ms += watch.lap_ms();
         const fs::path folder = fs::path(output.path(0)).parent_path();
         if (!folder.empty())
             fs::create_directories(folder);
@@ -114,6 +127,7 @@ public:
             session_.emplace(*next, context_options(job.options));
         else
             session_->set_scene(*next, reused);
+        times.setup_ms += watch.lap_ms();
         const std::optional<float> next_shininess = next->config.shininess;
         scene_ = std::move(next);
         held_ = key;
@@ -127,7 +141,7 @@ public:
             uint32_t end = begin + 1;
             while (end < job.options.frames && !keep[end])
                 ++end;
-            render_frames(*session_, job.options, {begin, end}, output, progress, false);
+            render_frames(*session_, job.options, {begin, end}, output, progress, false, {}, &times.frames);
             begin = end;
         }
         output.finish();
@@ -160,10 +174,34 @@ size_t count(const std::vector<JobOutcome>& outcomes, JobOutcome::Status status)
                                              [status](const JobOutcome& o) { return o.status == status; }));
 }
 
+// The "timings" object: the parts in ms, the frames drawn (kept ones not counted), CPU seconds and
+// frames per CPU second.
+nlohmann::json times_json(const JobTimes& t) {
+    const double cpu_seconds = t.cpu_ms / 1000.0;
+    return {{"load_ms", t.load_ms},
+            {"setup_ms", t.setup_ms},
+            {"draw_ms", t.frames.draw_ms},
+            {"gpu_ms", t.frames.gpu_ms},
+            {"readback_ms", t.frames.readback_ms},
+            {"encode_write_ms", t.frames.encode_write_ms},
+            {"frames_drawn", t.frames.frames},
+            {"cpu_seconds", cpu_seconds},
+            {"frames_per_cpu_second", cpu_seconds > 0.0 ? t.frames.frames / cpu_seconds : 0.0}};
+}
+
 nlohmann::json summary_json(const std::vector<BatchJob>& jobs, const std::vector<JobOutcome>& outcomes,
-                            const Shard& shard, double seconds) {
+                            const Shard& shard, double seconds, double cpu_ms) {
     nlohmann::json list = nlohmann::json::array();
+    JobTimes total;
+    total.cpu_ms = cpu_ms;
     for (const JobOutcome& o : outcomes) {
+        total.load_ms += o.times.load_ms;
+        total.setup_ms += o.times.setup_ms;
+        total.frames.frames += o.times.frames.frames;
+        total.frames.draw_ms += o.times.frames.draw_ms;
+        total.frames.gpu_ms += o.times.frames.gpu_ms;
+        total.frames.readback_ms += o.times.frames.readback_ms;
+        total.frames.encode_write_ms += o.times.frames.encode_write_ms;
         const SceneOptions& job = jobs[o.index].options;
         list.push_back({{"index", o.index},
                         {"model", job.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(job.model)},
@@ -173,8 +211,12 @@ nlohmann::json summary_json(const std::vector<BatchJob>& jobs, const std::vector
                         {"error", o.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.error)},
                         {"model_reused", o.model_reused},
                         {"kept_frames", o.kept_frames},
-                        {"seconds", o.seconds}});
+                        {"seconds", o.seconds},
+                        {"timings", times_json(o.times)}});
     }
+    nlohmann::json timings = times_json(total);
+    // What is not the frames' own GPU time: loads, uploads, readback, encoding, waits.
+    timings["beyond_gpu_share"] = seconds > 0.0 ? 1.0 - total.frames.gpu_ms / (seconds * 1000.0) : 0.0;
     return {{"jobs", list},
             {"shard", {{"index", shard.index}, {"count", shard.count}}},
             {"total_jobs", jobs.size()},
@@ -182,6 +224,7 @@ nlohmann::json summary_json(const std::vector<BatchJob>& jobs, const std::vector
             {"failed", count(outcomes, JobOutcome::Status::Failed)},
             {"skipped", count(outcomes, JobOutcome::Status::Skipped)},
             {"seconds", seconds},
+            {"timings", timings},
             {"pass", count(outcomes, JobOutcome::Status::Ok) == outcomes.size()}};
 }
 
@@ -234,8 +277,9 @@ int run_batch(const BatchOptions& options) {
                 continue;
             }
             const base::Stopwatch job_watch;
+            const double job_cpu_start = base::cpu_ms(CLOCK_PROCESS_CPUTIME_ID);
             try {
-                outcome.model_reused = runner.run(jobs[outcome.index], keep[n], progress);
+                outcome.model_reused = runner.run(jobs[outcome.index], keep[n], progress, outcome.times);
                 outcome.status = JobOutcome::Status::Ok;
             } catch (const base::InputError& e) {
                 outcome.error = e.what();
@@ -243,6 +287,7 @@ int run_batch(const BatchOptions& options) {
                 outcome.error = e.what();
             }
             outcome.seconds = job_watch.seconds();
+            outcome.times.cpu_ms = base::cpu_ms(CLOCK_PROCESS_CPUTIME_ID) - job_cpu_start;
             if (outcome.status != JobOutcome::Status::Ok) {
                 outcome.status = JobOutcome::Status::Failed;
                 progress.clear();
@@ -255,7 +300,8 @@ int run_batch(const BatchOptions& options) {
     }
     const double seconds = watch.seconds();
     if (options.json)
-        std::cout << dump_json(summary_json(jobs, outcomes, shard, seconds)) << "\n";
+        std::cout << dump_json(summary_json(jobs, outcomes, shard, seconds, base::cpu_ms(CLOCK_PROCESS_CPUTIME_ID)))
+                  << "\n";
     else
         print_text_summary(jobs, outcomes, seconds);
     const int validation = exit_code_after_validation();

@@ -16,6 +16,11 @@ add_test(NAME render.frame_shards_union
 set_tests_properties(batch.matches_render batch.shards_union render.frame_shards_union PROPERTIES
                      PASS_REGULAR_EXPRESSION "PASS: ")
 
+# --json's timings per job and in total: counts that add up, nothing drawn on a full --resume.
+add_test(NAME batch.json_timings
+         COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DJOBS=${BATCH_DATA}/jobs.json -DOUT=${BATCH_OUT}/timings
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/batch_timings_check.cmake)
+
 # A job that fails is reported and the others still run; --fail-fast skips the rest.
 add_test(NAME batch.failed_job_others_run
          COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2
