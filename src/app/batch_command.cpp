@@ -184,6 +184,7 @@ nlohmann::json times_json(const JobTimes& t) {
             {"gpu_ms", t.frames.gpu_ms},
             {"readback_ms", t.frames.readback_ms},
             {"encode_write_ms", t.frames.encode_write_ms},
+            {"write_wait_ms", t.frames.write_wait_ms},
             {"frames_drawn", t.frames.frames},
             {"cpu_seconds", cpu_seconds},
             {"frames_per_cpu_second", cpu_seconds > 0.0 ? t.frames.frames / cpu_seconds : 0.0}};
@@ -202,6 +203,7 @@ nlohmann::json summary_json(const std::vector<BatchJob>& jobs, const std::vector
         total.frames.gpu_ms += o.times.frames.gpu_ms;
         total.frames.readback_ms += o.times.frames.readback_ms;
         total.frames.encode_write_ms += o.times.frames.encode_write_ms;
+        total.frames.write_wait_ms += o.times.frames.write_wait_ms;
         const SceneOptions& job = jobs[o.index].options;
         list.push_back({{"index", o.index},
                         {"model", job.model.empty() ? nlohmann::json(nullptr) : nlohmann::json(job.model)},

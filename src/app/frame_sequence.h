@@ -1,4 +1,5 @@
-// The frame loop `render` and `batch` share: draw each frame of a sequence, read it back, write it.
+// The frame loop `render` and `batch` share: draw each frame of a sequence, read it back, write it
+// (on a thread of its own while the next frame is drawn).
 #pragma once
 #include <functional>
 
@@ -17,6 +18,7 @@ struct FrameTimes {
     double gpu_ms = 0;          // GPU time (timestamps): the render and the copy into the host buffer
     double readback_ms = 0;     // copying the pixels out of that buffer
     double encode_write_ms = 0; // the PNG encode and the file's write, or the raw stream's write
+    double write_wait_ms = 0;   // waiting for those (on their own thread, beside the next frame's draw)
 };
 
 // Frames [range.begin, range.end) of the sequence `options` describes (frame i at --time + i / fps),
