@@ -20,6 +20,7 @@
 #include "app/memory_report.h"
 #include "app/panel.h"
 #include "app/shader_compiler.h"
+#include "app/viewer_hooks.h"
 #include "app/viewer_input.h"
 #include "base/cpu_time.h"
 #include "base/input_error.h"
@@ -146,54 +147,6 @@ private:
     std::optional<vk::GpuTimer> timer_;
     std::array<bool, gpu::FRAMES_IN_FLIGHT> timed_{};
 };
-
-// A FRAME:PATH test hook's path when FRAME is `presented`.
-std::optional<std::string> hook_path(const std::string& hook, uint32_t presented) {
-    size_t colon = hook.find(':');
-    if (colon == std::string::npos || std::to_string(presented) != hook.substr(0, colon))
-        return std::nullopt;
-    return hook.substr(colon + 1);
-}
-
-// The presented-frame count before which frame-counted hooks (--frames, --resize-at, ...) are still
-// to come; until then the viewer draws every frame, as those hooks count frames (--cycle-every: always).
-uint32_t frame_hooks_end(const ViewOptions& options) {
-    if (options.cycle_every)
-        return UINT32_MAX;
-    uint32_t end = options.frames.value_or(0);
-    auto after = [&end](uint32_t frame) { end = std::max(end, frame); };
-    for (const std::vector<std::string>* hooks : {&options.resize_at, &options.drop_at, &options.save_scene_at}) {
-        for (const std::string& hook : *hooks) {
-            uint32_t frame = 0;
-            if (std::sscanf(hook.c_str(), "%u:", &frame) == 1)
-                after(frame);
-        }
-    }
-    for (std::optional<uint32_t> frame : {options.reload_shaders_at, options.iconify_at})
-        after(frame.value_or(0));
-    if (options.panel_edits_at)
-        after(*options.panel_edits_at + 1); // applied while drawing the frame after that many
-    return end;
-}
-
-// A --key-at hook: KEY typed SECONDS after the first frame was presented.
-struct TimedKey {
-    double at = 0;
-    std::string name;
-    KeyPress key;
-};
-
-std::vector<TimedKey> timed_keys(const std::vector<std::string>& hooks) {
-    std::vector<TimedKey> keys;
-    for (const std::string& hook : hooks) {
-        size_t colon = hook.find(':');
-        TimedKey key{std::stod(hook.substr(0, colon)), hook.substr(colon + 1), {}};
-        key.key = *parse_key_name(key.name); // the command line checked both parts
-        keys.push_back(key);
-    }
-    std::stable_sort(keys.begin(), keys.end(), [](const TimedKey& a, const TimedKey& b) { return a.at < b.at; });
-    return keys;
-}
 
 // glfwWaitEvents does not return for a signal: while the viewer lives, a thread waits for SIGINT or
 // SIGTERM and posts an empty event, so that the loop sees the stop at once.
