@@ -30,6 +30,14 @@ add_test(NAME view.idle_draws_nothing
 add_test(NAME view.idle_draws_nothing_with_panel
   COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/idle_panel -DPANEL=on -DKEYS=n -DAFTER=3
           -DMAX_START=6 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_idle_check.cmake)
+# Timed hooks are checked with the rest of the command line, before any window opens.
+foreach(bad "2:F" "x:p" "-1:p" "2" "inf:p" "2:ctrl+")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  vkphong_cli_failure(view_key_at_${id} 2 "error: --key-at: expected SECONDS:KEY, e.g. 2.5:space"
+    ${VKPHONG_EXE} view --key-at=${bad})
+endforeach()
+vkphong_cli_failure(view_quit_after_negative 2 "--quit-after: Value -1 not in range"
+  ${VKPHONG_EXE} view --quit-after=-1)
 # SIGTERM reaches a viewer asleep in its wait for events.
 add_test(NAME view.idle_stops_on_sigterm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_signal_check.sh ${VKPHONG_EXE} ${VIEW_OUT}/signal)
