@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <thread>
 #include <utility>
 
 #define GLFW_INCLUDE_VULKAN
@@ -19,6 +20,7 @@
 #include "app/memory_report.h"
 #include "app/panel.h"
 #include "app/shader_compiler.h"
+#include "app/viewer_hooks.h"
 #include "app/viewer_input.h"
 #include "base/cpu_time.h"
 #include "base/input_error.h"
@@ -146,17 +148,33 @@ private:
     std::array<bool, gpu::FRAMES_IN_FLIGHT> timed_{};
 };
 
-// A FRAME:PATH test hook's path when FRAME is `presented`.
-std::optional<std::string> hook_path(const std::string& hook, uint32_t presented) {
-    size_t colon = hook.find(':');
-    if (colon == std::string::npos || std::to_string(presented) != hook.substr(0, colon))
-        return std::nullopt;
-    return hook.substr(colon + 1);
-}
+// glfwWaitEvents does not return for a signal: while the viewer lives, a thread waits for SIGINT or
+// SIGTERM and posts an empty event, so that the loop sees the stop at once.
+class SignalWake {
+public:
+    SignalWake()
+        : thread_([] {
+              while (base::wait_for_stop_signal())
+                  glfwPostEmptyEvent();
+          }) {}
+    ~SignalWake() {
+        base::release_stop_signal_wait();
+        thread_.join();
+    }
+    SignalWake(const SignalWake&) = delete;
+    SignalWake& operator=(const SignalWake&) = delete;
+
+private:
+    std::thread thread_;
+};
+
+// Frames drawn after an event while the panel is shown: ImGui sees a click or a key in one frame and
+// shows its effect (a header opened, the window resized to fit, a popup placed) in the next ones.
+constexpr uint32_t PANEL_SETTLE_FRAMES = 3;
 
 class Viewer {
 public:
-    Viewer(const ViewOptions& options, ViewerStats* stats);
+    Viewer(const ViewOptions& options, LoadedScene scene, ViewerStats* stats);
     ~Viewer();
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
@@ -168,7 +186,13 @@ public:
     void finish();
 
 private:
-    bool ensure_swapchain(); // false while the window has no size (minimised)
+    bool ensure_swapchain(); // false while there is nothing to draw on (minimised)
+    bool time_runs() const { return !state_.paused && state_.time_speed != 0.0f; }
+    // Whether the next frame can differ from the last one without an event.
+    bool changing() const;
+    void wait_for_events();
+    void run_timed_hooks();
+    void report_keys();
     void reload_scene();
     void open_dropped();
     void reload_shaders();
@@ -187,6 +211,7 @@ private:
     std::string title_base_;
     // Declared in the order they are made; the destructor waits for the device before any goes.
     Window window_;
+    SignalWake signal_wake_; // before the window goes: it posts to GLFW
     vk::Context context_;
     vk::PipelineCache cache_;
     vk::Swapchain swapchain_;
@@ -205,17 +230,24 @@ private:
     ViewerState state_;
     scene::SceneConfig frame_config_; // reused every frame: assigning into it does not allocate
     bool swapchain_ok_ = false;
+    bool drawable_ = true; // the last step found the window drawable (not minimised)
     uint32_t presented_ = 0;
     uint32_t slot_ = 0;
     Clock::time_point last_step_ = Clock::now();
     Clock::time_point last_present_;
     double restore_at_ = -1.0; // --iconify-at: when to restore the window
+    uint32_t frame_hooks_end_;
+    uint32_t frames_due_ = 0;     // frames still to draw for the last event
+    double first_present_ = -1.0; // glfwGetTime() of the first present: the timed hooks count from it
+    std::vector<TimedKey> keys_;  // --key-at, in time order
+    size_t next_key_ = 0;
+    std::vector<std::pair<const TimedKey*, Clock::time_point>> keys_sent_; // sent, not yet presented
     double title_clock_ = 0.0;
     uint32_t title_frames_ = 0;
 };
 
-Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
-    : options_(options), stats_(stats), scene_options_(options.scene), scene_(load_scene(scene_options_)),
+Viewer::Viewer(const ViewOptions& options, LoadedScene scene, ViewerStats* stats)
+    : options_(options), stats_(stats), scene_options_(options.scene), scene_(std::move(scene)),
       loaded_config_(scene_.config), title_base_("vkphong - " + scene_.model.path), window_(scene_.size, title_base_),
       context_(windowed_context_options(options.scene, window_.get())), cache_(context_),
       swapchain_(context_, parse_present_mode(options.present_mode)),
@@ -225,7 +257,8 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
       gpu_times_(context_, stats ? &stats->gpu_ms : nullptr),
       panel_gpu_times_(context_, stats ? &stats->panel_gpu_ms : nullptr, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT),
       animator_(scene_.model.rig, scene_.animations),
-      panel_(window_.get(), context_, cache_, swapchain_.format()) {
+      panel_(window_.get(), context_, cache_, swapchain_.format()), frame_hooks_end_(frame_hooks_end(options)),
+      keys_(timed_keys(options.key_at)) {
     renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
     for (vk::OwnedSemaphore& semaphore : image_available_)
         semaphore = vk::create_semaphore(context_.device());
@@ -257,15 +290,19 @@ bool Viewer::step() {
     GLFWwindow* window = window_.get();
     if (glfwWindowShouldClose(window))
         return false;
-    glfwPollEvents();
-    if (restore_at_ >= 0.0 && glfwGetTime() >= restore_at_) {
-        glfwRestoreWindow(window);
-        restore_at_ = -1.0;
-    }
-    if (!ensure_swapchain()) {
-        glfwWaitEventsTimeout(0.05); // minimised: sleep, don't spin
+    // Minimised, the wait ends with the event of the restore (or --iconify-at's timer).
+    if (drawable_ && (state_.redraw || frames_due_ > 0 || changing()))
+        glfwPollEvents();
+    else
+        wait_for_events();
+    run_timed_hooks();
+    if (glfwWindowShouldClose(window))
+        return false;
+    if (std::exchange(state_.redraw, false))
+        frames_due_ = state_.panel ? PANEL_SETTLE_FRAMES : 1;
+    drawable_ = ensure_swapchain();
+    if (!drawable_)
         return true;
-    }
     if (state_.reload_requested)
         reload_scene();
     if (!state_.dropped.empty())
@@ -284,16 +321,79 @@ bool Viewer::step() {
     if (!state_.paused)
         state_.time += dt * state_.time_speed;
     poll_movement(window, state_, dt);
+    if (frames_due_ == 0 && !changing())
+        return true; // the same picture again: nothing to draw
     build_panel(dt);
 
     if (!draw_and_present())
         return true; // the next step recreates the swapchain
+    if (frames_due_ > 0)
+        --frames_due_;
+    report_keys();
     apply_test_hooks();
     report_memory(presented_);
     if (options_.frames && presented_ >= *options_.frames)
         return false;
     update_title(dt);
     return true;
+}
+
+bool Viewer::changing() const {
+    return time_runs() || moving(window_.get(), state_) || presented_ < frame_hooks_end_ || !swapchain_ok_;
+}
+
+// Nothing changes the picture: sleeps until a window event, the next timed hook or a stop signal
+// (SignalWake). The panel's graphs keep the values of the last frames drawn.
+void Viewer::wait_for_events() {
+    std::optional<double> deadline;
+    auto until = [&deadline](double at) { deadline = std::min(deadline.value_or(at), at); };
+    if (restore_at_ >= 0.0)
+        until(restore_at_);
+    if (first_present_ >= 0.0 && next_key_ < keys_.size())
+        until(first_present_ + keys_[next_key_].at);
+    if (first_present_ >= 0.0 && options_.quit_after)
+        until(first_present_ + *options_.quit_after);
+    const bool time_ran = time_runs();
+    const Clock::time_point start = Clock::now();
+    if (deadline)
+        glfwWaitEventsTimeout(std::max(0.0, *deadline - glfwGetTime()));
+    else
+        glfwWaitEvents();
+    // Paused time is nobody's frame: the first frame after it neither moves the fly camera nor
+    // advances a clock that Space just released by it. Minimised, time runs on.
+    if (!time_ran)
+        last_step_ += Clock::now() - start;
+}
+
+// The hooks timed from the first present: --key-at and --quit-after, and --iconify-at's restore.
+void Viewer::run_timed_hooks() {
+    const double now = glfwGetTime();
+    if (restore_at_ >= 0.0 && now >= restore_at_) {
+        glfwRestoreWindow(window_.get());
+        restore_at_ = -1.0;
+        state_.redraw = true;
+    }
+    if (first_present_ < 0.0)
+        return;
+    for (; next_key_ < keys_.size() && now >= first_present_ + keys_[next_key_].at; ++next_key_) {
+        send_key(window_.get(), keys_[next_key_].key);
+        keys_sent_.emplace_back(&keys_[next_key_], Clock::now());
+    }
+    if (options_.quit_after && now >= first_present_ + *options_.quit_after) {
+        std::cout << "quit after " << *options_.quit_after << " s: " << presented_ << " frames presented\n";
+        glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
+    }
+}
+
+// After a present: the frame that first shows the keys --key-at sent, and how long after each.
+void Viewer::report_keys() {
+    for (auto [key, sent] : keys_sent_) {
+        char ms[32];
+        std::snprintf(ms, sizeof(ms), "%.1f", std::chrono::duration<double, std::milli>(last_present_ - sent).count());
+        std::cout << "key " << key->name << " after " << key->at << " s: frame " << presented_ - 1 << " presented "
+                  << ms << " ms later" << std::endl; // a script may be waiting for the line
+    }
+    keys_sent_.clear();
 }
 
 bool Viewer::ensure_swapchain() {
@@ -458,6 +558,10 @@ bool Viewer::draw_and_present() {
     gpu_times_.end(cmd, slot_);
     renderer_.submit(slot_, image_available_[slot_].get(), swapchain_.render_finished(index));
     bool present_ok = swapchain_.present(index);
+    const Clock::time_point presented_at = Clock::now();
+    if (stats_ && presented_ > 0)
+        stats_->frame_ms.push_back(std::chrono::duration<double, std::milli>(presented_at - last_present_).count());
+    last_present_ = presented_at;
     if (capture) {
         renderer_.wait_idle();
         std::string path = last_frame && !options_.screenshot.empty()
@@ -474,14 +578,10 @@ bool Viewer::draw_and_present() {
         }
         state_.screenshot_requested = false;
     }
-    if (stats_) {
-        auto presented_at = Clock::now();
-        if (presented_ > 0)
-            stats_->frame_ms.push_back(std::chrono::duration<double, std::milli>(presented_at - last_present_).count());
-        last_present_ = presented_at;
-    }
     if (!present_ok)
         swapchain_ok_ = false;
+    if (presented_ == 0)
+        first_present_ = glfwGetTime();
     ++presented_;
     slot_ = (slot_ + 1) % gpu::FRAMES_IN_FLIGHT;
     return true;
@@ -511,6 +611,7 @@ void Viewer::apply_test_hooks() {
         default:
             state_.screenshot_requested = true;
         }
+        state_.redraw = true;
     }
     for (const std::string& hook : options_.resize_at) {
         uint32_t at = 0, w = 0, h = 0;
@@ -518,15 +619,19 @@ void Viewer::apply_test_hooks() {
             glfwSetWindowSize(window_.get(), int(w), int(h));
     }
     for (const std::string& hook : options_.drop_at) {
-        if (std::optional<std::string> path = hook_path(hook, presented_))
+        if (std::optional<std::string> path = hook_path(hook, presented_)) {
             state_.dropped = *path;
+            state_.redraw = true;
+        }
     }
     for (const std::string& hook : options_.save_scene_at) {
         if (std::optional<std::string> path = hook_path(hook, presented_))
             save_scene(*path);
     }
-    if (options_.reload_shaders_at && *options_.reload_shaders_at == presented_)
+    if (options_.reload_shaders_at && *options_.reload_shaders_at == presented_) {
         state_.shader_reload_requested = true;
+        state_.redraw = true;
+    }
     if (options_.iconify_at && *options_.iconify_at == presented_) {
         glfwIconifyWindow(window_.get());
         restore_at_ = glfwGetTime() + 0.5;
@@ -562,9 +667,9 @@ void Viewer::finish() {
 
 } // namespace
 
-int run_viewer(const ViewOptions& options, ViewerStats* stats) {
+int run_viewer(const ViewOptions& options, LoadedScene scene, ViewerStats* stats) {
     {
-        Viewer viewer(options, stats);
+        Viewer viewer(options, std::move(scene), stats);
         base::DeferStop defer; // from the first frame, SIGINT/SIGTERM close the viewer as Esc does
         while (base::pending_stop_signal() == 0 && viewer.step()) {
         }

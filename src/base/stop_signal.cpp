@@ -1,6 +1,7 @@
 #include "base/stop_signal.h"
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -8,14 +9,16 @@
 #include <iostream>
 #include <optional>
 
+#include <semaphore.h>
+
 namespace base {
 namespace {
 
 volatile std::sig_atomic_t pending_signal = 0;
 std::atomic<int> defer_depth{0}; // lock-free, so the handler may read it
 static_assert(std::atomic<int>::is_always_lock_free);
-int frame_cutters = 0;  // StopCutsLongFrames alive (main thread only)
-int files_written = 0;  // FileBeingWritten alive (main thread only)
+std::atomic<int> frame_cutters{0}; // StopCutsLongFrames alive
+std::atomic<int> files_written{0}; // FileBeingWritten alive, on any thread (batch writes on one of its own)
 std::optional<std::chrono::steady_clock::time_point> stop_seen; // by end_if_stop_overdue
 
 constexpr std::chrono::seconds FRAME_GRACE{1};
@@ -23,6 +26,13 @@ constexpr std::chrono::seconds FRAME_GRACE{1};
 const char* signal_name(int signal) {
     return signal == SIGINT ? "SIGINT" : "SIGTERM";
 }
+
+// Posted by the handler (sem_post is async-signal-safe) for wait_for_stop_signal; made before main.
+struct WakeSemaphore {
+    sem_t sem;
+    WakeSemaphore() { sem_init(&sem, 0, 0); }
+} wake;
+std::atomic<bool> wait_released{false};
 
 void take_default_action(int signal) {
     std::signal(signal, SIG_DFL);
@@ -33,6 +43,9 @@ extern "C" void on_stop_signal(int signal) {
     pending_signal = signal;
     if (defer_depth.load() == 0)
         take_default_action(signal);
+    const int saved_errno = errno; // the interrupted code may be reading it
+    sem_post(&wake.sem);
+    errno = saved_errno;
 }
 
 } // namespace
@@ -93,6 +106,22 @@ void end_if_stop_overdue() {
     std::fprintf(stderr, "error: stopped by %s while drawing a frame (not finished %lld s after the signal)\n",
                  signal_name(signal), static_cast<long long>(FRAME_GRACE.count()));
     std::_Exit(128 + signal);
+}
+
+bool wait_for_stop_signal() {
+    for (;;) {
+        if (sem_wait(&wake.sem) != 0)
+            continue; // EINTR
+        if (wait_released.exchange(false))
+            return false;
+        if (pending_signal != 0)
+            return true; // else a post left by a signal already taken
+    }
+}
+
+void release_stop_signal_wait() {
+    wait_released = true;
+    sem_post(&wake.sem);
 }
 
 int pending_stop_signal() {

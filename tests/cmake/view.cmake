@@ -40,7 +40,28 @@ add_test(NAME view.no_display
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=4 "-DEXPECT_STDERR_TEXT=vkphong view needs a display"
           -P ${VKPHONG_EXPECT}
           -- ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VKPHONG_EXE} view --frames 1)
-set_tests_properties(view.shader_reload PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+# Time frozen and nothing touching it, the viewer presents no frame; a key typed through --key-at
+# shows in the very next frame. Without the panel one frame per key, with it the panel's settling
+# frames (3: app/viewer.cpp) per event; the start's frames are the same kind, one event's worth.
+add_test(NAME view.idle_draws_nothing
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/idle -DPANEL=off -DKEYS=1 -DAFTER=1
+          -DMAX_START=2 "-DRENDER_ARGS=--lights;point,spot" -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_idle_check.cmake)
+add_test(NAME view.idle_draws_nothing_with_panel
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/idle_panel -DPANEL=on -DKEYS=n -DAFTER=3
+          -DMAX_START=6 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_idle_check.cmake)
+# Timed hooks are checked with the rest of the command line, before any window opens.
+foreach(bad "2:F" "x:p" "-1:p" "2" "inf:p" "2:ctrl+")
+  string(MAKE_C_IDENTIFIER "${bad}" id)
+  vkphong_cli_failure(view_key_at_${id} 2 "error: --key-at: expected SECONDS:KEY, e.g. 2.5:space"
+    ${VKPHONG_EXE} view --key-at=${bad})
+endforeach()
+vkphong_cli_failure(view_quit_after_negative 2 "--quit-after: Value -1 not in range"
+  ${VKPHONG_EXE} view --quit-after=-1)
+# SIGTERM reaches a viewer asleep in its wait for events.
+add_test(NAME view.idle_stops_on_sigterm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_signal_check.sh ${VKPHONG_EXE} ${VIEW_OUT}/signal)
+set_tests_properties(view.shader_reload view.idle_draws_nothing view.idle_draws_nothing_with_panel
+                     view.idle_stops_on_sigterm PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
 if(NOT VKPHONG_SHADER_RELOAD)
   set_tests_properties(view.shader_reload PROPERTIES DISABLED TRUE) # the build has no glslang library
 endif()
