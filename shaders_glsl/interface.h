@@ -51,6 +51,10 @@ VKPHONG_CONST BINDING_DIFFUSE_MAP = 1;
 VKPHONG_CONST BINDING_SPECULAR_MAP = 2;
 VKPHONG_CONST BINDING_NORMAL_MAP = 3;
 VKPHONG_CONST BINDING_EMISSIVE_MAP = 4;
+// Read by PBR shading only (SHADING_PBR); Phong and Blinn never sample them.
+VKPHONG_CONST BINDING_OCCLUSION_MAP = 5;          // r = occlusion, linear
+VKPHONG_CONST BINDING_METALLIC_ROUGHNESS_MAP = 6; // MATERIAL_SPECULAR_COLOR: g roughness, b metallic
+VKPHONG_CONST BINDING_SPECULAR_STRENGTH_MAP = 7;  // MATERIAL_SPECULAR_COLOR: a = KHR_materials_specular's strength
 
 // Vertex attributes (one interleaved binding, scene::Vertex).
 VKPHONG_CONST ATTR_POSITION = 0;
@@ -82,6 +86,7 @@ VKPHONG_CONST LIGHT_POINT = 4; // SPEC_SHADOWS only: the point lights cast (SPEC
 // SPEC_SHADING
 VKPHONG_CONST SHADING_PHONG = 0;
 VKPHONG_CONST SHADING_BLINN = 1;
+VKPHONG_CONST SHADING_PBR = 2;
 // SPEC_DEBUG_VIEW
 VKPHONG_CONST DEBUG_NONE = 0;
 VKPHONG_CONST DEBUG_NORMALS = 1;
@@ -107,14 +112,21 @@ VKPHONG_CONST MATERIAL_NORMAL_IN_SPECULAR_MAP = 64; // metallic-roughness packed
                                                    // rg = normal xy, b = roughness, a = metallic
 VKPHONG_CONST MATERIAL_EXPLICIT_SHININESS = 128;   // Phong inputs (OBJ/MTL): the exponent is
                                                    // MaterialBlock.shininess, not derived from a map
-VKPHONG_CONST MATERIAL_UV1_SHIFT = 8;              // bits 8-11: slot s reads TEXCOORD_1 (bit 8 + s)
+VKPHONG_CONST MATERIAL_UV1_SHIFT = 8;              // bits 8-14: slot s reads TEXCOORD_1 (bit 8 + s)
+VKPHONG_CONST MATERIAL_SPECULAR_COLOR = 1u << 15;  // PBR: a dielectric with a specular colour (KHR_materials_specular,
+                                                   // MTL's Ks): the specular map's rgb is it, metallic and
+                                                   // roughness have their own map
+VKPHONG_CONST MATERIAL_OCCLUSION_MAP = 1u << 16;   // PBR: an occlusion map to sample (else no occlusion)
 
 // Texture slots inside MaterialBlock.uv_transform and the uv-set bits of SPEC_MATERIAL.
 VKPHONG_CONST SLOT_DIFFUSE = 0;
 VKPHONG_CONST SLOT_SPECULAR = 1;
 VKPHONG_CONST SLOT_NORMAL = 2;
 VKPHONG_CONST SLOT_EMISSIVE = 3;
-VKPHONG_CONST TEXTURE_SLOTS = 4;
+VKPHONG_CONST SLOT_OCCLUSION = 4;
+VKPHONG_CONST SLOT_METALLIC_ROUGHNESS = 5;
+VKPHONG_CONST SLOT_SPECULAR_STRENGTH = 6;
+VKPHONG_CONST TEXTURE_SLOTS = 7;
 
 struct CameraBlock {
     mat4 view;
@@ -154,7 +166,7 @@ struct SpotBlock {
 
 struct MaterialBlock {
     vec4 diffuse_factor;  // rgba, linear
-    vec4 specular_factor; // rgb Ks factor
+    vec4 specular_factor; // rgb Ks factor; w KHR_materials_specular's specularFactor (PBR)
     vec4 emissive_factor; // rgb
     float glossiness_factor;  // KHR_materials_pbrSpecularGlossiness
     float normal_scale;       // normalTexture.scale: multiplies the sampled normal's xy
@@ -163,7 +175,9 @@ struct MaterialBlock {
     float roughness_factor;   // metallic-roughness workflow
     float shininess_override; // the scene file's material.shininess; <= 0: none
     float shininess;          // MATERIAL_EXPLICIT_SHININESS: the specular exponent (MTL Ns)
-    float padding;            // std140 aligns the vec4 array below to 16 bytes; C++ does not
+    float occlusion_strength; // occlusionTexture.strength (PBR)
+    vec4 specular_color;      // PBR: rgb KHR_materials_specular's specularColorFactor, w the dielectric
+                              // F0 of KHR_materials_ior's ior, ((ior - 1) / (ior + 1))^2
     vec4 uv_transform[TEXTURE_SLOTS * 2]; // per slot two rows of the 2x3 KHR_texture_transform matrix
 };
 
@@ -205,7 +219,7 @@ static_assert(sizeof(DirectionalBlock) == 64);
 static_assert(sizeof(PointLight) == 80);
 static_assert(sizeof(PointLightsBlock) == MAX_POINT_LIGHTS * 80);
 static_assert(sizeof(SpotBlock) == 112);
-static_assert(sizeof(MaterialBlock) == 80 + TEXTURE_SLOTS * 2 * 16);
+static_assert(sizeof(MaterialBlock) == 96 + TEXTURE_SLOTS * 2 * 16);
 static_assert(sizeof(DrawPush) == 112 && sizeof(DrawPush) <= 128); // 128: guaranteed push-constant space
 static_assert(sizeof(CubePush) == 80);
 static_assert(sizeof(ShadowView) == 80);

@@ -5,6 +5,9 @@ layout(set = SET_MATERIAL, binding = BINDING_DIFFUSE_MAP) uniform sampler2D diff
 layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_MAP) uniform sampler2D specular_map;
 layout(set = SET_MATERIAL, binding = BINDING_NORMAL_MAP) uniform sampler2D normal_map;
 layout(set = SET_MATERIAL, binding = BINDING_EMISSIVE_MAP) uniform sampler2D emissive_map;
+layout(set = SET_MATERIAL, binding = BINDING_OCCLUSION_MAP) uniform sampler2D occlusion_map;
+layout(set = SET_MATERIAL, binding = BINDING_METALLIC_ROUGHNESS_MAP) uniform sampler2D metallic_roughness_map;
+layout(set = SET_MATERIAL, binding = BINDING_SPECULAR_STRENGTH_MAP) uniform sampler2D specular_strength_map;
 
 layout(constant_id = SPEC_ALPHA_MASK) const bool ALPHA_MASK = false;
 layout(constant_id = SPEC_MATERIAL) const uint MATERIAL = 0;

@@ -76,13 +76,82 @@ float shininess_from_roughness(float roughness) {
 struct Surface {
     vec3 n; // tangent space, unit
     vec3 v; // towards the viewer, tangent space, unit
-    vec3 kd;
-    vec3 ks;
+    vec3 kd; // PBR: c_diff, the Lambertian albedo
+    vec3 ks; // PBR: F0, the Fresnel reflectance at normal incidence
     float shininess;
+    // PBR only
+    vec3 base_color; // what the ambient term lights
+    vec3 f90;        // the Fresnel reflectance at grazing incidence
+    float alpha;     // GGX width, roughness^2
+    float occlusion;
 };
 
+const float PI = 3.14159265358979;
+// GGX's peak 1 / (pi alpha^2) grows without bound as alpha goes to 0: a floor keeps a mirror finite.
+const float MIN_ALPHA = 1e-3;
+
+// The PBR inputs of the material at this fragment (docs/lighting.md, "Physically based shading").
+void pbr_inputs(inout Surface s, vec3 base_color, vec4 spec_texel) {
+    if ((MATERIAL & (MATERIAL_METALLIC_ROUGHNESS | MATERIAL_SPECULAR_COLOR)) != 0u) {
+        vec3 specular_color = material.specular_color.rgb;
+        float weight = material.specular_factor.w;
+        vec2 roughness_metallic;
+        if ((MATERIAL & MATERIAL_METALLIC_ROUGHNESS) != 0u) {
+            roughness_metallic = PACKED_NORMAL ? spec_texel.ba : spec_texel.gb;
+        } else {
+            roughness_metallic = texture(metallic_roughness_map, slot_uv(SLOT_METALLIC_ROUGHNESS)).gb;
+            specular_color *= spec_texel.rgb;
+            weight *= texture(specular_strength_map, slot_uv(SLOT_SPECULAR_STRENGTH)).a;
+        }
+        float roughness = clamp(material.roughness_factor * roughness_metallic.x, 0.0, 1.0);
+        float metallic = clamp(material.metallic_factor * roughness_metallic.y, 0.0, 1.0);
+        // KHR_materials_specular and KHR_materials_ior; without them F0 = 0.04, F90 = 1.
+        vec3 dielectric_f0 = min(material.specular_color.w * specular_color, vec3(1.0)) * weight;
+        s.kd = base_color * (1.0 - metallic);
+        s.ks = mix(dielectric_f0, base_color, metallic);
+        s.f90 = vec3(mix(weight, 1.0, metallic));
+        s.alpha = roughness * roughness;
+    } else { // KHR_materials_pbrSpecularGlossiness
+        vec3 specular = material.specular_factor.rgb * spec_texel.rgb;
+        bool gloss_in_alpha = (MATERIAL & MATERIAL_GLOSS_IN_SPECULAR_ALPHA) != 0u;
+        float roughness = 1.0 - clamp(material.glossiness_factor * (gloss_in_alpha ? spec_texel.a : 1.0), 0.0, 1.0);
+        s.kd = base_color * (1.0 - max(specular.r, max(specular.g, specular.b)));
+        s.ks = specular;
+        s.f90 = vec3(1.0);
+        s.alpha = roughness * roughness;
+    }
+    s.alpha = max(s.alpha, MIN_ALPHA);
+    s.base_color = base_color;
+    s.occlusion = 1.0;
+    if ((MATERIAL & MATERIAL_OCCLUSION_MAP) != 0u)
+        s.occlusion = 1.0 + material.occlusion_strength * (texture(occlusion_map, slot_uv(SLOT_OCCLUSION)).r - 1.0);
+}
+
+// One light through glTF 2.0's BRDF (Appendix B), before attenuation: the irradiance pi * diffuse * N.L
+// (a white Lambertian surface facing the light shows its diffuse colour) times
+// (1 - F) c_diff / pi + F D V, plus ambient * base colour * occlusion.
+vec3 pbr(Surface s, vec3 l, vec3 ambient, vec3 diffuse, float cone) {
+    vec3 h = normalize(l + s.v);
+    float n_dot_l = max(dot(s.n, l), 0.0);
+    float n_dot_v = abs(dot(s.n, s.v));
+    float n_dot_h = dot(s.n, h);
+    // Clamped: |V.H| rounds to just above 1 when the light is at the eye (the flashlight), and
+    // pow of a negative base is undefined.
+    vec3 fresnel = s.ks + (s.f90 - s.ks) * pow(max(1.0 - abs(dot(s.v, h)), 0.0), 5.0);
+    float a2 = s.alpha * s.alpha;
+    float d_denominator = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+    float distribution = n_dot_h > 0.0 ? a2 / (PI * d_denominator * d_denominator) : 0.0;
+    // Separable Smith-GGX: G / (4 |N.L| |N.V|) with each G1 = 2 |N.X| / (|N.X| + sqrt(a2 + (1 - a2) N.X^2)).
+    float visibility = 1.0 / ((n_dot_l + sqrt(a2 + (1.0 - a2) * n_dot_l * n_dot_l)) *
+                              (n_dot_v + sqrt(a2 + (1.0 - a2) * n_dot_v * n_dot_v)));
+    vec3 brdf = (1.0 - fresnel) * s.kd / PI + fresnel * (distribution * visibility);
+    return ambient * s.base_color * s.occlusion + cone * PI * diffuse * n_dot_l * brdf;
+}
+
 // One light's ambient + diffuse + specular, before attenuation (docs/lighting.md).
-vec3 phong(Surface s, vec3 l, vec3 ambient, vec3 diffuse, vec3 specular, float cone) {
+vec3 light_term(Surface s, vec3 l, vec3 ambient, vec3 diffuse, vec3 specular, float cone) {
+    if (SHADING == SHADING_PBR)
+        return pbr(s, l, ambient, diffuse, cone);
     float n_dot_l = max(dot(s.n, l), 0.0);
     float spec;
     if (SHADING == SHADING_BLINN)
@@ -105,7 +174,11 @@ void main() {
 
     Surface s;
     vec4 spec_texel = texture(specular_map, slot_uv(SLOT_SPECULAR));
-    if ((MATERIAL & MATERIAL_METALLIC_ROUGHNESS) != 0u) {
+    const uint debug_view = DEBUG_VIEW;
+    if (SHADING == SHADING_PBR) {
+        // The lighting view lights a white base colour.
+        pbr_inputs(s, debug_view == DEBUG_LIGHTING ? vec3(1.0) : kd.rgb, spec_texel);
+    } else if ((MATERIAL & MATERIAL_METALLIC_ROUGHNESS) != 0u) {
         vec2 roughness_metallic = PACKED_NORMAL ? spec_texel.ba : spec_texel.gb;
         float roughness = material.roughness_factor * roughness_metallic.x;
         float metallic = material.metallic_factor * roughness_metallic.y;
@@ -121,9 +194,11 @@ void main() {
         else
             s.shininess = shininess_from_roughness(1.0 - gloss);
     }
-    if (material.shininess_override > 0.0)
-        s.shininess = material.shininess_override; // the scene file's material.shininess
-    s.kd = kd.rgb;
+    if (SHADING != SHADING_PBR) {
+        if (material.shininess_override > 0.0)
+            s.shininess = material.shininess_override; // the scene file's material.shininess
+        s.kd = kd.rgb;
+    }
 
     if ((MATERIAL & MATERIAL_NO_NORMAL_MAP) != 0u) {
         s.n = vec3(0.0, 0.0, 1.0);
@@ -143,8 +218,7 @@ void main() {
         s.n = -s.n; // light the far side of a back face
     s.v = normalize(ts.view_pos - ts.frag_pos);
 
-    const uint debug_view = DEBUG_VIEW;
-    if (debug_view == DEBUG_LIGHTING) {
+    if (debug_view == DEBUG_LIGHTING && SHADING != SHADING_PBR) {
         s.kd = vec3(1.0);
         s.ks = vec3(1.0);
     }
@@ -163,7 +237,7 @@ void main() {
     if ((LIGHT_KINDS & LIGHT_DIRECTIONAL) != 0u) {
         if ((SHADOWS & LIGHT_DIRECTIONAL) != 0u)
             directional_lit = shadow_visibility(SHADOW_VIEW_DIRECTIONAL, world_normal, 0.0);
-        color += phong(s, normalize(-ts.directional_dir), directional.ambient.rgb, directional.diffuse.rgb,
+        color += light_term(s, normalize(-ts.directional_dir), directional.ambient.rgb, directional.diffuse.rgb,
                        directional.specular.rgb, directional_lit);
     }
     for (uint i = 0; i < POINT_LIGHTS; ++i) {
@@ -175,7 +249,7 @@ void main() {
             point_lit = point_visibility(i, world_normal);
             points_lit *= point_lit;
         }
-        color += attenuation(p.attenuation, d) * phong(s, to_light / d, p.ambient.rgb, p.diffuse.rgb, p.specular.rgb, point_lit);
+        color += attenuation(p.attenuation, d) * light_term(s, to_light / d, p.ambient.rgb, p.diffuse.rgb, p.specular.rgb, point_lit);
     }
     if ((LIGHT_KINDS & LIGHT_SPOT) != 0u) {
         vec3 to_light = ts.spot_pos - ts.frag_pos;
@@ -189,7 +263,7 @@ void main() {
         if ((SHADOWS & LIGHT_SPOT) != 0u && (cone > 0.0 || debug_view == DEBUG_SHADOW))
             spot_lit = shadow_visibility(SHADOW_VIEW_SPOT, world_normal, d);
         cone *= spot_lit;
-        color += attenuation(spot.attenuation, d) * phong(s, l, spot.ambient.rgb, spot.diffuse.rgb, spot.specular.rgb, cone);
+        color += attenuation(spot.attenuation, d) * light_term(s, l, spot.ambient.rgb, spot.diffuse.rgb, spot.specular.rgb, cone);
     }
     if (debug_view != DEBUG_LIGHTING) {
         vec3 emissive = material.emissive_factor.rgb;

@@ -101,8 +101,8 @@ const std::map<std::string, FieldReader>& job_fields() {
         {"shading",
          [](const json& v, const scene::JsonPlace& p, const Folders&, BatchJob& job) {
              job.options.shading = p.string(v);
-             if (job.options.shading != "phong" && job.options.shading != "blinn")
-                 p.fail("must be \"phong\" or \"blinn\"");
+             if (!scene::parse_shading_name(job.options.shading))
+                 p.fail("must be \"phong\", \"blinn\" or \"pbr\"");
          }},
         {"lights", [](const json& v, const scene::JsonPlace& p, const Folders&,
                       BatchJob& job) { job.options.lights = p.string(v); }},

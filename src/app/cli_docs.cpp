@@ -41,7 +41,7 @@ std::vector<const CLI::Option*> visible_options(const CLI::App& command) {
     return command.get_options([](const CLI::Option* option) { return !option->get_group().empty(); });
 }
 
-// The values of an option limited to a set, as CLI11 writes its type: "TEXT:{phong,blinn}",
+// The values of an option limited to a set, as CLI11 writes its type: "TEXT:{phong,blinn,pbr}",
 // "UINT:{1,2,4,8}", or a transformer's "TEXT:{on->1,off->0}"; empty for any other option.
 std::vector<std::string> allowed_values(const CLI::Option& option) {
     const std::string type = option.get_type_name();

@@ -212,9 +212,9 @@ void material_section(PanelContext& c) {
         if (ImGui::IsItemDeactivatedAfterEdit()) // uploaded once the slider is let go
             c.requests.update_materials = true;
     }
-    int blinn = c.state.shading == scene::Shading::Blinn ? 1 : 0;
-    if (ImGui::Combo("shading", &blinn, "Phong\0Blinn\0"))
-        c.state.shading = blinn ? scene::Shading::Blinn : scene::Shading::Phong;
+    int shading = static_cast<int>(c.state.shading);
+    if (ImGui::Combo("shading", &shading, "Phong\0Blinn\0PBR\0"))
+        c.state.shading = static_cast<scene::Shading>(shading);
     int view = static_cast<int>(c.state.debug);
     if (ImGui::Combo("debug view", &view, "none\0normals\0tangents\0uv\0diffuse\0specular\0lighting\0"))
         c.state.debug = static_cast<scene::DebugView>(view);

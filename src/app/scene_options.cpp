@@ -99,8 +99,10 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
                        "scene file (JSON v1): camera, lights, material overrides");
     command.add_option("--lights", options.lights,
                        "enable only these light kinds: dir, point, spot (e.g. dir,spot)");
-    command.add_option("--shading", options.shading, "phong (default, as the original) or blinn")
-        ->check(CLI::IsMember({"phong", "blinn"}));
+    command
+        .add_option("--shading", options.shading,
+                    "phong (default, as the original), blinn, or pbr (glTF's metallic-roughness BRDF)")
+        ->check(CLI::IsMember({"phong", "blinn", "pbr"}));
     command.add_option("--debug", options.debug, "debug view (a colour per fragment, docs/command-line.md)")
         ->check(debug_view_check());
     command.add_option("--shadows", options.shadows,
@@ -191,7 +193,7 @@ LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {
     if (!options.lights.empty())
         scene::apply_light_filter(loaded.config, options.lights);
     if (!options.shading.empty())
-        loaded.config.shading = options.shading == "blinn" ? scene::Shading::Blinn : scene::Shading::Phong;
+        loaded.config.shading = *scene::parse_shading_name(options.shading); // checked by --shading's validator
     if (!options.shadows.empty())
         scene::apply_shadow_choice(loaded.config, options.shadows);
     return loaded;

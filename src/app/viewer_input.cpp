@@ -15,7 +15,7 @@ const char* const VIEWER_CONTROLS_HELP =
     "  left-drag orbit, scroll zoom, right/middle-drag pan (the camera auto-orbits until you drag)\n"
     "  Tab    free-fly camera: WASD move, mouse look (hold left button), Shift faster\n"
     "  F      flashlight on/off     1 / 2 / 3  directional / point / spot lights\n"
-    "  Space  pause/resume time      B  Phong/Blinn     N  next debug view     O  shadows on/off\n"
+    "  Space  pause/resume time      B  Phong/Blinn/PBR  N  next debug view   O  shadows on/off\n"
     "  P      screenshot PNG         R  reload the scene file     H  this help     Esc  quit\n"
     "  [ / ]  previous / next glTF animation (then all of them, then none)\n"
     "  G      the panel: stats, lights, camera, time, animation, material, shadows, Save scene\n"
@@ -79,8 +79,8 @@ void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
         s.paused = !s.paused;
         break;
     case GLFW_KEY_B:
-        s.shading = s.shading == scene::Shading::Phong ? scene::Shading::Blinn : scene::Shading::Phong;
-        std::cerr << (s.shading == scene::Shading::Blinn ? "shading: blinn\n" : "shading: phong\n");
+        s.shading = static_cast<scene::Shading>((static_cast<int>(s.shading) + 1) % scene::SHADING_COUNT);
+        std::cerr << "shading: " << scene::shading_name(s.shading) << "\n";
         break;
     case GLFW_KEY_N:
         s.debug = static_cast<scene::DebugView>((static_cast<int>(s.debug) + 1) % scene::DEBUG_VIEW_COUNT);

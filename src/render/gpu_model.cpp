@@ -132,7 +132,10 @@ std::array<GpuModel::MaterialSlot, gpu::TEXTURE_SLOTS> GpuModel::slots_of(const 
     return {{{material.diffuse, gpu::SLOT_DIFFUSE, gpu::BINDING_DIFFUSE_MAP, true},
              {material.specular, gpu::SLOT_SPECULAR, gpu::BINDING_SPECULAR_MAP, specular_srgb},
              {material.normal, gpu::SLOT_NORMAL, gpu::BINDING_NORMAL_MAP, false},
-             {material.emissive, gpu::SLOT_EMISSIVE, gpu::BINDING_EMISSIVE_MAP, true}}};
+             {material.emissive, gpu::SLOT_EMISSIVE, gpu::BINDING_EMISSIVE_MAP, true},
+             {material.occlusion, gpu::SLOT_OCCLUSION, gpu::BINDING_OCCLUSION_MAP, false},
+             {material.metallic_roughness, gpu::SLOT_METALLIC_ROUGHNESS, gpu::BINDING_METALLIC_ROUGHNESS_MAP, false},
+             {material.specular_strength, gpu::SLOT_SPECULAR_STRENGTH, gpu::BINDING_SPECULAR_STRENGTH_MAP, false}}};
 }
 
 GpuModel::ImageKey GpuModel::image_key(const scene::Model& model, const scene::Material& material,
@@ -246,7 +249,7 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
 
     pool_ = vk::create_descriptor_pool(context_.device(), count,
                                        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 4}});
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * gpu::TEXTURE_SLOTS}});
 
     scene::Material fallback;
     vk::DescriptorWriter writer;
@@ -254,7 +257,7 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         const scene::Material& material = m < model.materials.size() ? model.materials[m] : fallback;
         gpu::MaterialBlock block{};
         block.diffuse_factor = material.diffuse_factor;
-        block.specular_factor = {material.specular_factor, 0.0f};
+        block.specular_factor = {material.specular_factor, material.specular_weight};
         block.emissive_factor = {material.emissive_factor, 0.0f};
         block.glossiness_factor = material.glossiness_factor;
         block.normal_scale = material.normal_scale;
@@ -263,12 +266,20 @@ void GpuModel::create_material_sets(const scene::Model& model, VkDescriptorSetLa
         block.roughness_factor = material.roughness_factor;
         block.shininess_override = shininess_override.value_or(0.0f);
         block.shininess = material.shininess;
+        block.occlusion_strength = material.occlusion_strength;
+        const float reflectance = (material.ior - 1.0f) / (material.ior + 1.0f);
+        block.specular_color = {material.specular_color, reflectance * reflectance};
         uint32_t features =
             (material.workflow == scene::SpecularWorkflow::MetallicRoughness
                  ? gpu::MATERIAL_METALLIC_ROUGHNESS
                  : 0u) |
             (material.gloss_in_specular_alpha ? gpu::MATERIAL_GLOSS_IN_SPECULAR_ALPHA : 0u) |
             (material.workflow == scene::SpecularWorkflow::Phong ? gpu::MATERIAL_EXPLICIT_SHININESS : 0u) |
+            (material.workflow == scene::SpecularWorkflow::SpecularExtension ||
+                     material.workflow == scene::SpecularWorkflow::Phong
+                 ? gpu::MATERIAL_SPECULAR_COLOR
+                 : 0u) |
+            (material.occlusion.valid() ? gpu::MATERIAL_OCCLUSION_MAP : 0u) |
             (material.double_sided ? gpu::MATERIAL_DOUBLE_SIDED : 0u) |
             (material.normal.valid() ? 0u : gpu::MATERIAL_NO_NORMAL_MAP) |
             (material.emissive.valid() ? gpu::MATERIAL_EMISSIVE_MAP : 0u) |

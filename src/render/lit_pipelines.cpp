@@ -31,6 +31,24 @@ uint32_t debug_view_code(scene::DebugView view) {
     return gpu::DEBUG_NONE;
 }
 
+uint32_t shading_code(scene::Shading shading) {
+    switch (shading) {
+    case scene::Shading::Blinn:
+        return gpu::SHADING_BLINN;
+    case scene::Shading::Pbr:
+        return gpu::SHADING_PBR;
+    default:
+        return gpu::SHADING_PHONG;
+    }
+}
+
+// The material bits only PBR shading reads: left out of Phong and Blinn variants, which would
+// otherwise be compiled twice for the same code.
+constexpr uint32_t PBR_ONLY_MATERIAL_BITS = gpu::MATERIAL_SPECULAR_COLOR | gpu::MATERIAL_OCCLUSION_MAP |
+                                            (((1u << gpu::SLOT_OCCLUSION) | (1u << gpu::SLOT_METALLIC_ROUGHNESS) |
+                                              (1u << gpu::SLOT_SPECULAR_STRENGTH))
+                                             << gpu::MATERIAL_UV1_SHIFT);
+
 } // namespace
 
 std::vector<VkVertexInputAttributeDescription> lit_vertex_attributes() {
@@ -45,9 +63,12 @@ std::vector<VkVertexInputAttributeDescription> lit_vertex_attributes() {
 }
 
 LitVariant::LitVariant(const GpuMaterial& gpu_material, const scene::FrameFeatures& frame, uint32_t skin)
-    : alpha_mode(gpu_material.alpha_mode), material(gpu_material.features), point_lights(frame.point_lights),
+    : alpha_mode(gpu_material.alpha_mode),
+      material(frame.shading == scene::Shading::Pbr ? gpu_material.features
+                                                     : gpu_material.features & ~PBR_ONLY_MATERIAL_BITS),
+      point_lights(frame.point_lights),
       light_kinds((frame.directional ? gpu::LIGHT_DIRECTIONAL : 0u) | (frame.spot ? gpu::LIGHT_SPOT : 0u)),
-      shading(frame.shading == scene::Shading::Blinn ? gpu::SHADING_BLINN : gpu::SHADING_PHONG),
+      shading(shading_code(frame.shading)),
       debug_view(debug_view_code(frame.debug)), shadows(frame.shadows), skin_influences(skin) {}
 
 LitPipelines::LitPipelines(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,

@@ -52,6 +52,9 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
                               {gpu::BINDING_SPECULAR_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                               {gpu::BINDING_NORMAL_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                               {gpu::BINDING_EMISSIVE_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                              {gpu::BINDING_OCCLUSION_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                              {gpu::BINDING_METALLIC_ROUGHNESS_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                              {gpu::BINDING_SPECULAR_STRENGTH_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                           })),
       // One layout for both pipelines, so set 0 stays bound across them (layouts are compatible
       // only with identical push-constant ranges).

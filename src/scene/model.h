@@ -100,6 +100,14 @@ struct Material {
     TextureRef specular; // sRGB for SpecularGlossiness/SpecularExtension, linear for MetallicRoughness
     TextureRef normal;   // linear
     TextureRef emissive; // sRGB
+    // Read by PBR shading only (docs/lighting.md, "Physically based shading").
+    TextureRef occlusion;          // linear, r = occlusion
+    float occlusion_strength = 1.0f;
+    TextureRef metallic_roughness; // SpecularExtension: g roughness, b metallic (MetallicRoughness has it in `specular`)
+    TextureRef specular_strength;  // KHR_materials_specular specularTexture: a = strength (linear)
+    glm::vec3 specular_color{1.0f}; // KHR_materials_specular specularColorFactor
+    float specular_weight = 1.0f;   // KHR_materials_specular specularFactor
+    float ior = 1.5f;               // KHR_materials_ior
     bool gloss_in_specular_alpha = false; // spec-gloss texture's alpha is glossiness
     AlphaMode alpha_mode = AlphaMode::Opaque;
     float alpha_cutoff = 0.5f;

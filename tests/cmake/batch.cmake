@@ -40,6 +40,7 @@ vkphong_bad_batch_test(bad_version "bad_version.json: version: must be 1")
 vkphong_bad_batch_test(unknown_key "unknown_key.json: jobs[0].colour: unknown key")
 vkphong_bad_batch_test(bad_size "bad_size.json: defaults.size: 0x0 is out of range (1x1 to 16384x16384)")
 vkphong_bad_batch_test(samples "samples.json: jobs[0].samples: must be 1, 2, 4 or 8")
+vkphong_bad_batch_test(bad_shading "bad_shading.json: jobs[0].shading: must be \"phong\", \"blinn\" or \"pbr\"")
 vkphong_bad_batch_test(bad_shadows "bad_shadows.json: jobs[0].shadows: unknown light kind 'sun' (expected dir, point, spot)")
 # A value of the wrong type, and a file that is not an object, in the wording of every JSON input.
 vkphong_bad_batch_test(wrong_type "wrong_type.json: jobs[1].recompute_tangents: expected a boolean, got string")

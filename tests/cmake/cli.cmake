@@ -32,8 +32,12 @@ vkphong_cli_failure(no_subcommand 2 "error: A subcommand is required" ${VKPHONG_
 vkphong_cli_failure(bad_size 2 "error: --size: expected WxH such as 1280x720, got 'big'"
   ${VKPHONG_EXE} render --size big -o ${CLI_OUT}/bad_size.png)
 vkphong_cli_failure(zero_size 2 "error: --size: 0x0 is out of range" ${VKPHONG_EXE} render --size 0x0 -o ${CLI_OUT}/zero_size.png)
-vkphong_cli_failure(bad_shading 2 "--shading: toon not in {phong,blinn}"
+vkphong_cli_failure(bad_shading 2 "--shading: toon not in {phong,blinn,pbr}"
   ${VKPHONG_EXE} render --shading toon -o ${CLI_OUT}/bad_shading.png)
+vkphong_cli_failure(bad_shading_bench 2 "--shading: foo not in {phong,blinn,pbr}"
+  ${VKPHONG_EXE} bench --shading foo)
+vkphong_cli_failure(bad_shading_view 2 "--shading: foo not in {phong,blinn,pbr}"
+  ${VKPHONG_EXE} view --shading foo)
 vkphong_cli_failure(bad_debug 2 "error: --debug: unknown view 'depth'"
   ${VKPHONG_EXE} render --debug depth -o ${CLI_OUT}/bad_debug.png)
 vkphong_cli_failure(bad_lights 2 "error: --lights: unknown light kind 'sun'"

@@ -2,7 +2,7 @@
 # The man page and the bash completion the build wrote agree with --help:
 # - every option each subcommand's --help lists is in the man page and is what completing "-"
 #   after that subcommand offers, no more and no fewer;
-# - an option whose --help type is a set ({phong,blinn}) completes to exactly that set;
+# - an option whose --help type is a set ({phong,blinn,pbr}) completes to exactly that set;
 # - the subcommands complete from the first word;
 # - the man page's environment variables are those of docs/command-line.md's Environment table.
 #   cli_docs_check.sh VKPHONG MAN_PAGE.gz COMPLETION COMMAND_LINE_MD
@@ -41,7 +41,7 @@ for command in "${commands[@]}"; do
     offered=$(complete_words "$command" - | grep -E '^-' | sort -u)
     [[ $offered == "$options" ]] ||
         fail "$command: completion offers [$(tr '\n' ' ' <<<"$offered")] for [$(tr '\n' ' ' <<<"$options")]"
-    # "  --shading TEXT:{phong,blinn} ...": the value after the option completes to the set.
+    # "  --shading TEXT:{phong,blinn,pbr} ...": the value after the option completes to the set.
     while read -r option type; do
         values=$(sed -E 's/.*\{([^}]*)\}.*/\1/' <<<"$type" | tr ',' '\n' | sed 's/->.*//' | sort)
         offered=$(complete_words "$command" "$option" "")

@@ -212,6 +212,25 @@ void fit_to_model(SceneConfig& config, const Model& model, const Bounds* framed)
     }
 }
 
+const char* shading_name(Shading shading) {
+    switch (shading) {
+    case Shading::Blinn:
+        return "blinn";
+    case Shading::Pbr:
+        return "pbr";
+    default:
+        return "phong";
+    }
+}
+
+std::optional<Shading> parse_shading_name(std::string_view name) {
+    for (int i = 0; i < SHADING_COUNT; ++i) {
+        if (name == shading_name(static_cast<Shading>(i)))
+            return static_cast<Shading>(i);
+    }
+    return std::nullopt;
+}
+
 LightKinds parse_light_kinds(const std::string& list, const std::string& option) {
     LightKinds kinds;
     std::string_view rest = list;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -73,7 +74,12 @@ struct SpotConfig {
     float outer_cutoff_deg = 15.0f;
 };
 
-enum class Shading { Phong, Blinn };
+enum class Shading { Phong, Blinn, Pbr };
+inline constexpr int SHADING_COUNT = static_cast<int>(Shading::Pbr) + 1;
+// "phong", "blinn", "pbr": the name the command line, the scene file and the batch file use.
+const char* shading_name(Shading shading);
+// The shading a name gives; nullopt for any other string.
+std::optional<Shading> parse_shading_name(std::string_view name);
 
 enum class DebugView { None, Normals, Tangents, Uv, Diffuse, Specular, Lighting, Shadow };
 inline constexpr int DEBUG_VIEW_COUNT = static_cast<int>(DebugView::Shadow) + 1; // None included

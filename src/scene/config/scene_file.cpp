@@ -263,8 +263,9 @@ void parse_switchable(const ObjectReader& root, std::string_view key, std::optio
 Shading parse_shading(const ObjectReader& root) {
     std::string name = "phong";
     root.read("shading", name);
-    root.at("shading").require(name == "phong" || name == "blinn", "expected phong or blinn");
-    return name == "blinn" ? Shading::Blinn : Shading::Phong;
+    const std::optional<Shading> shading = parse_shading_name(name);
+    root.at("shading").require(shading.has_value(), "expected phong, blinn or pbr");
+    return *shading;
 }
 
 // 1-based line and column of the 1-based byte `position`, as an editor shows them.

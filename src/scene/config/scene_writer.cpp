@@ -84,7 +84,7 @@ std::string write_scene_json(const SceneConfig& config, const std::filesystem::p
     out["spot"] = config.spot ? spot_json(*config.spot) : json(nullptr);
     if (config.shininess)
         out["material"] = {{"shininess", *config.shininess}};
-    out["shading"] = config.shading == Shading::Blinn ? "blinn" : "phong";
+    out["shading"] = shading_name(config.shading);
     out["light_cubes"] = config.light_cubes;
     out["light_cube_size"] = config.light_cube_size;
     out["shadows"] = nullptr; // written either way: a file without the block has none

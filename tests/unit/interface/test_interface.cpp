@@ -50,6 +50,8 @@ const std::map<std::string, size_t>& expected_offsets() {
         {"material.roughness_factor", offsetof(MaterialBlock, roughness_factor)},
         {"material.shininess_override", offsetof(MaterialBlock, shininess_override)},
         {"material.shininess", offsetof(MaterialBlock, shininess)},
+        {"material.occlusion_strength", offsetof(MaterialBlock, occlusion_strength)},
+        {"material.specular_color", offsetof(MaterialBlock, specular_color)},
         {"material.uv_transform", offsetof(MaterialBlock, uv_transform)},
         {"shadow.views.view_projection", views + offsetof(ShadowView, view_projection)},
         {"shadow.views.texel", views + offsetof(ShadowView, texel)},

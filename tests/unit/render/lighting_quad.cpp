@@ -105,6 +105,74 @@ json vec_json(const glm::vec4& v) {
     return {v.x, v.y, v.z, v.w};
 }
 
+// Replaces the specular-glossiness extension of `material` with spec.metallic_roughness's core
+// material and extensions, appending its textures' images.
+void write_metallic_roughness(const QuadSpec& spec, const std::filesystem::path& dir, json& material,
+                              json& images, json& extensions_used) {
+    const MetallicRoughnessSpec& mr = *spec.metallic_roughness;
+    json pbr = {{"baseColorTexture", texture_info(0)},
+                {"baseColorFactor", vec_json(spec.diffuse_factor)},
+                {"metallicFactor", mr.metallic},
+                {"roughnessFactor", mr.roughness}};
+    auto add_image = [&](const char* name, const Rgba8& texel) {
+        write_texture(dir / name, spec, texel, false);
+        images.push_back({{"uri", name}});
+        return int(images.size()) - 1;
+    };
+    if (mr.texture) {
+        const Rgb8& t = *mr.texture;
+        pbr["metallicRoughnessTexture"] =
+            texture_info(add_image("metallic_roughness.png", {t[0], t[1], t[2], 255}));
+    }
+    material["pbrMetallicRoughness"] = pbr;
+    if (mr.occlusion) {
+        material["occlusionTexture"] = {{"index", add_image("occlusion.png", {*mr.occlusion, 0, 0, 255})},
+                                        {"strength", mr.occlusion_strength}};
+    }
+    material["emissiveFactor"] = vec_json(mr.emissive);
+    json extensions = json::object();
+    if (mr.emissive_strength != 1.0f) {
+        extensions["KHR_materials_emissive_strength"] = {{"emissiveStrength", mr.emissive_strength}};
+    }
+    if (mr.ior) {
+        extensions["KHR_materials_ior"] = {{"ior", *mr.ior}};
+    }
+    if (mr.specular) {
+        extensions["KHR_materials_specular"] = {{"specularFactor", *mr.specular},
+                                                {"specularColorFactor", vec_json(mr.specular_color)}};
+    }
+    extensions_used = json::array();
+    for (const auto& [name, value] : extensions.items()) {
+        extensions_used.push_back(name);
+    }
+    material["extensions"] = extensions;
+}
+
+// The PBR inputs of spec.metallic_roughness (linear), with the Phong inputs the loader derives
+// from the same material (docs/lighting.md, "From glTF materials to Phong inputs").
+void metallic_roughness_inputs(const QuadSpec& spec, SurfaceSample& surface) {
+    const MetallicRoughnessSpec& mr = *spec.metallic_roughness;
+    surface.base_color = surface.kd;
+    surface.metallic = mr.metallic * (mr.texture ? (*mr.texture)[2] / 255.0 : 1.0);
+    surface.roughness = mr.roughness * (mr.texture ? (*mr.texture)[1] / 255.0 : 1.0);
+    surface.occlusion = mr.occlusion ? 1.0 + mr.occlusion_strength * (*mr.occlusion / 255.0 - 1.0) : 1.0;
+    const double ior = mr.ior.value_or(1.5f);
+    const double reflectance = (ior - 1.0) / (ior + 1.0);
+    const double weight = mr.specular.value_or(1.0f);
+    surface.dielectric_f0 =
+        glm::min(reflectance * reflectance * glm::dvec3(mr.specular_color), glm::dvec3(1.0)) * weight;
+    surface.specular_weight = weight;
+    // Phong: KHR_materials_specular's colour, else the metallic-roughness mapping.
+    surface.ks = mr.specular ? glm::dvec3(mr.specular_color) * weight
+                             : glm::mix(glm::dvec3(0.04), surface.kd, surface.metallic);
+}
+
+glm::dvec3 emission(const QuadSpec& spec) {
+    return spec.metallic_roughness ? glm::dvec3(spec.metallic_roughness->emissive) *
+                                         double(spec.metallic_roughness->emissive_strength)
+                                   : glm::dvec3(0.0);
+}
+
 std::string current_test_name() {
     const auto* info = testing::UnitTest::GetInstance()->current_test_info();
     return info ? std::string(info->test_suite_name()) + "." + info->name() : "lighting";
@@ -158,6 +226,10 @@ std::filesystem::path write_quad(const QuadSpec& spec, const std::filesystem::pa
         images.push_back({{"uri", "normal.png"}});
         material["normalTexture"] = {{"index", 2}, {"scale", spec.normal_scale}};
     }
+    json extensions_used = {"KHR_materials_pbrSpecularGlossiness"};
+    if (spec.metallic_roughness) {
+        write_metallic_roughness(spec, dir, material, images, extensions_used);
+    }
     json textures = json::array();
     for (size_t i = 0; i < images.size(); ++i) {
         textures.push_back({{"source", i}});
@@ -170,7 +242,7 @@ std::filesystem::path write_quad(const QuadSpec& spec, const std::filesystem::pa
     }
     json gltf = {
         {"asset", {{"version", "2.0"}}},
-        {"extensionsUsed", {"KHR_materials_pbrSpecularGlossiness"}},
+        {"extensionsUsed", extensions_used},
         {"scene", 0},
         {"scenes", {{{"nodes", {0}}}}},
         {"nodes", {{{"mesh", 0}}}},
@@ -183,6 +255,9 @@ std::filesystem::path write_quad(const QuadSpec& spec, const std::filesystem::pa
         {"accessors", buffer.accessors}};
     if (!samplers.empty()) {
         gltf["samplers"] = samplers;
+    }
+    if (extensions_used.empty()) {
+        gltf.erase("extensionsUsed");
     }
     const std::filesystem::path file = dir / "quad.gltf";
     std::ofstream(file) << gltf.dump(1);
@@ -268,8 +343,11 @@ ExpectedImage expect_quad(const QuadSpec& spec, const scene::SceneConfig& config
                              glm::dvec3(spec.diffuse_factor);
                 surface.ks = ks;
                 surface.shininess = config.shininess.value_or(32.0f);
+                if (spec.metallic_roughness) {
+                    metallic_roughness_inputs(spec, surface);
+                }
                 // A fixed-point attachment clamps the fragment's colour before blending.
-                const glm::dvec3 lit = glm::clamp(shade(config, surface), 0.0, 1.0);
+                const glm::dvec3 lit = glm::clamp(shade(config, surface) + emission(spec), 0.0, 1.0);
                 if (spec.alpha_mode == "BLEND") {
                     color = alpha * lit + (1.0 - alpha) * background;
                 } else if (spec.alpha_mode != "MASK" || alpha >= spec.alpha_cutoff) {

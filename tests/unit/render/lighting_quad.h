@@ -21,8 +21,25 @@ namespace lighting {
 using Rgba8 = std::array<uint8_t, 4>;
 using Rgb8 = std::array<uint8_t, 3>;
 
+// A core metallic-roughness material for the quad, in place of the specular-glossiness one: its
+// base colour is QuadSpec's diffuse texel (baseColorTexture) times diffuse_factor; QuadSpec's
+// specular and specular_factor are not used.
+struct MetallicRoughnessSpec {
+    float metallic = 0.0f;            // metallicFactor
+    float roughness = 0.5f;           // roughnessFactor
+    std::optional<Rgb8> texture;      // metallicRoughnessTexture's constant texel: g roughness, b metallic
+    std::optional<uint8_t> occlusion; // occlusionTexture's constant red
+    float occlusion_strength = 1.0f;
+    glm::vec3 emissive{0.0f};       // emissiveFactor
+    float emissive_strength = 1.0f; // KHR_materials_emissive_strength, written when not 1
+    std::optional<float> ior;       // KHR_materials_ior
+    std::optional<float> specular;  // KHR_materials_specular's specularFactor, with specular_color
+    glm::vec3 specular_color{1.0f}; // its specularColorFactor
+};
+
 // The quad spans [-1, 1]^2 of the world XY plane (z = 0) and faces +Z, with a
-// KHR_materials_pbrSpecularGlossiness material whose textures are constant 2x2 PNGs. Its UVs follow
+// KHR_materials_pbrSpecularGlossiness material (or metallic_roughness's) whose textures are
+// constant 2x2 PNGs. Its UVs follow
 // glTF: u grows toward +X (toward -X when mirror_u), v grows toward -Y (image-up is world +Y).
 struct QuadSpec {
     Rgba8 diffuse{200, 150, 100, 255};  // diffuseTexture: rgb sRGB, alpha linear
@@ -39,6 +56,7 @@ struct QuadSpec {
     // When set, the diffuse texels of the top-right and bottom-left quadrants of the UV square get
     // this alpha, sampled NEAREST so that each quadrant is one texel: a per-pixel alpha pattern.
     std::optional<uint8_t> checker_alpha;
+    std::optional<MetallicRoughnessSpec> metallic_roughness;
 };
 
 // Writes quad.gltf, quad.bin and the PNG textures into `dir`; returns the .gltf path.

@@ -14,9 +14,43 @@ double attenuation(const scene::Attenuation& k, double distance) {
     return 1.0 / (k.constant + k.linear * distance + k.quadratic * distance * distance);
 }
 
+// glTF 2.0's BRDF (Appendix B) under one light of irradiance pi * diffuse * N.L, plus the ambient
+// term ambient * base colour * occlusion.
+glm::dvec3 pbr_light_term(const scene::SceneConfig& config, const SurfaceSample& s, glm::dvec3 to_light,
+                          glm::dvec3 ambient, glm::dvec3 diffuse, double cone) {
+    constexpr double pi = 3.14159265358979323846;
+    const glm::dvec3 view = glm::normalize(to_d(config.camera.position) - s.position);
+    const glm::dvec3 half = glm::normalize(to_light + view);
+    const double n_dot_l = std::max(glm::dot(s.normal, to_light), 0.0);
+    const double n_dot_v = std::abs(glm::dot(s.normal, view));
+    const double n_dot_h = glm::dot(s.normal, half);
+    const double v_dot_h = std::abs(glm::dot(view, half));
+    const double metallic = std::clamp(s.metallic, 0.0, 1.0);
+    const double roughness = std::clamp(s.roughness, 0.0, 1.0);
+    const double alpha = std::max(roughness * roughness, 1e-3);
+    const double a2 = alpha * alpha;
+
+    const glm::dvec3 c_diff = s.base_color * (1.0 - metallic);
+    const glm::dvec3 f0 = s.dielectric_f0 * (1.0 - metallic) + s.base_color * metallic;
+    const double f90 = s.specular_weight * (1.0 - metallic) + metallic;
+    const glm::dvec3 fresnel = f0 + (glm::dvec3(f90) - f0) * std::pow(std::max(1.0 - v_dot_h, 0.0), 5.0);
+    const double d_term = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+    const double distribution = n_dot_h > 0.0 ? a2 / (pi * d_term * d_term) : 0.0;
+    // Smith's separable masking-shadowing, each direction's G1 divided by its 2 |N.X|.
+    auto g1_over = [a2](double n_dot_x) {
+        return 1.0 / (n_dot_x + std::sqrt(a2 + (1.0 - a2) * n_dot_x * n_dot_x));
+    };
+    const double visibility = g1_over(n_dot_l) * g1_over(n_dot_v);
+    const glm::dvec3 brdf = (1.0 - fresnel) * c_diff / pi + fresnel * distribution * visibility;
+    return ambient * s.base_color * s.occlusion + cone * pi * diffuse * n_dot_l * brdf;
+}
+
 // One light's ambient + cone * (diffuse + specular); `to_light` is L, unit.
 glm::dvec3 light_term(const scene::SceneConfig& config, const SurfaceSample& s, glm::dvec3 to_light,
                       glm::dvec3 ambient, glm::dvec3 diffuse, glm::dvec3 specular, double cone) {
+    if (config.shading == scene::Shading::Pbr) {
+        return pbr_light_term(config, s, to_light, ambient, diffuse, cone);
+    }
     const glm::dvec3 view = glm::normalize(to_d(config.camera.position) - s.position);
     const double n_dot_l = glm::dot(s.normal, to_light);
     double highlight = 0.0;

@@ -17,6 +17,13 @@ struct SurfaceSample {
     glm::dvec3 kd{1.0};               // linear
     glm::dvec3 ks{1.0};               // linear
     double shininess = 32.0;
+    // PBR shading (config.shading == Pbr): glTF's metallic-roughness inputs.
+    glm::dvec3 base_color{1.0}; // linear
+    double metallic = 0.0;
+    double roughness = 1.0;
+    double occlusion = 1.0;
+    glm::dvec3 dielectric_f0{0.04}; // from KHR_materials_ior and KHR_materials_specular
+    double specular_weight = 1.0;   // KHR_materials_specular's specular: the dielectric's F90
 };
 
 // The sRGB transfer functions (IEC 61966-2-1) on [0, 1].
@@ -40,7 +47,8 @@ SpotPose spot_pose(const scene::SceneConfig& config);
 // theta = dot(L, -direction): 1 inside the inner cone, 0 outside the outer one.
 double spot_cone(const scene::SpotConfig& spot, const SpotPose& pose, glm::dvec3 point);
 
-// The sum over the config's lights of ambient + diffuse + specular, linear RGB, unclamped.
+// The sum over the config's lights of ambient + diffuse + specular, linear RGB, unclamped: Phong or
+// Blinn from kd, ks and shininess, or PBR (glTF 2.0 Appendix B) from the PBR inputs.
 glm::dvec3 shade(const scene::SceneConfig& config, const SurfaceSample& surface);
 
 struct Ray {

@@ -345,4 +345,143 @@ TEST_F(Lighting, AlphaBlendOverTheBackground) {
     expect_mismatch(image, opaque, config, "no blending", 0.5);
 }
 
+// PBR shading (docs/lighting.md, "Physically based shading") against glTF 2.0's BRDF evaluated
+// per pixel on the CPU.
+
+QuadSpec metallic_roughness_quad(float metallic, float roughness) {
+    QuadSpec spec;
+    spec.metallic_roughness = lighting::MetallicRoughnessSpec{};
+    spec.metallic_roughness->metallic = metallic;
+    spec.metallic_roughness->roughness = roughness;
+    return spec;
+}
+
+scene::SceneConfig pbr(scene::SceneConfig config) {
+    config.shading = scene::Shading::Pbr;
+    return config;
+}
+
+// Its half vector meets the normal near (0.66, 0.88) of the quad: a highlight on it.
+const scene::DirectionalConfig HIGHLIGHT = directional({-0.3f, -0.4f, -1.0f}, 0.05f, 0.8f, 0.5f);
+
+TEST_F(Lighting, PbrDielectricRoughAndGlossy) {
+    const scene::SceneConfig config = pbr(with_directional(HIGHLIGHT));
+    for (const float roughness : {0.8f, 0.3f}) {
+        const QuadSpec spec = metallic_roughness_quad(0.0f, roughness);
+        const std::string name = "dielectric_r" + std::to_string(int(roughness * 10));
+        const image::Rgba8Image image = render_one(spec, config, name);
+        const lighting::ExpectedImage expected = expect_match(image, spec, config, name);
+        if (roughness < 0.5f) {
+            EXPECT_GT(expected_spread(expected), 20) << name << ": the highlight should make the quad vary";
+        }
+        expect_mismatch(image, spec, with_directional(HIGHLIGHT), name + " shaded as Phong", 0.25);
+        const QuadSpec other = metallic_roughness_quad(0.0f, roughness < 0.5f ? 0.5f : 0.4f);
+        expect_mismatch(image, other, config, name + " with another roughness", 0.02);
+    }
+}
+
+TEST_F(Lighting, PbrMetalFromTheTextureUnderAnAttenuatedPointLight) {
+    scene::SceneConfig config = pbr(lighting::base_config());
+    scene::PointConfig point;
+    point.position = {-0.4f, 0.5f, 1.1f};
+    point.attenuation = {1.0f, 0.35f, 0.44f};
+    point.ambient = glm::vec3(0.03f);
+    point.diffuse = {1.0f, 0.9f, 0.8f};
+    config.points = {point};
+    // Metallic from the texture's blue (1 * 230 / 255), roughness from its green (0.9 * 120 / 255).
+    QuadSpec spec = metallic_roughness_quad(1.0f, 0.9f);
+    spec.diffuse = {230, 180, 90, 255};
+    spec.metallic_roughness->texture = lighting::Rgb8{0, 120, 230};
+    const image::Rgba8Image image = render_one(spec, config, "metal");
+    const lighting::ExpectedImage expected = expect_match(image, spec, config, "metal");
+    EXPECT_GT(expected_spread(expected), 10) << "distance and the highlight should vary over the quad";
+    QuadSpec swapped = spec; // roughness read from blue and metallic from green
+    swapped.metallic_roughness->texture = lighting::Rgb8{0, 230, 120};
+    expect_mismatch(image, swapped, config, "roughness and metallic channels swapped", 0.25);
+    scene::SceneConfig linear_only = config;
+    linear_only.points[0].attenuation.quadratic = 0.0f;
+    expect_mismatch(image, spec, linear_only, "the point light without its quadratic term", 0.25);
+}
+
+TEST_F(Lighting, PbrFactorsOcclusionAndEmission) {
+    // A strong ambient term shows the occlusion; the emission adds on top, scaled by its strength.
+    const scene::SceneConfig config =
+        pbr(with_directional(directional({0.2f, -0.3f, -1.0f}, 0.3f, 0.5f, 0.5f)));
+    QuadSpec spec = metallic_roughness_quad(0.4f, 0.6f);
+    spec.diffuse_factor = {0.9f, 0.7f, 0.5f, 1.0f};
+    spec.metallic_roughness->occlusion = 64;
+    spec.metallic_roughness->occlusion_strength = 0.8f;
+    spec.metallic_roughness->emissive = {0.05f, 0.02f, 0.0f};
+    spec.metallic_roughness->emissive_strength = 2.0f;
+    const image::Rgba8Image image = render_one(spec, config, "occlusion");
+    expect_match(image, spec, config, "factors, occlusion and emission");
+    QuadSpec no_occlusion = spec;
+    no_occlusion.metallic_roughness->occlusion.reset();
+    expect_mismatch(image, no_occlusion, config, "the occlusion map ignored", 0.5);
+    QuadSpec weak_emission = spec;
+    weak_emission.metallic_roughness->emissive_strength = 1.0f;
+    expect_mismatch(image, weak_emission, config, "emissiveStrength ignored", 0.5);
+
+    // Phong shading of the same material: occlusion is a PBR input only.
+    const scene::SceneConfig phong = with_directional(*config.directional);
+    expect_match(render_one(spec, phong, "occlusion_phong"), spec, phong, "the same material under Phong");
+}
+
+TEST_F(Lighting, PbrIorAndSpecularExtensionChangeF0) {
+    const scene::SceneConfig config = pbr(with_directional(HIGHLIGHT));
+    QuadSpec spec = metallic_roughness_quad(0.2f, 0.35f);
+    spec.diffuse = {90, 110, 160, 255};
+    spec.metallic_roughness->texture = lighting::Rgb8{0, 255, 255}; // read from its own slot
+    spec.metallic_roughness->ior = 2.4f;
+    spec.metallic_roughness->specular = 0.7f;
+    spec.metallic_roughness->specular_color = {1.5f, 1.0f, 0.4f};
+    const image::Rgba8Image image = render_one(spec, config, "specular_extension");
+    expect_match(image, spec, config, "KHR_materials_ior and KHR_materials_specular");
+    QuadSpec plain_f0 = spec;
+    plain_f0.metallic_roughness->ior.reset();
+    plain_f0.metallic_roughness->specular.reset();
+    expect_mismatch(image, plain_f0, config, "F0 = 0.04 despite the extensions", 0.02);
+}
+
+TEST_F(Lighting, PbrSpotThroughAPackedNormalMap) {
+    scene::SpotConfig spot;
+    spot.follow_camera = false;
+    spot.position = {0.3f, 0.2f, 1.2f};
+    spot.direction = {-0.1f, 0.0f, -1.0f};
+    spot.cutoff_deg = 15.0f;
+    spot.outer_cutoff_deg = 25.0f;
+    spot.attenuation = {1.0f, 0.05f, 0.02f};
+    scene::SceneConfig config = pbr(lighting::base_config());
+    config.spot = spot;
+    // The normal map and the metallic-roughness map share size, uv set and sampler: packed in one
+    // image, whose normal's z is rebuilt from x and y, so the texel is (nearly) a unit vector.
+    QuadSpec spec = metallic_roughness_quad(0.0f, 1.0f);
+    spec.normal = lighting::Rgb8{150, 180, 241};
+    spec.metallic_roughness->texture = lighting::Rgb8{0, 110, 0};
+    const image::Rgba8Image image = render_one(spec, config, "spot");
+    expect_match(image, spec, config, "spot, packed normal map");
+    QuadSpec green_down = spec;
+    (*green_down.normal)[1] = uint8_t(255 - (*green_down.normal)[1]);
+    expect_mismatch(image, green_down, config, "the normal map's green channel flipped", 0.1);
+    scene::SceneConfig hard_edge = config;
+    hard_edge.spot->outer_cutoff_deg = hard_edge.spot->cutoff_deg;
+    expect_mismatch(image, spec, hard_edge, "a hard-edged cone", 0.02);
+}
+
+TEST_F(Lighting, PbrWhiteLambertianFacingALightShowsItsColour) {
+    // Roughness 1 and no specular reflection (specularFactor 0): only the Lambertian term, which at
+    // the quad's centre faces the light head-on.
+    scene::SceneConfig config = pbr(with_directional(directional({0.0f, 0.0f, -1.0f}, 0.0f, 0.6f, 1.0f)));
+    QuadSpec spec = metallic_roughness_quad(0.0f, 1.0f);
+    spec.diffuse = {255, 255, 255, 255};
+    spec.metallic_roughness->specular = 0.0f;
+    const image::Rgba8Image image = render_one(spec, config, "lambert");
+    const lighting::ExpectedImage expected = expect_match(image, spec, config, "white Lambertian");
+    const size_t centre = (SIZE / 2) * SIZE + SIZE / 2;
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(expected.pixels[centre].rgb[size_t(c)], lighting::srgb8(0.6));
+        EXPECT_NEAR(image.pixels[centre * 4 + size_t(c)], lighting::srgb8(0.6), 1);
+    }
+}
+
 } // namespace

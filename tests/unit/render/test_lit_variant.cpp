@@ -45,6 +45,22 @@ TEST(LitVariant, EveryDebugViewHasItsShaderCode) {
     }
 }
 
+TEST(LitVariant, OnlyPbrVariantsKeepThePbrMaterialBits) {
+    const uint32_t pbr_bits = gpu::MATERIAL_OCCLUSION_MAP | gpu::MATERIAL_SPECULAR_COLOR |
+                              (1u << (gpu::MATERIAL_UV1_SHIFT + gpu::SLOT_OCCLUSION));
+    const uint32_t shared_bits = gpu::MATERIAL_METALLIC_ROUGHNESS | (1u << (gpu::MATERIAL_UV1_SHIFT + gpu::SLOT_NORMAL));
+    const render::GpuMaterial material = material_with(pbr_bits | shared_bits, scene::AlphaMode::Opaque);
+    scene::FrameFeatures frame;
+    for (scene::Shading shading : {scene::Shading::Phong, scene::Shading::Blinn}) {
+        frame.shading = shading;
+        EXPECT_EQ(render::LitVariant(material, frame).material, shared_bits) << scene::shading_name(shading);
+    }
+    frame.shading = scene::Shading::Pbr;
+    const render::LitVariant pbr(material, frame);
+    EXPECT_EQ(pbr.material, pbr_bits | shared_bits);
+    EXPECT_EQ(pbr.shading, gpu::SHADING_PBR);
+}
+
 TEST(LitVariant, FramesThatDifferInAFeatureGetDifferentPipelines) {
     render::GpuMaterial material = material_with(0, scene::AlphaMode::Opaque);
     scene::FrameFeatures lit;

@@ -118,9 +118,13 @@ public:
         } else if (const tinygltf::Value* spec = find_extension(m.extensions, "KHR_materials_specular")) {
             std::string p = path + ".extensions.KHR_materials_specular";
             mat.workflow = SpecularWorkflow::SpecularExtension;
-            mat.specular_factor = numbers_or<3>(*spec, "specularColorFactor", glm::vec3(1.0f)) *
-                                  float(number_or(*spec, "specularFactor", 1.0));
+            mat.specular_color = numbers_or<3>(*spec, "specularColorFactor", glm::vec3(1.0f));
+            mat.specular_weight = float(number_or(*spec, "specularFactor", 1.0));
+            mat.specular_factor = mat.specular_color * mat.specular_weight;
             mat.specular = ref(*spec, "specularColorTexture", p);
+            mat.specular_strength = ref(*spec, "specularTexture", p);
+            mat.metallic_roughness =
+                ref(pbr.metallicRoughnessTexture, pbr_path + ".metallicRoughnessTexture");
         } else {
             mat.workflow = SpecularWorkflow::MetallicRoughness;
             mat.specular = ref(pbr.metallicRoughnessTexture, pbr_path + ".metallicRoughnessTexture");
@@ -129,6 +133,14 @@ public:
         mat.normal = ref(normal.index, normal.texCoord,
                          find_extension(normal.extensions, "KHR_texture_transform"), path + ".normalTexture");
         mat.normal_scale = float(normal.scale);
+        const tinygltf::OcclusionTextureInfo& occlusion = m.occlusionTexture;
+        mat.occlusion =
+            ref(occlusion.index, occlusion.texCoord,
+                find_extension(occlusion.extensions, "KHR_texture_transform"), path + ".occlusionTexture");
+        mat.occlusion_strength = float(occlusion.strength);
+        if (const tinygltf::Value* ior = find_extension(m.extensions, "KHR_materials_ior")) {
+            mat.ior = float(number_or(*ior, "ior", 1.5));
+        }
         mat.emissive = ref(m.emissiveTexture, path + ".emissiveTexture");
         mat.emissive_factor = to_vec<3>(m.emissiveFactor, glm::vec3(0.0f));
         if (const tinygltf::Value* strength =
@@ -145,6 +157,9 @@ public:
         mark(mat.specular, mat.workflow != SpecularWorkflow::MetallicRoughness);
         mark(mat.normal, false);
         mark(mat.emissive, true);
+        mark(mat.occlusion, false);
+        mark(mat.metallic_roughness, false);
+        mark(mat.specular_strength, false);
         return mat;
     }
 

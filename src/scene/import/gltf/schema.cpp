@@ -477,6 +477,9 @@ void check_materials(const Checker& c) {
         if (const json* strength = c.object(*ext, "KHR_materials_emissive_strength", ep)) {
             c.number(*strength, "emissiveStrength", ep + ".KHR_materials_emissive_strength");
         }
+        if (const json* ior = c.object(*ext, "KHR_materials_ior", ep)) {
+            c.number(*ior, "ior", ep + ".KHR_materials_ior");
+        }
     });
     c.each("textures", [&](const json& tex, const std::string& path) {
         c.index(tex, "sampler", path, c.count("samplers"), "samplers");
@@ -691,8 +694,9 @@ void check_buffers_and_images(const Checker& c, const DocumentSource& source, Ve
 bool is_supported_extension(const std::string& name) {
     // KHR_texture_basisu only through a texture's fallback source (textures without one are
     // refused in images.cpp's texture_image when the extension is required).
-    static constexpr std::array<std::string_view, 11> supported{"KHR_materials_pbrSpecularGlossiness",
+    static constexpr std::array<std::string_view, 12> supported{"KHR_materials_pbrSpecularGlossiness",
                                                                 "KHR_materials_specular",
+                                                                "KHR_materials_ior",
                                                                 "KHR_texture_transform",
                                                                 "KHR_mesh_quantization",
                                                                 "KHR_lights_punctual",

@@ -46,6 +46,7 @@ public:
         mat.diffuse_factor = glm::vec4(kd, alpha);
         mat.specular_factor = said.ks ? colour(m.specular) : glm::vec3(mat.specular.valid() ? 1.0f : 0.0f);
         mat.shininess = said.ns ? std::clamp(float(m.shininess), MIN_SHININESS, MAX_SHININESS) : DEFAULT_SHININESS;
+        set_pbr_from_phong(mat);
         mat.emissive_factor = said.ke ? colour(m.emission) : glm::vec3(mat.emissive.valid() ? 1.0f : 0.0f);
         mat.alpha_mode = alpha < 1.0f ? AlphaMode::Blend : AlphaMode::Opaque;
         return mat;
@@ -85,6 +86,14 @@ private:
 };
 
 } // namespace
+
+void set_pbr_from_phong(Material& material) {
+    material.metallic_factor = 0.0f;
+    // The inverse of the roughness-to-exponent mapping, shininess = 2 / roughness^4 - 2.
+    material.roughness_factor = std::pow(2.0f / (material.shininess + 2.0f), 0.25f);
+    material.specular_color = material.specular_factor;
+    material.specular_weight = 1.0f;
+}
 
 std::vector<ImageSource> build_materials(const std::vector<tinyobj::material_t>& materials,
                                          const std::vector<MtlFile>& files, const import::ModelFolder& folder,

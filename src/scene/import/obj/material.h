@@ -37,4 +37,8 @@ std::vector<ImageSource> build_materials(const std::vector<tinyobj::material_t>&
                                          const std::vector<MtlFile>& files, const import::ModelFolder& folder,
                                          Model& out);
 
+// The PBR inputs of a Phong material (docs/lighting.md, "PBR inputs of other materials"): a
+// dielectric whose specular colour is Ks and whose roughness gives its exponent back.
+void set_pbr_from_phong(Material& material);
+
 } // namespace scene::obj

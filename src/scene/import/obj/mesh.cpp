@@ -1,4 +1,5 @@
 #include "scene/import/obj/mesh.h"
+#include "scene/import/obj/material.h"
 
 #include <map>
 #include <optional>
@@ -189,6 +190,7 @@ private:
             plain.name = "default";
             plain.workflow = SpecularWorkflow::Phong;
             plain.specular_factor = glm::vec3(0.0f); // white, matte
+            set_pbr_from_phong(plain);
             out_.materials.push_back(plain);
         }
         return *default_material_;

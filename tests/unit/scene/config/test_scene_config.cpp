@@ -123,7 +123,7 @@ TEST(SceneFile, EveryErrorHasItsExactMessage) {
         {R"({"material": {"shininess": 0}})", "material.shininess: must be > 0"},
         {R"({"material": {"shininess": "32"}})", "material.shininess: expected a number, got string"},
         {R"({"material": {"roughness": 1}})", "material.roughness: unknown key"},
-        {R"({"shading": "gouraud"})", "shading: expected phong or blinn"},
+        {R"({"shading": "gouraud"})", "shading: expected phong, blinn or pbr"},
         {R"({"shading": 1})", "shading: expected a string, got number"},
         {R"({"light_cubes": "no"})", "light_cubes: expected a boolean, got string"},
     };
@@ -226,6 +226,16 @@ TEST(SceneFile, DesignExampleParses) {
     EXPECT_EQ(config.shininess, 64.0f);
     EXPECT_EQ(config.shading, Shading::Blinn);
     EXPECT_FALSE(config.light_cubes);
+}
+
+TEST(SceneFile, EveryShadingNameParsesAndNamesItself) {
+    for (int i = 0; i < SHADING_COUNT; ++i) {
+        const Shading shading = static_cast<Shading>(i);
+        const std::string json = std::string(R"({"shading": ")") + shading_name(shading) + "\"}";
+        EXPECT_EQ(parse_scene_json(json, "scene.json").shading, shading) << json;
+    }
+    EXPECT_EQ(parse_scene_json(R"({"shading": "pbr"})", "scene.json").shading, Shading::Pbr);
+    EXPECT_FALSE(parse_shading_name("PBR")) << "names are lower case, as written in the docs";
 }
 
 TEST(SceneFile, NullAndEmptySwitchLightKindsOff) {
