@@ -65,6 +65,7 @@ struct ModelKey {
     fs::path path;
     bool recompute_tangents = false;
     bool allow_external_uris = false;
+    bool pbr_maps = false;
     bool operator==(const ModelKey&) const = default;
 };
 
@@ -87,7 +88,8 @@ public:
         bool reused = false;
         const ModelSource source = [&](const fs::path& path, const scene::LoadOptions& load,
                                        scene::LoadTimings* timings) {
-            key = ModelKey{path.lexically_normal(), load.recompute_tangents, load.allow_external_uris};
+            key = ModelKey{path.lexically_normal(), load.recompute_tangents, load.allow_external_uris,
+                           load.pbr_maps};
             load_options = load;
             const bool same_file = held_ && *key == *held_;
             if (scene_) {

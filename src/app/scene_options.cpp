@@ -181,6 +181,9 @@ LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {
     scene::LoadOptions load_options;
     load_options.recompute_tangents = options.recompute_tangents;
     load_options.allow_external_uris = options.allow_external_uris;
+    const scene::Shading shading =
+        options.shading.empty() ? loaded.config.shading : *scene::parse_shading_name(options.shading);
+    load_options.pbr_maps = options.any_shading || shading == scene::Shading::Pbr;
     loaded.model = source(model_path, load_options, &loaded.load_timings);
 
     loaded.animations = scene::select_animations(loaded.model.rig, options.animation);
@@ -192,8 +195,7 @@ LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {
         scene::use_model_camera(loaded.config, loaded.model, *options.camera);
     if (!options.lights.empty())
         scene::apply_light_filter(loaded.config, options.lights);
-    if (!options.shading.empty())
-        loaded.config.shading = *scene::parse_shading_name(options.shading); // checked by --shading's validator
+    loaded.config.shading = shading; // --shading's validator checked the name
     if (!options.shadows.empty())
         scene::apply_shadow_choice(loaded.config, options.shadows);
     return loaded;

@@ -35,6 +35,7 @@ struct SceneOptions {
     std::string animation; // --animation N|NAME|all|none; empty: the first animation
     bool recompute_tangents = false;
     bool allow_external_uris = false;
+    bool any_shading = false; // the viewer: the shading can change after loading, so every map is read
     std::string device;
     bool validation = false;
     bool verbose = false;

@@ -16,6 +16,7 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
         root.add_subcommand("view", "windowed viewer (GLFW); 'vkphong view --help' lists the controls");
     command->footer(VIEWER_CONTROLS_HELP);
     add_scene_options(*command, options->scene, false);
+    options->scene.any_shading = true; // B and the panel switch to PBR at any time
     command->add_option("--present-mode", options->present_mode, "fifo (default) | mailbox | immediate")
         ->check(CLI::IsMember({"fifo", "mailbox", "immediate"}));
     command

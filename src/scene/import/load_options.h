@@ -18,6 +18,10 @@ struct LoadLimits {
 struct LoadOptions {
     bool recompute_tangents = false;  // ignore TANGENT and generate (--recompute-tangents)
     bool allow_external_uris = false; // allow absolute URIs and ones that climb out with ".."
+    // Read the maps only PBR shading samples (occlusion; KHR_materials_specular's strength and, beside
+    // its colour map, the metallic-roughness map). Without them a Phong or Blinn run decodes and
+    // uploads nothing it never samples; the materials then have none of those maps.
+    bool pbr_maps = true;
     LoadLimits limits;
 };
 

@@ -140,7 +140,7 @@ Model load_gltf(const std::filesystem::path& file, const LoadOptions& options, L
     out.source = std::move(source_info);
     gltf::validate_accessors(ctx, model, options.limits.max_total_bytes);
     gltf::check_spec_rules(ctx, model);
-    gltf::build_materials(ctx, model, out);
+    gltf::build_materials(ctx, model, options.pbr_maps, out);
     std::vector<std::vector<uint32_t>> meshes = gltf::build_meshes(ctx, model, options, out, t.tangents_ms);
     gltf::build_scene(ctx, model, meshes, options.limits.max_drawn_vertices, out);
     gltf::build_morph_weights(model, out);

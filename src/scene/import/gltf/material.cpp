@@ -48,8 +48,8 @@ const tinygltf::Value* find_extension(const tinygltf::ExtensionMap& extensions, 
 
 class MaterialBuilder {
 public:
-    MaterialBuilder(Context& ctx, const tinygltf::Model& model, Model& out)
-        : ctx_(ctx), model_(model), out_(out) {}
+    MaterialBuilder(Context& ctx, const tinygltf::Model& model, bool pbr_maps, Model& out)
+        : ctx_(ctx), model_(model), pbr_maps_(pbr_maps), out_(out) {}
 
     // A texture reference from a textureInfo's parts (core textureInfo or an extension's Value).
     TextureRef ref(int index, int texcoord, const tinygltf::Value* transform, const std::string& path) {
@@ -153,6 +153,11 @@ public:
         mat.alpha_cutoff = float(m.alphaCutoff);
         mat.double_sided = m.doubleSided;
 
+        if (!pbr_maps_) {
+            mat.occlusion = {};
+            mat.metallic_roughness = {};
+            mat.specular_strength = {};
+        }
         mark(mat.diffuse, true);
         mark(mat.specular, mat.workflow != SpecularWorkflow::MetallicRoughness);
         mark(mat.normal, false);
@@ -247,6 +252,7 @@ private:
 
     Context& ctx_;
     const tinygltf::Model& model_;
+    bool pbr_maps_;
     Model& out_;
 };
 
@@ -262,8 +268,8 @@ void texture_transform_rows(glm::vec2 offset, float rotation, glm::vec2 scale, g
     row1 = glm::vec3(-s * scale.x, c * scale.y, offset.y);
 }
 
-void build_materials(Context& ctx, const tinygltf::Model& model, Model& out) {
-    MaterialBuilder(ctx, model, out).build();
+void build_materials(Context& ctx, const tinygltf::Model& model, bool pbr_maps, Model& out) {
+    MaterialBuilder(ctx, model, pbr_maps, out).build();
 }
 
 } // namespace scene::gltf

@@ -169,6 +169,25 @@ TEST(CorpusCounts, DamagedHelmetImagesDecodedOnce) {
     EXPECT_GT(timings.parse_ms + timings.decode_ms, 0.0);
 }
 
+TEST(CorpusCounts, DamagedHelmetOcclusionOnlyForPbr) {
+    const std::string path = CORPUS_DIR + "/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf";
+    scene::LoadOptions phong_only;
+    phong_only.pbr_maps = false;
+    for (const scene::LoadOptions& options : {scene::LoadOptions{}, phong_only}) {
+        const scene::Model m = scene::load_gltf(path, options);
+        ASSERT_EQ(m.materials.size(), 1u);
+        const scene::Material& mat = m.materials[0];
+        EXPECT_EQ(mat.occlusion.valid(), options.pbr_maps);
+        EXPECT_FLOAT_EQ(mat.occlusion_strength, 1.0f);
+        size_t decoded = 0;
+        for (const scene::Image& image : m.images) {
+            decoded += image.rgba.empty() ? 0 : 1;
+        }
+        // Phong and Blinn leave the occlusion map undecoded.
+        EXPECT_EQ(decoded, options.pbr_maps ? 5u : 4u);
+    }
+}
+
 TEST(CorpusCounts, HelmetGlbMatchesGltf) {
     scene::Model a = load_case("valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf");
     scene::Model b = load_case("valid/gdlynx_DamagedHelmet_glb/GLBDamagedHelmet.glb");
