@@ -140,6 +140,10 @@ void write_metallic_roughness(const QuadSpec& spec, const std::filesystem::path&
     if (mr.specular) {
         extensions["KHR_materials_specular"] = {{"specularFactor", *mr.specular},
                                                 {"specularColorFactor", vec_json(mr.specular_color)}};
+        if (mr.specular_textures) {
+            extensions["KHR_materials_specular"]["specularColorTexture"] = texture_info(1);
+            extensions["KHR_materials_specular"]["specularTexture"] = texture_info(1);
+        }
     }
     extensions_used = json::array();
     for (const auto& [name, value] : extensions.items()) {
@@ -158,12 +162,21 @@ void metallic_roughness_inputs(const QuadSpec& spec, SurfaceSample& surface) {
     surface.occlusion = mr.occlusion ? 1.0 + mr.occlusion_strength * (*mr.occlusion / 255.0 - 1.0) : 1.0;
     const double ior = mr.ior.value_or(1.5f);
     const double reflectance = (ior - 1.0) / (ior + 1.0);
-    const double weight = mr.specular.value_or(1.0f);
+    glm::dvec3 color_map(1.0);
+    double strength_map = 1.0;
+    if (mr.specular_textures) {
+        color_map = glm::dvec3(srgb8_to_linear(spec.specular[0]), srgb8_to_linear(spec.specular[1]),
+                               srgb8_to_linear(spec.specular[2]));
+        strength_map = spec.specular[3] / 255.0;
+    }
+    const double weight = mr.specular.value_or(1.0f) * strength_map;
     surface.dielectric_f0 =
-        glm::min(reflectance * reflectance * glm::dvec3(mr.specular_color), glm::dvec3(1.0)) * weight;
+        glm::min(reflectance * reflectance * glm::dvec3(mr.specular_color) * color_map, glm::dvec3(1.0)) *
+        weight;
     surface.specular_weight = weight;
     // Phong: KHR_materials_specular's colour, else the metallic-roughness mapping.
-    surface.ks = mr.specular ? glm::dvec3(mr.specular_color) * weight
+    // Phong's Ks for KHR_materials_specular is the colour map times both factors (no strength map).
+    surface.ks = mr.specular ? glm::dvec3(mr.specular_color) * color_map * double(*mr.specular)
                              : glm::mix(glm::dvec3(0.04), surface.kd, surface.metallic);
 }
 

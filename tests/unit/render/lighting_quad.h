@@ -35,6 +35,8 @@ struct MetallicRoughnessSpec {
     std::optional<float> ior;       // KHR_materials_ior
     std::optional<float> specular;  // KHR_materials_specular's specularFactor, with specular_color
     glm::vec3 specular_color{1.0f}; // its specularColorFactor
+    // Its specularColorTexture and specularTexture: QuadSpec's specular texel (rgb sRGB colour, a strength).
+    bool specular_textures = false;
 };
 
 // The quad spans [-1, 1]^2 of the world XY plane (z = 0) and faces +Z, with a

@@ -443,6 +443,23 @@ TEST_F(Lighting, PbrIorAndSpecularExtensionChangeF0) {
     expect_mismatch(image, plain_f0, config, "F0 = 0.04 despite the extensions", 0.02);
 }
 
+TEST_F(Lighting, PbrSpecularColourAndStrengthMaps) {
+    const scene::SceneConfig config = pbr(with_directional(HIGHLIGHT));
+    QuadSpec spec = metallic_roughness_quad(0.0f, 0.35f);
+    spec.specular = {255, 140, 60, 160}; // the colour map's rgb (sRGB) and the strength map's a
+    spec.metallic_roughness->specular = 1.0f;
+    spec.metallic_roughness->specular_color = {2.0f, 2.0f, 2.0f};
+    spec.metallic_roughness->specular_textures = true;
+    const image::Rgba8Image image = render_one(spec, config, "specular_maps");
+    expect_match(image, spec, config, "specularColorTexture and specularTexture");
+    QuadSpec no_maps = spec;
+    no_maps.metallic_roughness->specular_textures = false;
+    expect_mismatch(image, no_maps, config, "the specular maps ignored", 0.02);
+    const scene::SceneConfig phong = with_directional(HIGHLIGHT);
+    expect_match(render_one(spec, phong, "specular_maps_phong"), spec, phong,
+                 "the same material under Phong");
+}
+
 TEST_F(Lighting, PbrSpotThroughAPackedNormalMap) {
     scene::SpotConfig spot;
     spot.follow_camera = false;
