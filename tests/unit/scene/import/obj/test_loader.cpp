@@ -132,6 +132,17 @@ TEST_F(ObjLoader, MaterialColoursShininessAndAlpha) {
     EXPECT_EQ(m.primitives.size(), 2u);
 }
 
+TEST_F(ObjLoader, PbrInputsAreADielectricWithKsAndTheRoughnessOfNs) {
+    scene::Model m = load("mtllib m.mtl\n" + TRIANGLE + "usemtl a\nf 1 2 3\n", "newmtl a\nKs 0.1 0.2 0.3\nNs 30\n");
+    ASSERT_EQ(m.materials.size(), 1u);
+    const scene::Material& a = m.materials[0];
+    EXPECT_EQ(a.metallic_factor, 0.0f);
+    EXPECT_EQ(a.specular_color, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(a.specular_weight, 1.0f);
+    // shininess(r) = 2 / r^4 - 2 gives Ns back: r^4 = 2 / 32.
+    EXPECT_FLOAT_EQ(a.roughness_factor, 0.5f);
+}
+
 TEST_F(ObjLoader, MapsBumpScaleAndSharedImages) {
     copy_textures();
     scene::Model m = load("mtllib m.mtl\n" + TRIANGLE + "vt 0 0\nvt 1 0\nvt 0 1\nusemtl a\nf 1/1 2/2 3/3\n",
