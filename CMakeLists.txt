@@ -59,7 +59,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # --- Shaders: GLSL -> SPIR-V as C arrays in the build tree, embedded in the executable. ---
 set(SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders_glsl)
 set(SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/shaders)
-file(GLOB SHADER_SOURCES CONFIGURE_DEPENDS ${SHADER_DIR}/*.vert ${SHADER_DIR}/*.frag)
+file(GLOB SHADER_SOURCES CONFIGURE_DEPENDS ${SHADER_DIR}/*.vert ${SHADER_DIR}/*.frag ${SHADER_DIR}/*.comp)
 file(GLOB SHADER_HEADERS CONFIGURE_DEPENDS ${SHADER_DIR}/*.h ${SHADER_DIR}/*.glsl)
 set(SHADER_SPV_HEADERS)
 foreach(src ${SHADER_SOURCES})

@@ -44,6 +44,19 @@ VKPHONG_CONST SHADOW_VIEWS = 2;
 // A point light's cube face f renders with gl_InstanceIndex SHADOW_VIEWS + 6 * light + f.
 VKPHONG_CONST CUBE_FACES = 6;
 
+// Set 3: image-based light (src/render/environment.h), read by PBR pipelines with SPEC_ENVIRONMENT.
+// Cube maps are cube arrays of one cube (the shadow cubes' view type), sampled at layer 0.
+VKPHONG_CONST SET_ENVIRONMENT = 3;
+VKPHONG_CONST BINDING_IRRADIANCE_MAP = 0;  // the cosine-weighted mean radiance around each direction
+VKPHONG_CONST BINDING_PREFILTERED_MAP = 1; // radiance prefiltered by GGX: mip m has roughness m / (mips - 1)
+VKPHONG_CONST BINDING_BRDF_LUT = 2;        // (N.V, roughness) -> split-sum scale, bias, diffuse Fresnel
+// The preprocessing pass (shaders_glsl/environment.comp) has a set of its own.
+VKPHONG_CONST BINDING_ENV_SOURCE = 0; // the equirectangular image with its mips
+VKPHONG_CONST BINDING_ENV_TARGET = 1; // rgba16f image array: the level being written
+VKPHONG_CONST ENV_PASS_IRRADIANCE = 0;
+VKPHONG_CONST ENV_PASS_PREFILTER = 1;
+VKPHONG_CONST ENV_PASS_BRDF_LUT = 2;
+
 // Set 1: per material.
 VKPHONG_CONST SET_MATERIAL = 1;
 VKPHONG_CONST BINDING_MATERIAL = 0;
@@ -77,6 +90,7 @@ VKPHONG_CONST SPEC_MATERIAL = 5;     // MATERIAL_* bits of the draw's material
 VKPHONG_CONST SPEC_SHADOW_PASS = 6;  // bool: phong.vert projects into a shadow view (the depth pass)
 VKPHONG_CONST SPEC_SHADOWS = 7;      // LIGHT_* bits: the lights whose shadow maps the lit pass reads
 VKPHONG_CONST SPEC_SKIN_INFLUENCES = 8; // 0 (not skinned), 4 or 8: joints per vertex phong.vert blends
+VKPHONG_CONST SPEC_ENVIRONMENT = 9;     // bool: PBR adds the image-based light of set 3
 
 // SPEC_LIGHT_KINDS bits
 VKPHONG_CONST LIGHT_DIRECTIONAL = 1;
@@ -205,6 +219,12 @@ struct DrawPush {
                            // gl_VertexIndex to index its skin vertices (both exact as floats)
 };
 
+// Push constants of the environment's preprocessing pass.
+struct EnvironmentPush {
+    vec4 pass; // x ENV_PASS_*, y the prefiltered level's roughness, z the source level the irradiance
+               // pass sums, w the solid angle of a target texel (the prefilter's finest source level)
+};
+
 // Push constants for the unlit light cubes.
 struct CubePush {
     mat4 model;
@@ -222,6 +242,7 @@ static_assert(sizeof(SpotBlock) == 112);
 static_assert(sizeof(MaterialBlock) == 96 + TEXTURE_SLOTS * 2 * 16);
 static_assert(sizeof(DrawPush) == 112 && sizeof(DrawPush) <= 128); // 128: guaranteed push-constant space
 static_assert(sizeof(CubePush) == 80);
+static_assert(sizeof(EnvironmentPush) == 16);
 static_assert(sizeof(ShadowView) == 80);
 static_assert(sizeof(ShadowBlock) == SHADOW_VIEWS * 80 + 16 + MAX_POINT_LIGHTS * 16 + 16);
 } // namespace gpu

@@ -10,12 +10,16 @@ layout(constant_id = SPEC_DEBUG_VIEW) const uint DEBUG_VIEW = DEBUG_NONE;
 layout(constant_id = SPEC_SHADING) const uint SHADING = SHADING_PHONG;
 layout(constant_id = SPEC_LIGHT_KINDS) const uint LIGHT_KINDS = LIGHT_DIRECTIONAL | LIGHT_SPOT;
 layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0;
+layout(constant_id = SPEC_ENVIRONMENT) const bool ENVIRONMENT = false;
 const bool PACKED_NORMAL = (MATERIAL & MATERIAL_NORMAL_IN_SPECULAR_MAP) != 0u;
 
 layout(location = 0) out vec4 out_color;
 
 layout(set = SET_SHADOW, binding = BINDING_SHADOW_MAPS) uniform sampler2DArrayShadow shadow_maps;
 layout(set = SET_SHADOW, binding = BINDING_POINT_SHADOW_MAPS) uniform samplerCubeArrayShadow point_shadow_maps;
+layout(set = SET_ENVIRONMENT, binding = BINDING_IRRADIANCE_MAP) uniform samplerCubeArray irradiance_map;
+layout(set = SET_ENVIRONMENT, binding = BINDING_PREFILTERED_MAP) uniform samplerCubeArray prefiltered_map;
+layout(set = SET_ENVIRONMENT, binding = BINDING_BRDF_LUT) uniform sampler2D brdf_lut;
 
 // The share of a light's 2x2 PCF taps (each a bilinear 2x2 comparison) that see the fragment:
 // 1 lit, 0 in shadow. The taps lie half a filter radius either side of the fragment, so radius 1
@@ -148,6 +152,22 @@ vec3 pbr(Surface s, vec3 l, vec3 ambient, vec3 diffuse, float cone) {
     return ambient * s.base_color * s.occlusion + cone * PI * diffuse * n_dot_l * brdf;
 }
 
+// The image-based light through the same BRDF, split-sum approximated (docs/lighting.md,
+// "Image-based light"): prefiltered radiance * (F0 A + F90 B), plus the irradiance's mean radiance
+// * c_diff * (1 - F0 - (F90 - F0) C), all times the occlusion.
+vec3 environment_light(Surface s) {
+    vec3 n = normalize(in_tbn * s.n);
+    vec3 v = normalize(camera.position.xyz - in_world_pos);
+    float n_dot_v = abs(dot(n, v));
+    float roughness = sqrt(s.alpha);
+    vec3 terms = texture(brdf_lut, vec2(n_dot_v, roughness)).rgb;
+    float top = float(textureQueryLevels(prefiltered_map) - 1);
+    vec3 r = 2.0 * dot(n, v) * n - v;
+    vec3 specular = textureLod(prefiltered_map, vec4(r, 0.0), roughness * top).rgb * (s.ks * terms.x + s.f90 * terms.y);
+    vec3 diffuse = texture(irradiance_map, vec4(n, 0.0)).rgb * s.kd * (1.0 - s.ks - (s.f90 - s.ks) * terms.z);
+    return (diffuse + specular) * s.occlusion;
+}
+
 // One light's ambient + diffuse + specular, before attenuation (docs/lighting.md).
 vec3 light_term(Surface s, vec3 l, vec3 ambient, vec3 diffuse, vec3 specular, float cone) {
     if (SHADING == SHADING_PBR)
@@ -265,6 +285,8 @@ void main() {
         cone *= spot_lit;
         color += attenuation(spot.attenuation, d) * light_term(s, l, spot.ambient.rgb, spot.diffuse.rgb, spot.specular.rgb, cone);
     }
+    if (SHADING == SHADING_PBR && ENVIRONMENT)
+        color += environment_light(s);
     if (debug_view != DEBUG_LIGHTING) {
         vec3 emissive = material.emissive_factor.rgb;
         if ((MATERIAL & MATERIAL_EMISSIVE_MAP) != 0u)

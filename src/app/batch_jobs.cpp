@@ -75,6 +75,8 @@ const std::map<std::string, FieldReader>& job_fields() {
                      BatchJob& job) { job.options.model = (f.jobs / path_field(v, p)).string(); }},
         {"scene", [](const json& v, const scene::JsonPlace& p, const Folders& f,
                      BatchJob& job) { job.options.scene_file = (f.jobs / path_field(v, p)).string(); }},
+        {"environment", [](const json& v, const scene::JsonPlace& p, const Folders& f,
+                           BatchJob& job) { job.options.environment = (f.jobs / path_field(v, p)).string(); }},
         {"output",
          [](const json& v, const scene::JsonPlace& p, const Folders& f, BatchJob& job) {
              const std::string output = path_field(v, p);

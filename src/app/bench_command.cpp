@@ -92,6 +92,7 @@ nlohmann::json bench_headless(const BenchOptions& options, StartedScene& started
     result["driver"] = offscreen.context().driver_info;
     result["samples"] = offscreen.samples();
     result["upload_ms"] = offscreen.timings().upload.upload_ms;
+    result["environment_ms"] = session.environment_ms(); // the image-based light's maps (0: none)
     const render::UploadSplit& split = offscreen.timings().upload.images;
     result["upload_images_ms"] = {{"fill", {{"wall", split.fill_ms}, {"cpu", split.fill_cpu_ms}}},
                                   {"copy", {{"wall", split.copy_ms}, {"cpu", split.copy_cpu_ms}}}};

@@ -14,11 +14,20 @@ HeadlessSession::HeadlessSession(LoadedScene& scene, const vk::ContextOptions& o
 
 HeadlessSession::HeadlessSession(LoadedScene& scene, std::unique_ptr<vk::Context> context)
     : scene_(&scene), context_(std::move(context)),
-      offscreen_(*context_, sample_count(*context_, scene.samples, 1), offscreen_model(scene), scene.size) {}
+      offscreen_(*context_, sample_count(*context_, scene.samples, 1), offscreen_model(scene), scene.size) {
+    load_environment(scene);
+}
 
 void HeadlessSession::set_scene(LoadedScene& scene, bool keep_model) {
     scene_ = &scene;
     offscreen_.set_model(offscreen_model(scene), scene.size, keep_model);
+    load_environment(scene);
+}
+
+void HeadlessSession::load_environment(const LoadedScene& scene) {
+    const image::HdrImage& environment = scene.environment;
+    if (!environment.empty())
+        environment_ms_ = offscreen_.load_environment(environment.width, environment.height, environment.rgba);
 }
 
 void HeadlessSession::read_pixels(image::Rgba8Image& image) const {

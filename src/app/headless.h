@@ -12,7 +12,7 @@ namespace app {
 
 class HeadlessSession {
 public:
-    // Uploads the scene's model, releasing its CPU image pixels.
+    // Uploads the scene's model, releasing its CPU image pixels, and computes its environment's maps.
     HeadlessSession(LoadedScene& scene, const vk::ContextOptions& options);
     // The same on a context made beforehand (app/startup.h makes it while the model loads).
     HeadlessSession(LoadedScene& scene, std::unique_ptr<vk::Context> context);
@@ -31,11 +31,16 @@ public:
     void read_pixels(image::Rgba8Image& image) const;
 
     const render::OffscreenSession& offscreen() const { return offscreen_; }
+    // What computing the last scene's environment maps took (0: it has none).
+    double environment_ms() const { return environment_ms_; }
 
 private:
+    void load_environment(const LoadedScene& scene);
+
     const LoadedScene* scene_;
     std::unique_ptr<vk::Context> context_;
     render::OffscreenSession offscreen_; // after the context: it draws on it
+    double environment_ms_ = 0;
 };
 
 } // namespace app

@@ -103,6 +103,8 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
         .add_option("--shading", options.shading,
                     "phong (default, as the original), blinn, or pbr (glTF's metallic-roughness BRDF)")
         ->check(CLI::IsMember({"phong", "blinn", "pbr"}));
+    command.add_option("--environment", options.environment,
+                       "equirectangular Radiance .hdr image: the image-based light of --shading pbr");
     command.add_option("--debug", options.debug, "debug view (a colour per fragment, docs/command-line.md)")
         ->check(debug_view_check());
     command.add_option("--shadows", options.shadows,
@@ -196,6 +198,11 @@ LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {
     if (!options.lights.empty())
         scene::apply_light_filter(loaded.config, options.lights);
     loaded.config.shading = shading; // --shading's validator checked the name
+    if (!options.environment.empty())
+        loaded.config.environment = options.environment;
+    // Only PBR shading reads it: a Phong or Blinn run neither decodes nor preprocesses it.
+    if (!loaded.config.environment.empty() && load_options.pbr_maps)
+        loaded.environment = image::read_hdr(loaded.config.environment);
     if (!options.shadows.empty())
         scene::apply_shadow_choice(loaded.config, options.shadows);
     return loaded;

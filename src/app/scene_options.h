@@ -11,6 +11,7 @@
 #include "app/cli_fwd.h"
 #include <vulkan/vulkan.h>
 
+#include "image/hdr_file.h"
 #include "scene/import/model_loader.h"
 #include "scene/model.h"
 #include "scene/eval/frame_state.h"
@@ -29,6 +30,7 @@ struct SceneOptions {
     std::string scene_file;
     std::string lights;
     std::string shading;
+    std::string environment; // --environment FILE.hdr
     std::string debug;
     std::string shadows; // on | off | kinds ("dir,spot"); empty: as the scene file says
     std::optional<uint32_t> camera;
@@ -56,6 +58,7 @@ struct LoadedScene {
     uint32_t samples = 0; // --samples; 0: the command's default (sample_count)
     scene::LoadTimings load_timings;
     std::vector<uint32_t> animations; // the model's animations that play (--animation)
+    image::HdrImage environment; // config.environment's pixels where PBR shading can run; else empty
 
     // The features of this scene's frames as the options set it up (lights, shading, debug
     // view): what the renderer creates its pipelines for before the first frame.

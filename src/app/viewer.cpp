@@ -170,6 +170,7 @@ public:
 private:
     bool ensure_swapchain(); // false while the window has no size (minimised)
     void reload_scene();
+    void load_environment(); // scene_'s, if it has one
     void open_dropped();
     void reload_shaders();
     void build_panel(float dt);
@@ -227,6 +228,7 @@ Viewer::Viewer(const ViewOptions& options, ViewerStats* stats)
       animator_(scene_.model.rig, scene_.animations),
       panel_(window_.get(), context_, cache_, swapchain_.format()) {
     renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
+    load_environment();
     for (vk::OwnedSemaphore& semaphore : image_available_)
         semaphore = vk::create_semaphore(context_.device());
     panel_stats_.device = context_.properties.deviceName;
@@ -315,6 +317,12 @@ bool Viewer::ensure_swapchain() {
 }
 
 // R: reloads the scene file and model; a scene that fails to load leaves the current one.
+void Viewer::load_environment() {
+    const image::HdrImage& environment = scene_.environment;
+    if (!environment.empty())
+        renderer_.load_environment(environment.width, environment.height, environment.rgba);
+}
+
 void Viewer::reload_scene() {
     state_.reload_requested = false;
     try {
@@ -325,6 +333,7 @@ void Viewer::reload_scene() {
         gpu_model_ = std::make_unique<render::GpuModel>(context_, scene_.model, renderer_.material_layout(),
                                                         scene_.config.shininess);
         renderer_.set_model(scene_.model, *gpu_model_, scene_.expected_features());
+        load_environment();
         animator_.select(scene_.animations); // the rig it reads is scene_'s, now the reloaded model's
         loaded_config_ = scene_.config;
         bind_input(window_.get(), state_, scene_.config, &panel_);

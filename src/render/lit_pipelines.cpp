@@ -69,7 +69,8 @@ LitVariant::LitVariant(const GpuMaterial& gpu_material, const scene::FrameFeatur
       point_lights(frame.point_lights),
       light_kinds((frame.directional ? gpu::LIGHT_DIRECTIONAL : 0u) | (frame.spot ? gpu::LIGHT_SPOT : 0u)),
       shading(shading_code(frame.shading)),
-      debug_view(debug_view_code(frame.debug)), shadows(frame.shadows), skin_influences(skin) {}
+      debug_view(debug_view_code(frame.debug)), shadows(frame.shadows), skin_influences(skin),
+      environment(frame.environment && frame.shading == scene::Shading::Pbr) {}
 
 LitPipelines::LitPipelines(const vk::Context& context, vk::PipelineCache& cache, VkPipelineLayout layout,
                            VkFormat color_format, VkFormat depth_format, VkSampleCountFlagBits samples)
@@ -99,7 +100,8 @@ vk::OwnedPipeline LitPipelines::create(const LitVariant& variant) const {
                       {gpu::SPEC_LIGHT_KINDS, variant.light_kinds},
                       {gpu::SPEC_MATERIAL, variant.material},
                       {gpu::SPEC_SHADOWS, variant.shadows},
-                      {gpu::SPEC_SKIN_INFLUENCES, variant.skin_influences}};
+                      {gpu::SPEC_SKIN_INFLUENCES, variant.skin_influences},
+                      {gpu::SPEC_ENVIRONMENT, variant.environment ? 1u : 0u}};
     desc.vertex_bindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertex_attributes = lit_vertex_attributes();
     desc.layout = layout_;

@@ -26,6 +26,7 @@ struct LitVariant {
     uint32_t debug_view = gpu::DEBUG_NONE;
     uint32_t shadows = 0; // gpu::LIGHT_* bits: SPEC_SHADOWS
     uint32_t skin_influences = 0; // SPEC_SKIN_INFLUENCES: the draw's (PreparedDraw::skin_influences)
+    bool environment = false;     // SPEC_ENVIRONMENT: PBR with an image-based light
 
     LitVariant(const GpuMaterial& material, const scene::FrameFeatures& frame, uint32_t skin_influences = 0);
     auto operator<=>(const LitVariant&) const = default;

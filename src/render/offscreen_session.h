@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "render/gpu_model.h"
@@ -72,6 +73,10 @@ public:
     const GpuModel& gpu_model() const { return *gpu_model_; }
     VkSampleCountFlagBits samples() const { return renderer_.samples(); }
     const Renderer& renderer() const { return renderer_; }
+    // Renderer::load_environment.
+    double load_environment(uint32_t width, uint32_t height, std::span<const float> rgba) {
+        return renderer_.load_environment(width, height, rgba);
+    }
     const OffscreenTimings& timings() const { return timings_; }
 
 private:

@@ -58,9 +58,10 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
                           })),
       // One layout for both pipelines, so set 0 stays bound across them (layouts are compatible
       // only with identical push-constant ranges).
-      shadow_layouts_(create_shadow_set_layouts(context.device())),
+      shadow_layouts_(create_shadow_set_layouts(context.device())), environment_(context, cache),
       layout_(create_pipeline_layout(context.device(),
-                                     {frame_layout_.get(), material_layout_.get(), shadow_layouts_.lit.get()},
+                                     {frame_layout_.get(), material_layout_.get(), shadow_layouts_.lit.get(),
+                                      environment_.layout()},
                                      sizeof(gpu::DrawPush))),
       depth_layout_(create_pipeline_layout(context.device(),
                                            {frame_layout_.get(), material_layout_.get(), shadow_layouts_.depth.get()},
@@ -212,6 +213,9 @@ DrawStats Renderer::record(VkCommandBuffer cmd, uint32_t slot, const Target& tar
     const VkDescriptorSet shadow_set = shadow_maps_.lit_set(slot);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::SET_SHADOW, 1, &shadow_set,
                             0, nullptr);
+    const VkDescriptorSet environment_set = environment_.set();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), gpu::SET_ENVIRONMENT, 1,
+                            &environment_set, 0, nullptr);
 
     DrawStats stats;
     record_model(cmd, state, stats);

@@ -6,10 +6,12 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "interface.h"
 #include "render/draw_list.h"
+#include "render/environment.h"
 #include "render/frame_ring.h"
 #include "render/gpu_model.h"
 #include "render/joint_buffer.h"
@@ -74,6 +76,13 @@ public:
     void submit(uint32_t slot, VkSemaphore wait = VK_NULL_HANDLE, VkSemaphore signal = VK_NULL_HANDLE) {
         frames_.submit(slot, wait, signal);
     }
+    // Computes the image-based light of PBR shading from an equirectangular radiance image
+    // (EnvironmentMaps::load) and returns the milliseconds it took; waits for every frame slot.
+    // Frames use it when their features say so (FrameFeatures::environment).
+    double load_environment(uint32_t width, uint32_t height, std::span<const float> rgba) {
+        frames_.wait_idle();
+        return environment_.load(width, height, rgba);
+    }
     // How many times the shadow maps were rendered (a still scene: once).
     uint64_t shadow_map_renders() const { return shadow_maps_.render_count(); }
     uint32_t shadow_map_layers() const { return shadow_maps_.map_layers(); }
@@ -95,6 +104,7 @@ private:
     vk::OwnedDescriptorSetLayout frame_layout_;
     vk::OwnedDescriptorSetLayout material_layout_;
     ShadowSetLayouts shadow_layouts_;
+    EnvironmentMaps environment_; // set 3, before the layout that names its set layout
     vk::OwnedPipelineLayout layout_;       // lit and light-cube pipelines
     vk::OwnedPipelineLayout depth_layout_; // the shadow maps' depth passes
     vk::OwnedDescriptorPool pool_;

@@ -57,6 +57,11 @@ DescriptorWriter& DescriptorWriter::sampled_image(uint32_t binding, VkImageView 
     return *this;
 }
 
+DescriptorWriter& DescriptorWriter::storage_image(uint32_t binding, VkImageView view) {
+    entries_.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, {}, {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL}});
+    return *this;
+}
+
 void DescriptorWriter::write(VkDevice device, VkDescriptorSet set) {
     std::vector<VkWriteDescriptorSet> writes;
     for (const Entry& e : entries_) {

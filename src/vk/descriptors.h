@@ -32,6 +32,7 @@ public:
     DescriptorWriter& storage_buffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
                                      VkDeviceSize range);
     DescriptorWriter& sampled_image(uint32_t binding, VkImageView view, VkSampler sampler);
+    DescriptorWriter& storage_image(uint32_t binding, VkImageView view); // in GENERAL layout
     void write(VkDevice device, VkDescriptorSet set);
 
 private:

@@ -180,4 +180,18 @@ OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache c
     return {context.device(), pipeline};
 }
 
+OwnedPipeline create_compute_pipeline(const Context& context, VkPipelineCache cache, VkPipelineLayout layout,
+                                      std::span<const uint32_t> spirv) {
+    OwnedShaderModule module = create_module(context.device(), spirv);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = module.get();
+    info.stage.pName = "main";
+    info.layout = layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateComputePipelines(context.device(), cache, 1, &info, nullptr, &pipeline));
+    return {context.device(), pipeline};
+}
+
 } // namespace vk

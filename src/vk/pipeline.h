@@ -58,4 +58,7 @@ struct GraphicsPipelineDesc {
 OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache,
                                        const GraphicsPipelineDesc& desc);
 
+OwnedPipeline create_compute_pipeline(const Context& context, VkPipelineCache cache, VkPipelineLayout layout,
+                                      std::span<const uint32_t> spirv);
+
 } // namespace vk

@@ -34,6 +34,11 @@ vkphong_cli_failure(bad_size 2 "error: --size: expected WxH such as 1280x720, go
 vkphong_cli_failure(zero_size 2 "error: --size: 0x0 is out of range" ${VKPHONG_EXE} render --size 0x0 -o ${CLI_OUT}/zero_size.png)
 vkphong_cli_failure(bad_shading 2 "--shading: toon not in {phong,blinn,pbr}"
   ${VKPHONG_EXE} render --shading toon -o ${CLI_OUT}/bad_shading.png)
+vkphong_cli_failure(missing_environment 2 "error: ${CLI_OUT}/missing.hdr: cannot read file"
+  ${VKPHONG_EXE} render --shading pbr --environment ${CLI_OUT}/missing.hdr -o ${CLI_OUT}/missing_environment.png)
+vkphong_cli_failure(png_environment 2 "environments/sky.scene.json: not a Radiance HDR image (no #?RADIANCE or #?RGBE header)"
+  ${VKPHONG_EXE} render --shading pbr --environment ${CMAKE_CURRENT_SOURCE_DIR}/data/environments/sky.scene.json
+  -o ${CLI_OUT}/png_environment.png)
 vkphong_cli_failure(bad_shading_bench 2 "--shading: foo not in {phong,blinn,pbr}"
   ${VKPHONG_EXE} bench --shading foo)
 vkphong_cli_failure(bad_shading_view 2 "--shading: foo not in {phong,blinn,pbr}"

@@ -93,6 +93,8 @@ struct SceneConfig {
     std::optional<SpotConfig> spot = SpotConfig{};
     std::optional<float> shininess; // material.shininess: overrides every material
     Shading shading = Shading::Phong;
+    // "environment": an equirectangular Radiance .hdr image, PBR shading's image-based light (empty: none).
+    std::filesystem::path environment;
     bool light_cubes = true;
     float light_cube_size = 0.2f; // "light_cube_size"; fit_to_model scales it with the default lights
     std::optional<ShadowConfig> shadows; // none: nothing casts (a v1 file without the block)

@@ -302,7 +302,7 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
     const json document = parse_json(text, name);
     const ObjectReader root(document, JsonPlace(name, ""),
                             {"version", "model", "background", "camera", "directional", "points", "spot",
-                             "material", "shading", "light_cubes", "light_cube_size", "shadows"});
+                             "material", "shading", "environment", "light_cubes", "light_cube_size", "shadows"});
     SceneConfig config = default_scene_config();
 
     float version = 1.0f;
@@ -335,6 +335,11 @@ SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
         }
     }
     config.shading = parse_shading(root);
+    std::string environment;
+    if (root.read("environment", environment)) {
+        root.at("environment").require(!environment.empty(), "must not be empty");
+        config.environment = environment;
+    }
     root.read("light_cubes", config.light_cubes);
     root.read("light_cube_size", config.light_cube_size, positive);
     parse_switchable(root, "shadows", config.shadows, parse_shadows);
@@ -358,6 +363,9 @@ SceneConfig parse_scene_file(const std::filesystem::path& file) {
     SceneConfig config = parse_scene_json(text, name);
     if (!config.model.empty()) {
         config.model = file.parent_path() / config.model; // an absolute model path stays as it is
+    }
+    if (!config.environment.empty()) {
+        config.environment = file.parent_path() / config.environment;
     }
     return config;
 }

@@ -70,6 +70,11 @@ std::string write_scene_json(const SceneConfig& config, const std::filesystem::p
         std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
         out["model"] = std::filesystem::absolute(config.model).lexically_relative(folder).generic_string();
     }
+    if (!config.environment.empty()) {
+        std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
+        out["environment"] =
+            std::filesystem::absolute(config.environment).lexically_relative(folder).generic_string();
+    }
     out["background"] = vec(config.background);
     out["camera"] = camera_json(config.camera);
     out["directional"] = nullptr;

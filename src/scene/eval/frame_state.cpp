@@ -106,6 +106,7 @@ FrameState evaluate_frame(const SceneConfig& config, float seconds, float aspect
     frame.features.directional = config.directional.has_value();
     frame.features.spot = config.spot && config.spot->on;
     frame.features.shading = config.shading;
+    frame.features.environment = !config.environment.empty();
     frame.features.debug = debug;
     frame.background = config.background;
     frame.light_cube_size = config.light_cube_size;

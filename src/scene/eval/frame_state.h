@@ -20,6 +20,7 @@ struct FrameFeatures {
     Shading shading = Shading::Phong;
     DebugView debug = DebugView::None;
     uint32_t shadows = 0; // gpu::LIGHT_* bits: lights that are lit and cast shadows this frame
+    bool environment = false; // the scene has an image-based light (PBR shading adds it)
 };
 
 // Everything one frame needs: the uniform blocks of interface.h, what is lit, the clear colour.

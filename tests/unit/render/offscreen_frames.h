@@ -40,6 +40,7 @@ public:
     // Draws `config` at `seconds` and reads the frame back.
     image::Rgba8Image draw(const scene::SceneConfig& config, scene::DebugView debug, double seconds);
     const render::OffscreenSession& session() const { return session_; }
+    render::OffscreenSession& session() { return session_; }
 
 private:
     vk::Context context_;

@@ -125,6 +125,8 @@ TEST(SceneFile, EveryErrorHasItsExactMessage) {
         {R"({"material": {"roughness": 1}})", "material.roughness: unknown key"},
         {R"({"shading": "gouraud"})", "shading: expected phong, blinn or pbr"},
         {R"({"shading": 1})", "shading: expected a string, got number"},
+        {R"({"environment": ""})", "environment: must not be empty"},
+        {R"({"environment": 1})", "environment: expected a string, got number"},
         {R"({"light_cubes": "no"})", "light_cubes: expected a boolean, got string"},
     };
     for (const BadScene& bad : cases) {

@@ -48,6 +48,7 @@ SceneConfig edited() {
     config.spot->outer_cutoff_deg = 27.25f;
     config.shininess = 8.5f;
     config.shading = Shading::Pbr;
+    config.environment = "/models/skies/noon.hdr";
     config.light_cubes = false;
     return config;
 }
@@ -82,6 +83,7 @@ TEST(SceneWriter, ReadsBackAsTheSameConfiguration) {
     EXPECT_EQ(back.spot->outer_cutoff_deg, config.spot->outer_cutoff_deg);
     EXPECT_EQ(back.shininess, config.shininess);
     EXPECT_EQ(back.shading, Shading::Pbr);
+    EXPECT_EQ(back.environment, std::filesystem::path("../skies/noon.hdr"));
     EXPECT_FALSE(back.light_cubes);
     // Vectors are written on one line, as a person would.
     EXPECT_NE(text.find("\"background\": [0.1, 0.2, 0.3]"), std::string::npos) << text;

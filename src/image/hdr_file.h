@@ -1,0 +1,20 @@
+// Radiance .hdr files (RGBE): the equirectangular environment images of PBR's image-based light.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace image {
+
+struct HdrImage {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<float> rgba; // linear, width * height * 4 (alpha 1), rows top to bottom
+    bool empty() const { return rgba.empty(); }
+};
+
+// Throws base::InputError "PATH: cannot read file", "PATH: not a Radiance HDR image (reason)" or
+// "PATH: image too large (WxH, limit 16384x16384)".
+HdrImage read_hdr(const std::filesystem::path& path);
+
+} // namespace image
