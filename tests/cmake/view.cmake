@@ -23,13 +23,19 @@ add_test(NAME view.pbr_matches_render
   COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/pbr "-DVIEW_ARGS=--shading=pbr"
           "-DRENDER_ARGS=--shading;pbr" -DPLAIN_MUST_DIFFER=ON
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
+# The same lit by an environment: the viewer computes its maps as the headless session does.
+set(VIEW_SKY ${CMAKE_CURRENT_SOURCE_DIR}/data/environments/sky.hdr)
+add_test(NAME view.environment_matches_render
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/environment
+          "-DVIEW_ARGS=--shading=pbr;--environment=${VIEW_SKY}" "-DRENDER_ARGS=--shading;pbr;--environment;${VIEW_SKY}"
+          -DPLAIN_MUST_DIFFER=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
 add_test(NAME view.no_display
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=4 "-DEXPECT_STDERR_TEXT=vkphong view needs a display"
           -P ${VKPHONG_EXPECT}
           -- ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${VKPHONG_EXE} view --frames 1)
 # xvfb-run -a picks a free display number by probing, which races when two start at once.
 set_tests_properties(view.screenshot_matches_render view.resize_and_minimise view.shader_reload view.pbr_matches_render
-                     PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+                     view.environment_matches_render PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
 if(NOT VKPHONG_SHADER_RELOAD)
   set_tests_properties(view.shader_reload PROPERTIES DISABLED TRUE) # the build has no glslang library
 endif()

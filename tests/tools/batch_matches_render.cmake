@@ -2,7 +2,7 @@
 # settings (tests/data/batch/jobs.json; the render arguments of each job are listed below). The
 # jobs reuse a model (quad/lit then quad/normals), change the shininess override on it (quad/shiny:
 # the model is loaded again), change size and model between jobs, and change the sample count
-# (default/msaa4: a new session, then back to one sample); double/behind is shaded with PBR.
+# (default/msaa4: a new session, then back to one sample); double/behind is shaded with PBR under an environment.
 #
 #   cmake -DVKPHONG_EXE=<vkphong> -DSOURCE_DIR=<repo> -DWORK_DIR=<dir> -P tests/tools/batch_matches_render.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -25,7 +25,7 @@ set(jobs
   "quad/lit.png|${data}/golden_models/mr_normal_quad.gltf --size 96x54"
   "quad/normals.png|${data}/golden_models/mr_normal_quad.gltf --debug normals --size 64x64"
   "quad/shiny.png|${data}/golden_models/mr_normal_quad.gltf --scene ${data}/batch/shiny.scene.json --size 96x54"
-  "double/behind.png|${data}/golden_models/double_sided.gltf --scene ${data}/golden_models/behind.scene.json --size 96x54 --shading pbr"
+  "double/behind.png|${data}/golden_models/double_sided.gltf --scene ${data}/golden_models/behind.scene.json --size 96x54 --shading pbr --environment ${data}/environments/sky.hdr"
   "default/msaa4.png|--size 96x54 --samples 4 --shadows off"
   "default/lights.png|--size 96x54 --lights dir,spot")
 foreach(job IN LISTS jobs)
