@@ -44,6 +44,19 @@ VKPHONG_CONST SHADOW_VIEWS = 2;
 // A point light's cube face f renders with gl_InstanceIndex SHADOW_VIEWS + 6 * light + f.
 VKPHONG_CONST CUBE_FACES = 6;
 
+// Set 3: image-based light (src/render/environment.h), read by PBR pipelines with SPEC_ENVIRONMENT.
+// Cube maps are cube arrays of one cube (the shadow cubes' view type), sampled at layer 0.
+VKPHONG_CONST SET_ENVIRONMENT = 3;
+VKPHONG_CONST BINDING_IRRADIANCE_MAP = 0;  // the cosine-weighted mean radiance around each direction
+VKPHONG_CONST BINDING_PREFILTERED_MAP = 1; // radiance prefiltered by GGX: mip m has roughness m / (mips - 1)
+VKPHONG_CONST BINDING_BRDF_LUT = 2;        // (N.V, roughness) -> split-sum scale, bias, diffuse Fresnel
+// The preprocessing pass (shaders_glsl/environment.comp) has a set of its own.
+VKPHONG_CONST BINDING_ENV_SOURCE = 0; // the equirectangular image with its mips
+VKPHONG_CONST BINDING_ENV_TARGET = 1; // rgba16f image array: the level being written
+VKPHONG_CONST ENV_PASS_IRRADIANCE = 0;
+VKPHONG_CONST ENV_PASS_PREFILTER = 1;
+VKPHONG_CONST ENV_PASS_BRDF_LUT = 2;
+
 // Set 1: per material.
 VKPHONG_CONST SET_MATERIAL = 1;
 VKPHONG_CONST BINDING_MATERIAL = 0;
@@ -51,6 +64,10 @@ VKPHONG_CONST BINDING_DIFFUSE_MAP = 1;
 VKPHONG_CONST BINDING_SPECULAR_MAP = 2;
 VKPHONG_CONST BINDING_NORMAL_MAP = 3;
 VKPHONG_CONST BINDING_EMISSIVE_MAP = 4;
+// Read by PBR shading only (SHADING_PBR); Phong and Blinn never sample them.
+VKPHONG_CONST BINDING_OCCLUSION_MAP = 5;          // r = occlusion, linear
+VKPHONG_CONST BINDING_METALLIC_ROUGHNESS_MAP = 6; // MATERIAL_SPECULAR_COLOR: g roughness, b metallic
+VKPHONG_CONST BINDING_SPECULAR_STRENGTH_MAP = 7;  // MATERIAL_SPECULAR_COLOR: a = KHR_materials_specular's strength
 
 // Vertex attributes (one interleaved binding, scene::Vertex).
 VKPHONG_CONST ATTR_POSITION = 0;
@@ -73,6 +90,7 @@ VKPHONG_CONST SPEC_MATERIAL = 5;     // MATERIAL_* bits of the draw's material
 VKPHONG_CONST SPEC_SHADOW_PASS = 6;  // bool: phong.vert projects into a shadow view (the depth pass)
 VKPHONG_CONST SPEC_SHADOWS = 7;      // LIGHT_* bits: the lights whose shadow maps the lit pass reads
 VKPHONG_CONST SPEC_SKIN_INFLUENCES = 8; // 0 (not skinned), 4 or 8: joints per vertex phong.vert blends
+VKPHONG_CONST SPEC_ENVIRONMENT = 9;     // bool: PBR adds the image-based light of set 3
 
 // SPEC_LIGHT_KINDS bits
 VKPHONG_CONST LIGHT_DIRECTIONAL = 1;
@@ -82,6 +100,7 @@ VKPHONG_CONST LIGHT_POINT = 4; // SPEC_SHADOWS only: the point lights cast (SPEC
 // SPEC_SHADING
 VKPHONG_CONST SHADING_PHONG = 0;
 VKPHONG_CONST SHADING_BLINN = 1;
+VKPHONG_CONST SHADING_PBR = 2;
 // SPEC_DEBUG_VIEW
 VKPHONG_CONST DEBUG_NONE = 0;
 VKPHONG_CONST DEBUG_NORMALS = 1;
@@ -107,14 +126,21 @@ VKPHONG_CONST MATERIAL_NORMAL_IN_SPECULAR_MAP = 64; // metallic-roughness packed
                                                    // rg = normal xy, b = roughness, a = metallic
 VKPHONG_CONST MATERIAL_EXPLICIT_SHININESS = 128;   // Phong inputs (OBJ/MTL): the exponent is
                                                    // MaterialBlock.shininess, not derived from a map
-VKPHONG_CONST MATERIAL_UV1_SHIFT = 8;              // bits 8-11: slot s reads TEXCOORD_1 (bit 8 + s)
+VKPHONG_CONST MATERIAL_UV1_SHIFT = 8;              // bits 8-14: slot s reads TEXCOORD_1 (bit 8 + s)
+VKPHONG_CONST MATERIAL_SPECULAR_COLOR = 1u << 15;  // PBR: a dielectric with a specular colour (KHR_materials_specular,
+                                                   // MTL's Ks): the specular map's rgb is it, metallic and
+                                                   // roughness have their own map
+VKPHONG_CONST MATERIAL_OCCLUSION_MAP = 1u << 16;   // PBR: an occlusion map to sample (else no occlusion)
 
 // Texture slots inside MaterialBlock.uv_transform and the uv-set bits of SPEC_MATERIAL.
 VKPHONG_CONST SLOT_DIFFUSE = 0;
 VKPHONG_CONST SLOT_SPECULAR = 1;
 VKPHONG_CONST SLOT_NORMAL = 2;
 VKPHONG_CONST SLOT_EMISSIVE = 3;
-VKPHONG_CONST TEXTURE_SLOTS = 4;
+VKPHONG_CONST SLOT_OCCLUSION = 4;
+VKPHONG_CONST SLOT_METALLIC_ROUGHNESS = 5;
+VKPHONG_CONST SLOT_SPECULAR_STRENGTH = 6;
+VKPHONG_CONST TEXTURE_SLOTS = 7;
 
 struct CameraBlock {
     mat4 view;
@@ -154,7 +180,7 @@ struct SpotBlock {
 
 struct MaterialBlock {
     vec4 diffuse_factor;  // rgba, linear
-    vec4 specular_factor; // rgb Ks factor
+    vec4 specular_factor; // rgb Ks factor; w KHR_materials_specular's specularFactor (PBR)
     vec4 emissive_factor; // rgb
     float glossiness_factor;  // KHR_materials_pbrSpecularGlossiness
     float normal_scale;       // normalTexture.scale: multiplies the sampled normal's xy
@@ -163,7 +189,9 @@ struct MaterialBlock {
     float roughness_factor;   // metallic-roughness workflow
     float shininess_override; // the scene file's material.shininess; <= 0: none
     float shininess;          // MATERIAL_EXPLICIT_SHININESS: the specular exponent (MTL Ns)
-    float padding;            // std140 aligns the vec4 array below to 16 bytes; C++ does not
+    float occlusion_strength; // occlusionTexture.strength (PBR)
+    vec4 specular_color;      // PBR: rgb KHR_materials_specular's specularColorFactor, w the dielectric
+                              // F0 of KHR_materials_ior's ior, ((ior - 1) / (ior + 1))^2
     vec4 uv_transform[TEXTURE_SLOTS * 2]; // per slot two rows of the 2x3 KHR_texture_transform matrix
 };
 
@@ -191,6 +219,12 @@ struct DrawPush {
                            // gl_VertexIndex to index its skin vertices (both exact as floats)
 };
 
+// Push constants of the environment's preprocessing pass.
+struct EnvironmentPush {
+    vec4 pass; // x ENV_PASS_*, y the prefiltered level's roughness, z the source level the irradiance
+               // pass sums, w the solid angle of a target texel (the prefilter's finest source level)
+};
+
 // Push constants for the unlit light cubes.
 struct CubePush {
     mat4 model;
@@ -205,9 +239,10 @@ static_assert(sizeof(DirectionalBlock) == 64);
 static_assert(sizeof(PointLight) == 80);
 static_assert(sizeof(PointLightsBlock) == MAX_POINT_LIGHTS * 80);
 static_assert(sizeof(SpotBlock) == 112);
-static_assert(sizeof(MaterialBlock) == 80 + TEXTURE_SLOTS * 2 * 16);
+static_assert(sizeof(MaterialBlock) == 96 + TEXTURE_SLOTS * 2 * 16);
 static_assert(sizeof(DrawPush) == 112 && sizeof(DrawPush) <= 128); // 128: guaranteed push-constant space
 static_assert(sizeof(CubePush) == 80);
+static_assert(sizeof(EnvironmentPush) == 16);
 static_assert(sizeof(ShadowView) == 80);
 static_assert(sizeof(ShadowBlock) == SHADOW_VIEWS * 80 + 16 + MAX_POINT_LIGHTS * 16 + 16);
 } // namespace gpu

@@ -99,8 +99,12 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
                        "scene file (JSON v1): camera, lights, material overrides");
     command.add_option("--lights", options.lights,
                        "enable only these light kinds: dir, point, spot (e.g. dir,spot)");
-    command.add_option("--shading", options.shading, "phong (default, as the original) or blinn")
-        ->check(CLI::IsMember({"phong", "blinn"}));
+    command
+        .add_option("--shading", options.shading,
+                    "phong (default, as the original), blinn, or pbr (glTF's metallic-roughness BRDF)")
+        ->check(CLI::IsMember({"phong", "blinn", "pbr"}));
+    command.add_option("--environment", options.environment,
+                       "equirectangular Radiance .hdr image: the image-based light of --shading pbr");
     command.add_option("--debug", options.debug, "debug view (a colour per fragment, docs/command-line.md)")
         ->check(debug_view_check());
     command.add_option("--shadows", options.shadows,
@@ -179,6 +183,9 @@ LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {
     scene::LoadOptions load_options;
     load_options.recompute_tangents = options.recompute_tangents;
     load_options.allow_external_uris = options.allow_external_uris;
+    const scene::Shading shading =
+        options.shading.empty() ? loaded.config.shading : *scene::parse_shading_name(options.shading);
+    load_options.pbr_maps = options.any_shading || shading == scene::Shading::Pbr;
     loaded.model = source(model_path, load_options, &loaded.load_timings);
 
     loaded.animations = scene::select_animations(loaded.model.rig, options.animation);
@@ -190,8 +197,12 @@ LoadedScene load_scene(const SceneOptions& options, const ModelSource& source) {
         scene::use_model_camera(loaded.config, loaded.model, *options.camera);
     if (!options.lights.empty())
         scene::apply_light_filter(loaded.config, options.lights);
-    if (!options.shading.empty())
-        loaded.config.shading = options.shading == "blinn" ? scene::Shading::Blinn : scene::Shading::Phong;
+    loaded.config.shading = shading; // --shading's validator checked the name
+    if (!options.environment.empty())
+        loaded.config.environment = options.environment;
+    // Only PBR shading reads it: a Phong or Blinn run neither decodes nor preprocesses it.
+    if (!loaded.config.environment.empty() && load_options.pbr_maps)
+        loaded.environment = image::read_hdr(loaded.config.environment);
     if (!options.shadows.empty())
         scene::apply_shadow_choice(loaded.config, options.shadows);
     return loaded;

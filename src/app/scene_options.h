@@ -11,6 +11,7 @@
 #include "app/cli_fwd.h"
 #include <vulkan/vulkan.h>
 
+#include "image/hdr_file.h"
 #include "scene/import/model_loader.h"
 #include "scene/model.h"
 #include "scene/eval/frame_state.h"
@@ -29,12 +30,14 @@ struct SceneOptions {
     std::string scene_file;
     std::string lights;
     std::string shading;
+    std::string environment; // --environment FILE.hdr
     std::string debug;
     std::string shadows; // on | off | kinds ("dir,spot"); empty: as the scene file says
     std::optional<uint32_t> camera;
     std::string animation; // --animation N|NAME|all|none; empty: the first animation
     bool recompute_tangents = false;
     bool allow_external_uris = false;
+    bool any_shading = false; // the viewer: the shading can change after loading, so every map is read
     std::string device;
     bool validation = false;
     bool verbose = false;
@@ -55,6 +58,7 @@ struct LoadedScene {
     uint32_t samples = 0; // --samples; 0: the command's default (sample_count)
     scene::LoadTimings load_timings;
     std::vector<uint32_t> animations; // the model's animations that play (--animation)
+    image::HdrImage environment; // config.environment's pixels where PBR shading can run; else empty
 
     // The features of this scene's frames as the options set it up (lights, shading, debug
     // view): what the renderer creates its pipelines for before the first frame.

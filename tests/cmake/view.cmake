@@ -36,6 +36,18 @@ add_test(NAME view.shader_reload
   COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/reloaded
           "-DVIEW_ARGS=--shader-dir=${CMAKE_SOURCE_DIR}/shaders_glsl;--reload-shaders-at=2"
           -DEXPECT_STDERR=shaders\ reloaded -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
+# PBR shading through the swapchain (the viewer reads every map, since B can switch to it): the
+# screenshot matches the headless PBR render, and not the Phong one.
+add_test(NAME view.pbr_matches_render
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/pbr "-DVIEW_ARGS=--shading=pbr"
+          "-DRENDER_ARGS=--shading;pbr" -DPLAIN_MUST_DIFFER=ON
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
+# The same lit by an environment: the viewer computes its maps as the headless session does.
+set(VIEW_SKY ${CMAKE_CURRENT_SOURCE_DIR}/data/environments/sky.hdr)
+add_test(NAME view.environment_matches_render
+  COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DOUT=${VIEW_OUT}/environment
+          "-DVIEW_ARGS=--shading=pbr;--environment=${VIEW_SKY}" "-DRENDER_ARGS=--shading;pbr;--environment;${VIEW_SKY}"
+          -DPLAIN_MUST_DIFFER=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
 add_test(NAME view.no_display
   COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=4 "-DEXPECT_STDERR_TEXT=vkphong view needs a display"
           -P ${VKPHONG_EXPECT}
@@ -60,8 +72,9 @@ vkphong_cli_failure(view_quit_after_negative 2 "--quit-after: Value -1 not in ra
 # SIGTERM reaches a viewer asleep in its wait for events.
 add_test(NAME view.idle_stops_on_sigterm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_signal_check.sh ${VKPHONG_EXE} ${VIEW_OUT}/signal)
-set_tests_properties(view.shader_reload view.idle_draws_nothing view.idle_draws_nothing_with_panel
-                     view.idle_stops_on_sigterm PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+set_tests_properties(view.shader_reload view.pbr_matches_render view.environment_matches_render
+                     view.idle_draws_nothing view.idle_draws_nothing_with_panel view.idle_stops_on_sigterm
+                     PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
 if(NOT VKPHONG_SHADER_RELOAD)
   set_tests_properties(view.shader_reload PROPERTIES DISABLED TRUE) # the build has no glslang library
 endif()

@@ -48,8 +48,8 @@ const tinygltf::Value* find_extension(const tinygltf::ExtensionMap& extensions, 
 
 class MaterialBuilder {
 public:
-    MaterialBuilder(Context& ctx, const tinygltf::Model& model, Model& out)
-        : ctx_(ctx), model_(model), out_(out) {}
+    MaterialBuilder(Context& ctx, const tinygltf::Model& model, bool pbr_maps, Model& out)
+        : ctx_(ctx), model_(model), pbr_maps_(pbr_maps), out_(out) {}
 
     // A texture reference from a textureInfo's parts (core textureInfo or an extension's Value).
     TextureRef ref(int index, int texcoord, const tinygltf::Value* transform, const std::string& path) {
@@ -118,9 +118,13 @@ public:
         } else if (const tinygltf::Value* spec = find_extension(m.extensions, "KHR_materials_specular")) {
             std::string p = path + ".extensions.KHR_materials_specular";
             mat.workflow = SpecularWorkflow::SpecularExtension;
-            mat.specular_factor = numbers_or<3>(*spec, "specularColorFactor", glm::vec3(1.0f)) *
-                                  float(number_or(*spec, "specularFactor", 1.0));
+            mat.specular_color = numbers_or<3>(*spec, "specularColorFactor", glm::vec3(1.0f));
+            mat.specular_weight = float(number_or(*spec, "specularFactor", 1.0));
+            mat.specular_factor = mat.specular_color * mat.specular_weight;
             mat.specular = ref(*spec, "specularColorTexture", p);
+            mat.specular_strength = ref(*spec, "specularTexture", p);
+            mat.metallic_roughness =
+                ref(pbr.metallicRoughnessTexture, pbr_path + ".metallicRoughnessTexture");
         } else {
             mat.workflow = SpecularWorkflow::MetallicRoughness;
             mat.specular = ref(pbr.metallicRoughnessTexture, pbr_path + ".metallicRoughnessTexture");
@@ -129,6 +133,14 @@ public:
         mat.normal = ref(normal.index, normal.texCoord,
                          find_extension(normal.extensions, "KHR_texture_transform"), path + ".normalTexture");
         mat.normal_scale = float(normal.scale);
+        const tinygltf::OcclusionTextureInfo& occlusion = m.occlusionTexture;
+        mat.occlusion =
+            ref(occlusion.index, occlusion.texCoord,
+                find_extension(occlusion.extensions, "KHR_texture_transform"), path + ".occlusionTexture");
+        mat.occlusion_strength = float(occlusion.strength);
+        if (const tinygltf::Value* ior = find_extension(m.extensions, "KHR_materials_ior")) {
+            mat.ior = float(number_or(*ior, "ior", 1.5));
+        }
         mat.emissive = ref(m.emissiveTexture, path + ".emissiveTexture");
         mat.emissive_factor = to_vec<3>(m.emissiveFactor, glm::vec3(0.0f));
         if (const tinygltf::Value* strength =
@@ -141,10 +153,18 @@ public:
         mat.alpha_cutoff = float(m.alphaCutoff);
         mat.double_sided = m.doubleSided;
 
+        if (!pbr_maps_) {
+            mat.occlusion = {};
+            mat.metallic_roughness = {};
+            mat.specular_strength = {};
+        }
         mark(mat.diffuse, true);
         mark(mat.specular, mat.workflow != SpecularWorkflow::MetallicRoughness);
         mark(mat.normal, false);
         mark(mat.emissive, true);
+        mark(mat.occlusion, false);
+        mark(mat.metallic_roughness, false);
+        mark(mat.specular_strength, false);
         return mat;
     }
 
@@ -232,6 +252,7 @@ private:
 
     Context& ctx_;
     const tinygltf::Model& model_;
+    bool pbr_maps_;
     Model& out_;
 };
 
@@ -247,8 +268,8 @@ void texture_transform_rows(glm::vec2 offset, float rotation, glm::vec2 scale, g
     row1 = glm::vec3(-s * scale.x, c * scale.y, offset.y);
 }
 
-void build_materials(Context& ctx, const tinygltf::Model& model, Model& out) {
-    MaterialBuilder(ctx, model, out).build();
+void build_materials(Context& ctx, const tinygltf::Model& model, bool pbr_maps, Model& out) {
+    MaterialBuilder(ctx, model, pbr_maps, out).build();
 }
 
 } // namespace scene::gltf
