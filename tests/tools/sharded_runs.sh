@@ -44,12 +44,14 @@ readme_block() {
   ' "$readme"
 }
 
-# A work folder laid out as the job file expects: jobs.json beside ../golden_models.
+# A work folder laid out as the job file expects: jobs.json beside ../golden_models and
+# ../environments.
 prepare_work() {
   local job_file=$1
   rm -rf "$work"
   mkdir -p "$work/run"
   ln -s "$source_dir/tests/data/golden_models" "$work/golden_models"
+  ln -s "$source_dir/tests/data/environments" "$work/environments"
   cp "$job_file" "$work/run/jobs.json"
   cp "$batch_data/shiny.scene.json" "$work/run/"
   export PATH="$(dirname "$(readlink -f "$vkphong")"):$PATH"
