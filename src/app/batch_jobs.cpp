@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/frame_output.h"
+#include "app/option_values.h"
 #include "app/printable.h"
 #include "base/input_error.h"
 #include "base/input_file.h"

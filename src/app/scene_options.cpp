@@ -9,15 +9,12 @@
 
 #include "app/assets.h"
 #include "app/exit_codes.h"
-#include "base/decimal.h"
+#include "app/option_values.h"
 #include "base/input_error.h"
 #include "render/attachments.h"
 
 namespace app {
 namespace {
-
-constexpr uint32_t MAX_TARGET_SIZE =
-    16384; // Vulkan's guaranteed maxImageDimension2D is 4096; 16384 is common
 
 // CLI::Range lets NaN through (every comparison with it is false), so finiteness is checked first.
 const CLI::Validator finite_number(
@@ -29,56 +26,24 @@ const CLI::Validator finite_number(
     },
     "FINITE");
 
-constexpr std::pair<const char*, scene::DebugView> DEBUG_VIEWS[] = {
-    {"normals", scene::DebugView::Normals},   {"tangents", scene::DebugView::Tangents},
-    {"uv", scene::DebugView::Uv},             {"diffuse", scene::DebugView::Diffuse},
-    {"specular", scene::DebugView::Specular}, {"lighting", scene::DebugView::Lighting},
-    {"shadow", scene::DebugView::Shadow}};
-
-std::optional<scene::DebugView> find_debug_view(const std::string& name) {
-    for (const auto& [view_name, view] : DEBUG_VIEWS) {
-        if (name == view_name)
-            return view;
-    }
-    return std::nullopt;
-}
-
-std::string unknown_debug_view(const std::string& name) {
-    return "unknown view '" + name + "' (expected normals, tangents, uv, diffuse, specular, lighting or shadow)";
-}
-
-// Checks --debug while parsing; its description, the set of names, is what --help, the man page
-// and the bash completion show.
-CLI::Validator debug_view_check() {
-    std::string names;
-    for (const auto& [view_name, view] : DEBUG_VIEWS)
-        names += (names.empty() ? "{" : ",") + std::string(view_name);
+// CLI11's check for a value that `parse` (one of option_values.h) throws base::InputError for:
+// the message less its "--name: ", which CLI11 adds itself. `shown` is what --help, the man page
+// and the bash completion offer.
+template <typename Parse> CLI::Validator input_check(Parse parse, const std::string& shown) {
     return CLI::Validator(
-        [](std::string& name) { return find_debug_view(name) ? std::string() : unknown_debug_view(name); },
-        names + "}");
-}
-
-// --shadows: on, off or a list of light kinds; the values shown are what completion offers.
-CLI::Validator shadow_choice_check() {
-    return CLI::Validator(
-        [](std::string& choice) {
+        [parse](std::string& value) {
             try {
-                check_shadow_choice(choice);
+                parse(value);
                 return std::string();
             } catch (const base::InputError& e) {
-                const std::string message = e.what(); // "--shadows: ...": CLI11 adds the name itself
+                const std::string message = e.what();
                 return message.substr(message.find(": ") + 2);
             }
         },
-        "{on,off,dir,spot,point}");
+        shown);
 }
 
 } // namespace
-
-void check_shadow_choice(const std::string& choice) {
-    if (choice != "on" && choice != "off")
-        scene::parse_light_kinds(choice, "--shadows");
-}
 
 void add_scene_options(CLI::App& command, SceneOptions& options, bool with_output) {
     command.add_option("model", options.model, "glTF 2.0 model (.gltf or .glb) or OBJ model (.obj); default: the built-in scene");
@@ -106,11 +71,11 @@ void add_scene_options(CLI::App& command, SceneOptions& options, bool with_outpu
     command.add_option("--environment", options.environment,
                        "equirectangular Radiance .hdr image: the image-based light of --shading pbr");
     command.add_option("--debug", options.debug, "debug view (a colour per fragment, docs/command-line.md)")
-        ->check(debug_view_check());
+        ->check(input_check(parse_debug_view, debug_view_names()));
     command.add_option("--shadows", options.shadows,
                        "on (every light casts) | off | the kinds that cast, e.g. dir,spot (default: as the "
                        "scene file's shadows block says; the built-in scene has one)")
-        ->check(shadow_choice_check());
+        ->check(input_check(check_shadow_choice, "{on,off,dir,spot,point}"));
     command.add_option("--camera", options.camera, "view through the model's glTF camera N");
     command.add_option("--animation", options.animation,
                        "which glTF animations play on the scene clock: an index, a name, all or none "
@@ -138,23 +103,6 @@ void add_device_options(CLI::App& command, SceneOptions& options) {
         ->check(CLI::IsMember({1u, 2u, 4u, 8u}));
     command.add_flag("-v,--verbose", options.verbose,
                      "say which device was chosen and why, and time the stages");
-}
-
-scene::DebugView parse_debug_view(const std::string& name) {
-    if (std::optional<scene::DebugView> view = find_debug_view(name))
-        return *view;
-    throw base::InputError("--debug: " + unknown_debug_view(name));
-}
-
-VkExtent2D parse_size(const std::string& text) {
-    const std::optional<std::pair<uint32_t, uint32_t>> size = base::parse_digit_pair(text, 'x', 6);
-    if (!size)
-        throw base::InputError("--size: expected WxH such as 1280x720, got '" + text + "'");
-    const auto [width, height] = *size;
-    if (width == 0 || height == 0 || width > MAX_TARGET_SIZE || height > MAX_TARGET_SIZE)
-        throw base::InputError("--size: " + text + " is out of range (1x1 to " +
-                               std::to_string(MAX_TARGET_SIZE) + "x" + std::to_string(MAX_TARGET_SIZE) + ")");
-    return {width, height};
 }
 
 LoadedScene load_scene(const SceneOptions& options) {

@@ -77,15 +77,6 @@ using ModelSource =
     std::function<scene::Model(const std::filesystem::path&, const scene::LoadOptions&, scene::LoadTimings*)>;
 LoadedScene load_scene(const SceneOptions& options, const ModelSource& source);
 
-// A --debug view's name; throws base::InputError naming the option.
-scene::DebugView parse_debug_view(const std::string& name);
-
-// Throws InputError unless `choice` is a --shadows value: on, off or a list of light kinds.
-void check_shadow_choice(const std::string& choice);
-
-// WxH with both in 1..16384; throws base::InputError naming the option.
-VkExtent2D parse_size(const std::string& text);
-
 // The MSAA sample count to render with: `requested` (--samples) when the device supports it, else
 // base::InputError naming the counts it does support; with none requested, the largest supported
 // count up to `preferred` (1 headless, so the goldens stay single-sampled; 4 in the viewer).
