@@ -1,11 +1,12 @@
 # The fuzz targets, shared by the libFuzzer build (fuzz/CMakeLists.txt) and the replay tests of the
 # normal build (tests/cmake/fuzz.cmake), so both always compile the same target sources.
-set(VKPHONG_FUZZ_TARGETS gltf_glb gltf_json scene_file png obj texture output_pattern folder_diff)
+set(VKPHONG_FUZZ_TARGETS gltf_glb gltf_json scene_file png obj texture output_pattern folder_diff batch_file)
 set(VKPHONG_FUZZ_DIR ${CMAKE_SOURCE_DIR}/fuzz)
 # The targets over command code compile only the app files they test: the app library would bring
 # the renderer and the window system into every fuzz build.
 set(VKPHONG_FUZZ_APP_SOURCES_output_pattern frame_output.cpp)
 set(VKPHONG_FUZZ_APP_SOURCES_folder_diff dir_diff.cpp diff_thresholds.cpp)
+set(VKPHONG_FUZZ_APP_SOURCES_batch_file batch_jobs.cpp option_values.cpp printable.cpp frame_output.cpp)
 
 # Helpers of all targets: writing the input to a file, loading bytes as a model. Defined once,
 # whichever of the two includes comes first.
@@ -23,7 +24,8 @@ function(vkphong_fuzz_executable exe target)
   add_executable(${exe} ${VKPHONG_FUZZ_DIR}/fuzz_${target}.cpp ${app} ${ARGN})
   target_link_libraries(${exe} PRIVATE vkphong_fuzz_support)
   if(app)
-    target_include_directories(${exe} PRIVATE ${VKPHONG_LAYER_INCLUDE}/app)
-    target_link_libraries(${exe} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+    # app headers name vk's types (SceneOptions holds context options): headers only, no device.
+    target_include_directories(${exe} PRIVATE ${VKPHONG_LAYER_INCLUDE}/app ${VKPHONG_LAYER_INCLUDE}/vk)
+    target_link_libraries(${exe} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Vulkan::Headers)
   endif()
 endfunction()

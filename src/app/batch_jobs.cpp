@@ -24,6 +24,8 @@ namespace fs = std::filesystem;
 constexpr int BATCH_FILE_VERSION = 1;
 // A job file lists renders: a few kilobytes even for thousands of jobs.
 constexpr uint64_t MAX_FILE_BYTES = 16u << 20;
+// A valid job file nests 3 levels (jobs[i].field); what reads it must not recurse through more.
+constexpr int MAX_NESTING = 64;
 
 // Where job paths are relative to: the job file's folder (models, scenes) and the output folder.
 struct Folders {
@@ -213,12 +215,7 @@ std::vector<BatchJob> parse_batch_file(const fs::path& path, const SceneOptions&
     const std::string text(bytes.begin(), bytes.end());
     const Folders folders{path.parent_path(), output_dir};
     const scene::JsonPlace file(path.string());
-    json root;
-    try {
-        root = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw base::InputError(path.string() + ": not valid JSON (" + e.what() + ")");
-    }
+    const json root = scene::parse_json_document(text, path.string(), MAX_NESTING);
     file.known_keys(file.object(root), {"version", "defaults", "jobs"});
     file.key("version").require(root.contains("version") && root["version"] == BATCH_FILE_VERSION,
                                 "must be 1");

@@ -3,8 +3,34 @@
 #include <algorithm>
 
 #include "base/input_error.h"
+#include "scene/json_nesting.h"
 
 namespace scene {
+namespace {
+
+// 1-based line and column of the 1-based byte `position`, as an editor shows them.
+std::string line_and_column(const std::string& text, size_t position) {
+    const std::string_view before(text.data(), std::min(std::max<size_t>(position, 1) - 1, text.size()));
+    const size_t newline = before.rfind('\n');
+    const auto line = 1 + std::count(before.begin(), before.end(), '\n');
+    const size_t column = newline == std::string_view::npos ? before.size() + 1 : before.size() - newline;
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+} // namespace
+
+nlohmann::json parse_json_document(const std::string& text, const std::string& name, int max_nesting) {
+    if (json_nests_deeper_than(text, max_nesting))
+        throw base::InputError(name + ": nested deeper than " + std::to_string(max_nesting) + " levels");
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& error) {
+        // error.byte is the 1-based position of the character that broke the parse.
+        throw base::InputError(name + ": invalid JSON at " + line_and_column(text, error.byte));
+    } catch (const nlohmann::json::out_of_range&) {
+        throw base::InputError(name + ": number out of range"); // e.g. 1e400: nlohmann reports no position
+    }
+}
 
 std::string type_mismatch(std::string_view what, const nlohmann::json& value) {
     return "expected " + std::string(what) + ", got " + value.type_name();

@@ -12,6 +12,12 @@
 
 namespace scene {
 
+// The document in `text`, read from the file `name`: more than `max_nesting` levels of brackets
+// are refused before parsing (what consumes a value may recurse per level), and a problem is one
+// InputError, "NAME: nested deeper than N levels", "NAME: invalid JSON at line L, column C" or
+// "NAME: number out of range".
+nlohmann::json parse_json_document(const std::string& text, const std::string& name, int max_nesting);
+
 // "expected WHAT, got TYPE" for a value that is not what its place holds ("expected a number, got
 // string").
 std::string type_mismatch(std::string_view what, const nlohmann::json& value);

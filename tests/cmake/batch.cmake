@@ -50,6 +50,10 @@ vkphong_bad_batch_test(bad_shadows "bad_shadows.json: jobs[0].shadows: unknown l
 # A value of the wrong type, and a file that is not an object, in the wording of every JSON input.
 vkphong_bad_batch_test(wrong_type "wrong_type.json: jobs[1].recompute_tangents: expected a boolean, got string")
 vkphong_bad_batch_test(not_an_object "not_an_object.json: expected an object, got array")
+# JSON that does not parse, and a number past a double (found by fuzz_batch_file: it was exit 4),
+# as the scene file words them; nesting deeper than 64 levels is refused before parsing.
+vkphong_bad_batch_test(invalid_json "invalid_json.json: invalid JSON at line 2, column 30")
+vkphong_bad_batch_test(number_overflow "number_overflow.json: number out of range")
 add_test(NAME batch.device_job_file
          COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_LINE=error: /dev/zero: cannot read file"
                  -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} batch /dev/zero --output-dir ${BATCH_OUT}/bad)

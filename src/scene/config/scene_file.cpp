@@ -268,38 +268,10 @@ Shading parse_shading(const ObjectReader& root) {
     return *shading;
 }
 
-// 1-based line and column of the 1-based byte `position`, as an editor shows them.
-std::string line_and_column(const std::string& text, size_t position) {
-    const std::string_view before(text.data(), std::min(std::max<size_t>(position, 1) - 1, text.size()));
-    const size_t newline = before.rfind('\n');
-    const auto line = 1 + std::count(before.begin(), before.end(), '\n');
-    const size_t column = newline == std::string_view::npos ? before.size() + 1 : before.size() - newline;
-    return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
-// Counted before nlohmann sees the text.
-void check_nesting(const std::string& text, const std::string& name) {
-    if (json_nests_deeper_than(text, MAX_NESTING)) {
-        throw base::InputError(name + ": nested deeper than " + std::to_string(MAX_NESTING) + " levels");
-    }
-}
-
-json parse_json(const std::string& text, const std::string& name) {
-    check_nesting(text, name);
-    try {
-        return json::parse(text);
-    } catch (const json::parse_error& error) {
-        // error.byte is the 1-based position of the character that broke the parse.
-        throw base::InputError(name + ": invalid JSON at " + line_and_column(text, error.byte));
-    } catch (const json::out_of_range&) {
-        throw base::InputError(name + ": number out of range"); // e.g. 1e400: nlohmann reports no position
-    }
-}
-
 } // namespace
 
 SceneConfig parse_scene_json(const std::string& text, const std::string& name) {
-    const json document = parse_json(text, name);
+    const json document = parse_json_document(text, name, MAX_NESTING);
     const ObjectReader root(document, JsonPlace(name, ""),
                             {"version", "model", "background", "camera", "directional", "points", "spot",
                              "material", "shading", "environment", "light_cubes", "light_cube_size", "shadows"});
