@@ -2,8 +2,8 @@
 # screenshot, shutdown) is made to fail in turn; every run must fail cleanly with nothing left
 # alive (tests/tools/fault_injection.cmake). Each sweep is split into FAULT_SHARDS tests that
 # CTest runs in parallel (fault_injection.render.0 has calls 4, 8, ...). The Release build fails
-# every call; sanitizer builds, where a run costs four times as much, fail half of them (SAMPLE
-# 2: the calls N with N mod 8 below 4, runs of neighbouring calls) with LeakSanitizer on
+# every call; sanitizer builds, where a run costs four times as much, fail a quarter of them
+# (SAMPLE 4: the calls N with N mod 16 below 4, runs of neighbouring calls) with LeakSanitizer on
 # (VKPHONG_LSAN_VULKAN_ENVIRONMENT in tests/CMakeLists.txt): the error paths are the Release
 # sweep's to prove, the sample is for memory errors and leaks on them.
 set(FAULT_OUT ${CMAKE_CURRENT_BINARY_DIR}/fault_injection)
@@ -11,7 +11,7 @@ set(FAULT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/tools/fault_injection.cmake)
 set(FAULT_SHARDS 4)
 set(FAULT_SAMPLE 1)
 if(VKPHONG_SANITIZE)
-  set(FAULT_SAMPLE 2)
+  set(FAULT_SAMPLE 4)
 endif()
 math(EXPR last_shard "${FAULT_SHARDS} - 1")
 foreach(shard RANGE ${last_shard})

@@ -79,12 +79,13 @@ elseif(CASE STREQUAL "sigterm" OR CASE STREQUAL "sigint")
   run(0 "" "${V}for f in frames/*.png; do \"$V\" diff \"$f\" \"$f\" > /dev/null || exit 1; done")
 elseif(CASE STREQUAL "long_frame")
   # The signal must come after loading (a signal then ends the process with no message, as the
-  # docs say), so it is sent later on each try until the error line shows it came during the frame.
+  # docs say), so it is sent later on each try until the error line shows it came during the frame
+  # (the shell's own "Terminated" for an earlier try goes to /dev/null).
   run(143 "error: stopped by SIGTERM while drawing a frame \\(not finished 1 s after the signal\\)\n"
       "${V}python3 '${CMAKE_CURRENT_LIST_DIR}/long_frame_model.py' long.gltf || exit 1
        for delay in 2 4 8 16 32; do
          \"$V\" render --validation long.gltf --size 256x256 -o long.png 2> stderr.txt &
-         pid=$!; sleep $delay; kill -TERM $pid; wait $pid; code=$?
+         pid=$!; sleep $delay; kill -TERM $pid; wait $pid 2> /dev/null; code=$?
          [ -s stderr.txt ] && break
        done
        cat stderr.txt >&2; rm stderr.txt long.gltf; [ -z \"$(ls -A)\" ] || { ls -A >&2; exit 1; }; exit $code")
