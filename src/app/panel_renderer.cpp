@@ -52,18 +52,6 @@ vk::OwnedSampler create_linear_sampler(VkDevice device) {
     return {device, sampler};
 }
 
-vk::OwnedPipelineLayout create_layout(VkDevice device, VkDescriptorSetLayout set_layout) {
-    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(PanelPush)};
-    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    info.setLayoutCount = 1;
-    info.pSetLayouts = &set_layout;
-    info.pushConstantRangeCount = 1;
-    info.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
-    return {device, layout};
-}
-
 // A host-visible buffer of at least `bytes`, replaced by one half as large again when too small.
 void ensure_size(const vk::Context& context, vk::Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
     if (buffer.handle() != VK_NULL_HANDLE && buffer.size() >= bytes)
@@ -98,7 +86,8 @@ PanelRenderer::PanelRenderer(const vk::Context& context, vk::PipelineCache& cach
       set_layout_(vk::create_set_layout(
           context.device(), {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}})),
       pool_(vk::create_descriptor_pool(context.device(), 1, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}})), set_(vk::allocate_set(context.device(), pool_.get(), set_layout_.get())),
-      layout_(create_layout(context.device(), set_layout_.get())) {
+      layout_(vk::create_pipeline_layout(context.device(), {set_layout_.get()},
+                                         {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(PanelPush)})) {
     vk::DescriptorWriter().sampled_image(0, font_.view(), sampler_.get()).write(context.device(), set_);
     vk::GraphicsPipelineDesc desc;
     desc.vertex_spirv = spv_panel_vert;

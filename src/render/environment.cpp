@@ -186,15 +186,8 @@ double EnvironmentMaps::load(uint32_t width, uint32_t height, std::span<const fl
         device, count,
         {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, count}});
     const VkDescriptorSetLayout set_layout = layout.get();
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::EnvironmentPush)};
-    VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = &set_layout;
-    layout_info.pushConstantRangeCount = 1;
-    layout_info.pPushConstantRanges = &range;
-    VkPipelineLayout raw_layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &raw_layout));
-    vk::OwnedPipelineLayout pipeline_layout(device, raw_layout);
+    const vk::OwnedPipelineLayout pipeline_layout = vk::create_pipeline_layout(
+        device, {set_layout}, {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::EnvironmentPush)});
     vk::OwnedPipeline pipeline =
         vk::create_compute_pipeline(context_, cache_.handle(), pipeline_layout.get(), spv_environment_comp);
 

@@ -14,20 +14,6 @@ VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
 
 constexpr VkShaderStageFlags BOTH_STAGES = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
-vk::OwnedPipelineLayout create_pipeline_layout(VkDevice device, std::initializer_list<VkDescriptorSetLayout> sets,
-                                               uint32_t push_size) {
-    std::vector<VkDescriptorSetLayout> layouts(sets);
-    VkPushConstantRange range{BOTH_STAGES, 0, push_size};
-    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    info.setLayoutCount = static_cast<uint32_t>(layouts.size());
-    info.pSetLayouts = layouts.data();
-    info.pushConstantRangeCount = 1;
-    info.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
-    return {device, layout};
-}
-
 const VkDeviceSize BLOCK_SIZES[4] = {sizeof(gpu::CameraBlock), sizeof(gpu::DirectionalBlock),
                                      sizeof(gpu::PointLightsBlock), sizeof(gpu::SpotBlock)};
 
@@ -59,13 +45,13 @@ Renderer::Renderer(const vk::Context& context, vk::PipelineCache& cache, VkForma
       // One layout for both pipelines, so set 0 stays bound across them (layouts are compatible
       // only with identical push-constant ranges).
       shadow_layouts_(create_shadow_set_layouts(context.device())), environment_(context, cache),
-      layout_(create_pipeline_layout(context.device(),
-                                     {frame_layout_.get(), material_layout_.get(), shadow_layouts_.lit.get(),
-                                      environment_.layout()},
-                                     sizeof(gpu::DrawPush))),
-      depth_layout_(create_pipeline_layout(context.device(),
-                                           {frame_layout_.get(), material_layout_.get(), shadow_layouts_.depth.get()},
-                                           sizeof(gpu::DrawPush))),
+      layout_(vk::create_pipeline_layout(context.device(),
+                                         {frame_layout_.get(), material_layout_.get(), shadow_layouts_.lit.get(),
+                                          environment_.layout()},
+                                         {BOTH_STAGES, 0, sizeof(gpu::DrawPush)})),
+      depth_layout_(vk::create_pipeline_layout(context.device(),
+                                               {frame_layout_.get(), material_layout_.get(), shadow_layouts_.depth.get()},
+                                               {BOTH_STAGES, 0, sizeof(gpu::DrawPush)})),
       pool_(vk::create_descriptor_pool(context.device(), gpu::FRAMES_IN_FLIGHT,
                                        {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * gpu::FRAMES_IN_FLIGHT},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * gpu::FRAMES_IN_FLIGHT}})),

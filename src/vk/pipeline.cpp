@@ -180,6 +180,18 @@ OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache c
     return {context.device(), pipeline};
 }
 
+OwnedPipelineLayout create_pipeline_layout(VkDevice device, std::initializer_list<VkDescriptorSetLayout> sets,
+                                           VkPushConstantRange push) {
+    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    info.setLayoutCount = static_cast<uint32_t>(sets.size());
+    info.pSetLayouts = sets.begin();
+    info.pushConstantRangeCount = 1;
+    info.pPushConstantRanges = &push;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
+    return {device, layout};
+}
+
 OwnedPipeline create_compute_pipeline(const Context& context, VkPipelineCache cache, VkPipelineLayout layout,
                                       std::span<const uint32_t> spirv) {
     OwnedShaderModule module = create_module(context.device(), spirv);

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <span>
 #include <vector>
 
@@ -57,6 +58,10 @@ struct GraphicsPipelineDesc {
 
 OwnedPipeline create_graphics_pipeline(const Context& context, VkPipelineCache cache,
                                        const GraphicsPipelineDesc& desc);
+
+// A pipeline layout of `sets` (in set order) and one push-constant range.
+OwnedPipelineLayout create_pipeline_layout(VkDevice device, std::initializer_list<VkDescriptorSetLayout> sets,
+                                           VkPushConstantRange push);
 
 OwnedPipeline create_compute_pipeline(const Context& context, VkPipelineCache cache, VkPipelineLayout layout,
                                       std::span<const uint32_t> spirv);
