@@ -82,6 +82,14 @@ foreach(driver ${VKPHONG_TWIN_DRIVERS})
   endif()
 endforeach()
 
+# vkphong_on_driver(DRIVER TEST...): with a DRIVER (not "", which is lavapipe's default run) the
+# tests run with the loader pointed at it and carry its label, driver.DRIVER.
+function(vkphong_on_driver driver)
+  if(driver)
+    set_tests_properties(${ARGN} PROPERTIES LABELS driver.${driver} ENVIRONMENT VK_ICD_FILENAMES=${VKPHONG_ICD_${driver}})
+  endif()
+endfunction()
+
 # Unit tests: one GoogleTest executable per layer (tests/unit/<layer>/, subfolders as in src/<layer>/),
 # each TEST a CTest test. Layers link only what they test, so scene tests need no Vulkan.
 function(vkphong_unit_tests layer)

@@ -4,17 +4,26 @@ set(BATCH_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/batch)
 set(BATCH_OUT ${CMAKE_CURRENT_BINARY_DIR}/batch)
 file(MAKE_DIRECTORY ${BATCH_OUT})
 
-add_test(NAME batch.matches_render
-         COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                 -DWORK_DIR=${BATCH_OUT}/matches -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/batch_matches_render.cmake)
-add_test(NAME batch.shards_union
-         COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DMODE=batch -DJOBS=${BATCH_DATA}/jobs.json
-                 -DWORK_DIR=${BATCH_OUT}/shards -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shard_union.cmake)
-add_test(NAME render.frame_shards_union
-         COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DMODE=frames
-                 -DWORK_DIR=${BATCH_OUT}/frame_shards -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shard_union.cmake)
-set_tests_properties(batch.matches_render batch.shards_union render.frame_shards_union PROPERTIES
-                     PASS_REGULAR_EXPRESSION "PASS: ")
+# On each driver (DRIVER.batch.matches_render for the others), its batch against its render.
+foreach(driver "" ${VKPHONG_TWIN_DRIVERS})
+  set(prefix "")
+  if(driver)
+    set(prefix ${driver}.)
+  endif()
+  add_test(NAME ${prefix}batch.matches_render
+           COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                   -DWORK_DIR=${BATCH_OUT}/${prefix}matches -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/batch_matches_render.cmake)
+  add_test(NAME ${prefix}batch.shards_union
+           COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DMODE=batch -DJOBS=${BATCH_DATA}/jobs.json
+                   -DWORK_DIR=${BATCH_OUT}/${prefix}shards -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shard_union.cmake)
+  add_test(NAME ${prefix}render.frame_shards_union
+           COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DMODE=frames
+                   -DWORK_DIR=${BATCH_OUT}/${prefix}frame_shards -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shard_union.cmake)
+  set_tests_properties(${prefix}batch.matches_render ${prefix}batch.shards_union ${prefix}render.frame_shards_union
+                       PROPERTIES PASS_REGULAR_EXPRESSION "PASS: ")
+  vkphong_on_driver("${driver}" ${prefix}batch.matches_render ${prefix}batch.shards_union
+                    ${prefix}render.frame_shards_union)
+endforeach()
 
 # --json's timings per job and in total: counts that add up, nothing drawn on a full --resume.
 add_test(NAME batch.json_timings

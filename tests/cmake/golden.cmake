@@ -31,8 +31,7 @@ function(golden_test test_name descriptor mode)
   # Each case is under a second on lavapipe; the margin is for loaded CI machines.
   set_tests_properties(${test_name} PROPERTIES TIMEOUT 120 LABELS golden)
   if(ARGC GREATER 3)
-    set_tests_properties(${test_name} PROPERTIES LABELS driver.${ARGV3}
-                         ENVIRONMENT VK_ICD_FILENAMES=${VKPHONG_ICD_${ARGV3}})
+    vkphong_on_driver(${ARGV3} ${test_name})
   elseif(EXISTS ${VKPHONG_ICD_lavapipe})
     # The goldens are lavapipe's: a machine with a GPU driver beside it still checks lavapipe.
     set_tests_properties(${test_name} PROPERTIES LABELS "golden;driver.lavapipe"

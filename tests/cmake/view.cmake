@@ -18,9 +18,7 @@ function(view_matches_render_test name driver)
                                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/view_matches_render.cmake)
   # xvfb-run -a picks a free display number by probing, which races when two start at once.
   set_tests_properties(${name} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
-  if(driver)
-    set_tests_properties(${name} PROPERTIES LABELS driver.${driver} ENVIRONMENT VK_ICD_FILENAMES=${VKPHONG_ICD_${driver}})
-  endif()
+  vkphong_on_driver("${driver}" ${name})
 endfunction()
 
 # Resizes (smaller, then back) and a minimise/restore in the middle of the run: the viewer keeps
