@@ -18,11 +18,7 @@ if(MODE STREQUAL "window")
 else()
   set(command "${VKPHONG}" ${args})
 endif()
-execute_process(COMMAND ${command} RESULT_VARIABLE code OUTPUT_VARIABLE report ERROR_VARIABLE err)
-if(NOT code EQUAL 0)
-  message(FATAL_ERROR "bench exited ${code}:\n${err}")
-endif()
-fail_on_validation_messages("${report}${err}" "bench")
+run_checked(bench report ${command})
 
 # expect_number(VALUE_NAME MIN JSON_PATH...): the field exists, is a number and is >= MIN.
 function(expect_number min)

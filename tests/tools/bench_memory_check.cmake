@@ -21,11 +21,7 @@ else()
   set(peer_command "${VKPHONG}" render --validation --size ${size} -o "${OUT}_render.png")
 endif()
 
-execute_process(COMMAND ${bench_command} RESULT_VARIABLE code OUTPUT_VARIABLE report ERROR_VARIABLE err)
-if(NOT code EQUAL 0)
-  message(FATAL_ERROR "bench exited ${code}:\n${err}")
-endif()
-fail_on_validation_messages("${report}${err}" "bench")
+run_checked(bench report ${bench_command})
 string(JSON bench_mib GET "${report}" peak_rss_mib)
 # MiB with a fraction, as bench prints it, to whole KiB (CMake's arithmetic has integers only).
 if(NOT bench_mib MATCHES "^([0-9]+)([.]([0-9]*))?")

@@ -12,3 +12,14 @@ function(fail_on_validation_messages text what)
     message(FATAL_ERROR "${what}: the validation layer reported a message:\n${text}")
   endif()
 endfunction()
+
+# run_checked(WHAT OUT_VAR COMMAND...): runs COMMAND; an exit code other than 0 or a validation
+# message in its output is a fatal error naming WHAT. OUT_VAR gets its stdout.
+function(run_checked what out_var)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "${what} exited ${code}:\n${err}")
+  endif()
+  fail_on_validation_messages("${out}${err}" "${what}")
+  set(${out_var} "${out}" PARENT_SCOPE)
+endfunction()
