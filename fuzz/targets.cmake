@@ -1,6 +1,6 @@
 # The fuzz targets, shared by the libFuzzer build (fuzz/CMakeLists.txt) and the replay tests of the
 # normal build (tests/cmake/fuzz.cmake), so both always compile the same target sources.
-set(VKPHONG_FUZZ_TARGETS gltf_glb gltf_json scene_file png obj texture output_pattern folder_diff batch_file)
+set(VKPHONG_FUZZ_TARGETS gltf_glb gltf_json scene_file png obj texture output_pattern folder_diff batch_file hdr)
 set(VKPHONG_FUZZ_DIR ${CMAKE_SOURCE_DIR}/fuzz)
 # The targets over command code compile only the app files they test: the app library would bring
 # the renderer and the window system into every fuzz build.

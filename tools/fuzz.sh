@@ -14,7 +14,7 @@
 # addresses. It fails when the code changed, never by the luck of the draw or the machine's speed.
 #
 # TARGET is one of gltf_glb, gltf_json, scene_file, png, obj, texture, output_pattern, folder_diff,
-# batch_file. Seeds are read where they live (the test
+# batch_file, hdr. Seeds are read where they live (the test
 # corpus when there is one: VKPHONG_CORPUS_DIR, default ../shared/corpus; the project's test data and
 # assets). :SEEDS picks another seed set for the same target, for compressed glTF, whose decoders
 # plain seeds seldom reach: gltf_glb:draco, gltf_glb:meshopt and gltf_glb:webp start from the files
@@ -51,7 +51,7 @@ build_fuzzers() {
         -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
         -DVKPHONG_SANITIZE=ON -DVKPHONG_WERROR="${VKPHONG_WERROR:-OFF}" -DVKPHONG_FUZZ=ON >/dev/null
     cmake --build "$build" --target fuzz_gltf_glb fuzz_gltf_json fuzz_scene_file fuzz_png fuzz_obj fuzz_texture \
-        fuzz_output_pattern fuzz_folder_diff fuzz_batch_file
+        fuzz_output_pattern fuzz_folder_diff fuzz_batch_file fuzz_hdr
 }
 
 # The corpus files named like $1, none when there is no corpus.
@@ -86,7 +86,8 @@ seeds() {
     texture) ls "$root"/assets/default_scene/*.png && corpus_files '*.jpg' ;;
     output_pattern | folder_diff) ls "$root/tests/fuzz-regressions/$1"/* ;;
     batch_file) ls "$root"/tests/data/batch/*.json ;;
-    *) echo "unknown target '$1' (gltf_glb[:draco|:meshopt|:webp], gltf_json, scene_file, png, obj, texture, output_pattern, folder_diff, batch_file)" >&2 && exit 2 ;;
+    hdr) ls "$root"/tests/data/environments/*.hdr ;;
+    *) echo "unknown target '$1' (gltf_glb[:draco|:meshopt|:webp], gltf_json, scene_file, png, obj, texture, output_pattern, folder_diff, batch_file, hdr)" >&2 && exit 2 ;;
     esac
 }
 

@@ -13,6 +13,9 @@ namespace image {
 namespace {
 
 constexpr uint64_t MAX_SIDE = 16384; // as every other image vkphong reads
+// 8192x4096, 512 MiB as float RGBA: stb decodes into a buffer of that size and the image is copied
+// once, so a few bytes of header cannot ask for gigabytes (16384x16384 would be 4 GiB twice).
+constexpr uint64_t MAX_PIXELS = 8192 * 4096;
 
 } // namespace
 
@@ -33,9 +36,10 @@ HdrImage read_hdr(const std::filesystem::path& path) {
     if (!stbi_info_from_memory(data, size, &width, &height, &channels)) {
         throw base::InputError(name + ": not a Radiance HDR image (" + stbi_failure_reason() + ")");
     }
-    if (uint64_t(width) > MAX_SIDE || uint64_t(height) > MAX_SIDE) {
+    if (uint64_t(width) > MAX_SIDE || uint64_t(height) > MAX_SIDE || uint64_t(width) * uint64_t(height) > MAX_PIXELS) {
         throw base::InputError(name + ": image too large (" + std::to_string(width) + "x" +
-                               std::to_string(height) + ", limit 16384x16384)");
+                               std::to_string(height) + "; at most 16384 a side and " +
+                               std::to_string(MAX_PIXELS) + " pixels)");
     }
     std::unique_ptr<float, void (*)(void*)> pixels(
         stbi_loadf_from_memory(data, size, &width, &height, &channels, 4), stbi_image_free);

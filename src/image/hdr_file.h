@@ -14,7 +14,7 @@ struct HdrImage {
 };
 
 // Throws base::InputError "PATH: cannot read file", "PATH: not a Radiance HDR image (reason)" or
-// "PATH: image too large (WxH, limit 16384x16384)".
+// "PATH: image too large (WxH; at most 16384 a side and 33554432 pixels)".
 HdrImage read_hdr(const std::filesystem::path& path);
 
 } // namespace image

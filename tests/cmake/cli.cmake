@@ -36,6 +36,11 @@ vkphong_cli_failure(bad_shading 2 "--shading: toon not in {phong,blinn,pbr}"
   ${VKPHONG_EXE} render --shading toon -o ${CLI_OUT}/bad_shading.png)
 vkphong_cli_failure(missing_environment 2 "error: ${CLI_OUT}/missing.hdr: cannot read file"
   ${VKPHONG_EXE} render --shading pbr --environment ${CLI_OUT}/missing.hdr -o ${CLI_OUT}/missing_environment.png)
+# A 40-byte header claiming 16384x8192: refused before stb_image allocates 2 GiB for it.
+file(WRITE ${CLI_OUT}/huge.hdr "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8192 +X 16384\n")
+vkphong_cli_failure(huge_environment 2
+  "error: ${CLI_OUT}/huge.hdr: image too large (16384x8192; at most 16384 a side and 33554432 pixels)"
+  ${VKPHONG_EXE} render --shading pbr --environment ${CLI_OUT}/huge.hdr -o ${CLI_OUT}/huge_environment.png)
 vkphong_cli_failure(png_environment 2 "environments/sky.scene.json: not a Radiance HDR image (no #?RADIANCE or #?RGBE header)"
   ${VKPHONG_EXE} render --shading pbr --environment ${CMAKE_CURRENT_SOURCE_DIR}/data/environments/sky.scene.json
   -o ${CLI_OUT}/png_environment.png)
