@@ -41,6 +41,12 @@ file(WRITE ${CLI_OUT}/huge.hdr "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8192 +X
 vkphong_cli_failure(huge_environment 2
   "error: ${CLI_OUT}/huge.hdr: image too large (16384x8192; at most 16384 a side and 33554432 pixels)"
   ${VKPHONG_EXE} render --shading pbr --environment ${CLI_OUT}/huge.hdr -o ${CLI_OUT}/huge_environment.png)
+# A 1 KB Draco box whose texture-coordinate orientation count says 2^31 - 1: libdraco's request
+# for the table is refused (before, it filled 256 MiB bit by bit: seconds from a kilobyte).
+vkphong_cli_failure(draco_orientation_count 2
+  "KHR_draco_mesh_compression: a count in the Draco data exceeds what it holds: libdraco asked for 268435456 bytes, past the 16804096 that 840 decoded bytes allow"
+  ${VKPHONG_EXE} render ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-regressions/gltf_glb/draco_texcoord_orientations.glb
+  -o ${CLI_OUT}/draco_orientation_count.png)
 vkphong_cli_failure(png_environment 2 "environments/sky.scene.json: not a Radiance HDR image (no #?RADIANCE or #?RGBE header)"
   ${VKPHONG_EXE} render --shading pbr --environment ${CMAKE_CURRENT_SOURCE_DIR}/data/environments/sky.scene.json
   -o ${CLI_OUT}/png_environment.png)

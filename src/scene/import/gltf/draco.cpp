@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <optional>
 
 #include <draco/compression/mesh/mesh_edgebreaker_decoder.h>
@@ -12,6 +13,7 @@
 #include <draco/core/varint_decoding.h>
 #include <draco/metadata/metadata_decoder.h>
 
+#include "base/allocation_budget.h"
 #include "scene/import/gltf/accessor.h"
 
 namespace scene::gltf {
@@ -105,25 +107,14 @@ std::string one_line(std::string text) {
     return text.empty() ? "no reason given" : text;
 }
 
-// libdraco 1.5.5 sizes each texture-coordinate attribute's orientation table from a 32-bit count
-// in the data before reading it (up to 2^31 bits, 256 MiB; fuzz finding,
-// tests/fuzz-regressions/gltf_glb/draco_texcoord_orientations.glb). That count is deep in the
-// stream, so what is bounded is how many such attributes a stream may have: the two this renderer
-// reads.
-constexpr int MAX_TEXCOORD_ATTRIBUTES = 2;
-
-// A libdraco mesh decoder that stops, once the stream has described its attributes and before any
-// of their data is decoded, when there are more texture-coordinate attributes than that.
-template <class Base> class BoundedDecoder : public Base {
-public:
-    int texcoord_attributes = 0; // as described by the stream, once Decode has got that far
-
-protected:
-    bool DecodeAllAttributes() override {
-        texcoord_attributes = this->point_cloud()->NumNamedAttributes(draco::GeometryAttribute::TEX_COORD);
-        return texcoord_attributes <= MAX_TEXCOORD_ATTRIBUTES && Base::DecodeAllAttributes();
-    }
-};
+// What libdraco may allocate while it decodes one primitive. Real files need 40-64 KiB for a
+// small mesh and 6.4 times the decoded bytes for the helmet; each attribute stream (and the
+// connectivity) may have a symbol table of up to 4 MiB (2^20 entries). libdraco sizes some tables
+// from counts in the data before reading the data they count (a texture-coordinate attribute's
+// orientations: up to 2^31 bits, filled bit by bit from a stream that ran out: 4.7 s from 1 KB),
+// and its work follows what it allocates, so this bounds the work by what the accessors declare.
+constexpr uint64_t DECODE_BYTES_PER_STREAM = 4ull << 20;
+constexpr uint64_t DECODE_BYTES_PER_DECODED_BYTE = 32;
 
 // One attribute of the extension: its name, the primitive's accessor it fills, its Draco id and,
 // once decoded, its values.
@@ -190,7 +181,7 @@ public:
         }
         used_bytes_ += needed;
 
-        std::unique_ptr<draco::Mesh> mesh = decode_mesh(in, declared.method, ext_path);
+        std::unique_ptr<draco::Mesh> mesh = decode_mesh(in, declared.method, needed, attributes.size(), ext_path);
         declared.faces = mesh->num_faces();
         declared.points = mesh->num_points();
         check_counts(prim, attributes, declared, path);
@@ -335,21 +326,31 @@ private:
         }
     }
 
-    // What draco::Decoder does, with the decoder for the header's method bounded as above.
-    std::unique_ptr<draco::Mesh> decode_mesh(draco::DecoderBuffer& in, int method,
-                                             const std::string& ext_path) {
-        BoundedDecoder<draco::MeshSequentialDecoder> sequential;
-        BoundedDecoder<draco::MeshEdgebreakerDecoder> edgebreaker;
+    // What draco::Decoder does, with libdraco's allocations bounded by the primitive's declared
+    // decoded size (`needed` bytes over `streams` attributes).
+    std::unique_ptr<draco::Mesh> decode_mesh(draco::DecoderBuffer& in, int method, uint64_t needed,
+                                             uint64_t streams, const std::string& ext_path) {
+        draco::MeshSequentialDecoder sequential;
+        draco::MeshEdgebreakerDecoder edgebreaker;
         draco::MeshDecoder& decoder = method == draco::MESH_SEQUENTIAL_ENCODING
                                           ? static_cast<draco::MeshDecoder&>(sequential)
                                           : static_cast<draco::MeshDecoder&>(edgebreaker);
         auto mesh = std::make_unique<draco::Mesh>();
-        draco::Status status = decoder.Decode(draco::DecoderOptions(), &in, mesh.get());
-        int texcoords = std::max(sequential.texcoord_attributes, edgebreaker.texcoord_attributes);
-        if (texcoords > MAX_TEXCOORD_ATTRIBUTES) {
-            ctx_.fail(ext_path, "the Draco data has " + std::to_string(texcoords) +
-                                    " texture-coordinate attributes; at most " +
-                                    std::to_string(MAX_TEXCOORD_ATTRIBUTES) + " are decoded");
+        uint64_t allowed = DECODE_BYTES_PER_STREAM * (streams + 1) + DECODE_BYTES_PER_DECODED_BYTE * needed;
+        draco::Status status;
+        uint64_t refused = 0;
+        {
+            base::AllocationBudget budget(allowed);
+            try {
+                status = decoder.Decode(draco::DecoderOptions(), &in, mesh.get());
+            } catch (const std::bad_alloc&) {
+            }
+            refused = budget.refused_bytes();
+        }
+        if (refused != 0) {
+            ctx_.fail(ext_path, "a count in the Draco data exceeds what it holds: libdraco asked for " +
+                                    std::to_string(refused) + " bytes, past the " + std::to_string(allowed) +
+                                    " that " + std::to_string(needed) + " decoded bytes allow");
         }
         if (!status.ok()) {
             ctx_.fail(ext_path, "Draco decoding failed: " + one_line(status.error_msg_string()));

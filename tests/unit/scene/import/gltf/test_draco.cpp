@@ -82,7 +82,9 @@ struct Encoded {
     std::map<std::string, uint32_t> ids; // glTF name -> Draco unique id
 };
 
-Encoded encode(const Grid& g, const std::vector<AttributeSpec>& specs, int method, bool quantize) {
+// `speed` is libdraco's encoding speed, 5 (its default) to 0 (its most compact: texture coordinates
+// then use the orientation predictor).
+Encoded encode(const Grid& g, const std::vector<AttributeSpec>& specs, int method, bool quantize, int speed = 5) {
     draco::Mesh mesh;
     mesh.set_num_points(Grid::VERTICES);
     for (size_t i = 0; i < g.indices.size(); i += 3) {
@@ -104,6 +106,7 @@ Encoded encode(const Grid& g, const std::vector<AttributeSpec>& specs, int metho
     }
     draco::Encoder encoder;
     encoder.SetEncodingMethod(method);
+    encoder.SetSpeedOptions(speed, speed);
     if (quantize) {
         encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 14);
         encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, 10);
@@ -425,17 +428,24 @@ TEST_F(DracoStage, HeaderCountsAreCheckedBeforeDecoding) {
     EXPECT_EQ(error_of(model), ext + "the Draco header is cut short");
 }
 
-TEST_F(DracoStage, AtMostTwoTextureCoordinateAttributes) {
-    Grid three_sets;
-    std::vector<AttributeSpec> specs = specs_of(three_sets);
-    for (const char* name : {"TEXCOORD_1", "TEXCOORD_2"}) {
-        specs.push_back(specs[2]);
-        specs.back().name = name;
+// libdraco sizes a texture-coordinate attribute's orientation table from a 32-bit count in the
+// middle of the stream and then fills it bit by bit, whatever data follows (2^31 - 1 bits: seconds
+// from a kilobyte). Each four-byte window of an edgebreaker stream set to 2^31 - 1 in turn: the one
+// that is that count is refused before the fill: a 256 MiB request against 4 MiB for each of the
+// eight streams (seven attributes and the connectivity) and 32 per decoded byte.
+TEST_F(DracoStage, CountsInsideTheStreamAreBoundedByTheDeclaredSize) {
+    Encoded encoded = encode(grid, specs_of(grid), draco::MESH_EDGEBREAKER_ENCODING, true, 0);
+    const std::string orientations =
+        "libdraco asked for 268435456 bytes, past the 33576704 that 696 decoded bytes allow";
+    int refused_orientations = 0;
+    for (size_t at = 0; at + 4 <= encoded.bytes.size(); ++at) {
+        tinygltf::Model model = model_of(encoded);
+        const uint8_t count[4] = {0xFF, 0xFF, 0xFF, 0x7F};
+        std::copy(count, count + 4, model.buffers[0].data.begin() + at);
+        std::string error = error_of(model);
+        refused_orientations += error.find(orientations) != std::string::npos;
     }
-    tinygltf::Model model = model_of(encode(three_sets, specs, draco::MESH_EDGEBREAKER_ENCODING, true));
-    EXPECT_EQ(error_of(model),
-              "t.glb: meshes[0].primitives[0].extensions.KHR_draco_mesh_compression: the Draco "
-              "data has 3 texture-coordinate attributes; at most 2 are decoded");
+    EXPECT_EQ(refused_orientations, 1);
 }
 
 TEST_F(DracoStage, OnlyTrianglesAndWithinTheLimit) {
