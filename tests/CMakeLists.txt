@@ -55,8 +55,7 @@ set(VKPHONG_LSAN_VULKAN_ENVIRONMENT
 # The Vulkan drivers the rendering tests run on (docs/drivers.md), each chosen by pointing the
 # loader's VK_ICD_FILENAMES at its ICD file. lavapipe renders the goldens and runs the whole suite;
 # each other driver runs a twin of every test that renders, presents or validates on the GPU side
-# (the golden cases, the viewer's screenshot checks and the unit tests of vk, render and app), named
-# DRIVER.TEST and labelled driver.DRIVER. "auto": every driver whose ICD file is installed.
+# (docs/drivers.md lists them), named DRIVER.TEST and labelled driver.DRIVER. "auto": every driver whose ICD file is installed.
 set(VKPHONG_ICD_lavapipe /usr/share/vulkan/icd.d/lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json)
 set(VKPHONG_ICD_swiftshader /usr/lib/chromium/vk_swiftshader_icd.json) # Debian's chromium package
 set(VKPHONG_TEST_DRIVERS auto CACHE STRING "Vulkan drivers to test on: auto, or a list of lavapipe and swiftshader")
@@ -166,6 +165,48 @@ vkphong_unit_tests(render vkphong_render)
 target_link_libraries(render_test_objects PUBLIC vkphong_image nlohmann_json::nlohmann_json)
 vkphong_unit_tests(app vkphong_app)
 target_link_libraries(app_test_objects PUBLIC PkgConfig::IMGUI) # the panel's clear planning reads ImGui draw lists
+
+# add_test, as CMake's, that also keeps each test's arguments (bracket-quoted, so they come back
+# exactly) for vkphong_twin: CTest cannot read a test's command back. Only the NAME form.
+function(add_test)
+  if(NOT ARGV0 STREQUAL "NAME")
+    message(FATAL_ERROR "add_test: use the add_test(NAME name COMMAND ...) form")
+  endif()
+  set(arguments "")
+  math(EXPR last "${ARGC} - 1")
+  foreach(i RANGE 2 ${last})
+    string(APPEND arguments " [==[${ARGV${i}}]==]")
+  endforeach()
+  set_property(GLOBAL PROPERTY VKPHONG_TEST_ARGUMENTS_${ARGV1} "${arguments}")
+  cmake_language(EVAL CODE "_add_test(NAME [==[${ARGV1}]==]${arguments})")
+endfunction()
+
+# vkphong_twin(TEST...): each command-line TEST (one that draws, presents or validates) again on
+# every other driver as DRIVER.TEST: the same command and properties, the loader pointed at the
+# driver, labelled driver.DRIVER. A twin runs after its test, since the two share output paths.
+# Call it after the tests' own set_tests_properties.
+function(vkphong_twin)
+  foreach(test ${ARGN})
+    get_property(arguments GLOBAL PROPERTY VKPHONG_TEST_ARGUMENTS_${test})
+    if(NOT arguments)
+      message(FATAL_ERROR "vkphong_twin: no test ${test}")
+    endif()
+    foreach(driver ${VKPHONG_TWIN_DRIVERS})
+      set(twin ${driver}.${test})
+      cmake_language(EVAL CODE "_add_test(NAME [==[${twin}]==]${arguments})")
+      foreach(property ENVIRONMENT RESOURCE_LOCK TIMEOUT PASS_REGULAR_EXPRESSION WILL_FAIL SKIP_RETURN_CODE
+                       DISABLED FIXTURES_REQUIRED)
+        get_test_property(${test} ${property} value)
+        if(NOT value STREQUAL "NOTFOUND")
+          set_property(TEST ${twin} PROPERTY ${property} "${value}")
+        endif()
+      endforeach()
+      set_property(TEST ${twin} APPEND PROPERTY ENVIRONMENT VK_ICD_FILENAMES=${VKPHONG_ICD_${driver}})
+      set_property(TEST ${twin} PROPERTY DEPENDS ${test})
+      set_property(TEST ${twin} PROPERTY LABELS driver.${driver})
+    endforeach()
+  endforeach()
+endfunction()
 
 # Command-line and end-to-end tests: each feature keeps its own tests/cmake/*.cmake.
 set(VKPHONG_EXE $<TARGET_FILE:vkphong>)

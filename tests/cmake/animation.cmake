@@ -17,3 +17,4 @@ add_test(NAME animation.index_out_of_range
 add_test(NAME animation.frame_in_sequence_matches_alone
   COMMAND ${CMAKE_COMMAND} -DVKPHONG=${VKPHONG_EXE} -DMODEL=${ANIMATION_DATA}/rotate_170.gltf
           -DOUT=${ANIMATION_OUT}/sequence -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/animation_sequence.cmake)
+vkphong_twin(animation.frame_in_sequence_matches_alone)

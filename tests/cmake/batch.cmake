@@ -42,6 +42,7 @@ add_test(NAME batch.fail_fast
                  "-DEXPECT_STDOUT=^{\n  \"failed\": 1,\n  \"jobs\": \\[.*\"index\": 1,.*\"status\": \"failed\".*\"error\": null,\n      \"frames\": 1,\n      \"index\": 2,.*\"status\": \"skipped\".*\"ok\": 1,\n  \"pass\": false,.*\"skipped\": 1,"
                  -DEXPECT_NO_FILE=${BATCH_OUT}/fast/last.png -P ${VKPHONG_EXPECT}
                  -- ${VKPHONG_EXE} batch ${BATCH_DATA}/one_bad_model.json --output-dir ${BATCH_OUT}/fast --fail-fast --json)
+vkphong_twin(batch.json_timings batch.failed_job_others_run batch.fail_fast)
 
 # Bad job files: one error line naming the file and the place in it, exit 2, nothing rendered.
 function(vkphong_bad_batch_test name line)
@@ -97,6 +98,7 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/raw_stream_check.py ${VKPHONG_EXE}
                    ${BATCH_OUT}/raw -- --size 40x30 --frames 3 --fps 2 --validation)
   set_tests_properties(render.raw_stream_matches_png PROPERTIES PASS_REGULAR_EXPRESSION "PASS: 3 frames")
+  vkphong_twin(render.raw_stream_matches_png)
   # A closed standard output is named as such, before anything renders.
   add_test(NAME render.raw_stream_stdout_closed
            COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=2 "-DEXPECT_STDERR_LINE=error: --output -: standard output is closed"

@@ -25,6 +25,7 @@ if(VKPHONG_CORPUS_DIR)
   vkphong_cli_failure(out_of_device_memory 4 "out of device memory"
     ${VKPHONG_EXE} render --validation --memory-budget 32
     ${VKPHONG_CORPUS_DIR}/valid/gdlynx_DamagedHelmet_gltf/DamagedHelmet.gltf -o ${CLI_OUT}/out_of_device_memory.png)
+  vkphong_twin(cli.out_of_device_memory)
 endif()
 vkphong_cli_failure(unknown_option 2 "error: The following argument was not expected: --bogus"
   ${VKPHONG_EXE} render --bogus -o ${CLI_OUT}/unknown_option.png)
@@ -185,3 +186,8 @@ vkphong_cli_failure(samples_not_a_count 2 "--samples: 3 not in {1,2,4,8}"
   ${VKPHONG_EXE} render --samples 3 --size 32x32 -o ${CLI_OUT}/samples_not_a_count.png)
 vkphong_cli_failure(samples_unsupported 2 "error: --samples 8: llvmpipe"
   ${VKPHONG_EXE} render --samples 8 --size 32x32 -o ${CLI_OUT}/samples_unsupported.png)
+
+# On every driver: the commands that draw. cli.version_verbose and cli.samples_unsupported name
+# lavapipe (its device line, its sample counts), so they are lavapipe's alone.
+vkphong_twin(cli.render_deterministic cli.no_such_device cli.verbose_stages cli.frame_sequence
+             cli.frame_sequence_wide bench.report_headless bench.report_window bench.report_window_panel)

@@ -45,4 +45,5 @@ foreach(row ${VKPHONG_COMPRESSED_MATCHES})
                    -DORIGINAL=${VKPHONG_CORPUS_DIR}/valid/${original}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compressed -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/match_check.cmake)
   set_tests_properties(compressed.${name} PROPERTIES TIMEOUT 120 LABELS corpus_ext)
+  vkphong_twin(compressed.${name})
 endforeach()

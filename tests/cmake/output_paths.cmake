@@ -20,3 +20,5 @@ add_test(NAME output_paths.directory
           "-DEXPECT_STDERR=^error: ${out}: cannot write file \\(it is a directory\\)\n$"
           -P ${VKPHONG_EXPECT} -- ${VKPHONG_EXE} render --size 16x16 -o ${out})
 set_tests_properties(output_paths.sigterm output_paths.sigint output_paths.long_frame PROPERTIES TIMEOUT 120)
+vkphong_twin(output_paths.devices output_paths.fifo output_paths.sigterm output_paths.sigint
+             output_paths.long_frame output_paths.dangling_link output_paths.directory)

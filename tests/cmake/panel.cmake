@@ -31,3 +31,5 @@ add_test(NAME view.drop_bad_file_keeps_model
 set_tests_properties(view.panel_only_in_its_rectangle view.panel_only_in_its_rectangle_1_sample
                      view.save_scene_round_trip view.drop_opens_model
                      view.drop_bad_file_keeps_model PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+vkphong_twin(view.panel_only_in_its_rectangle view.panel_only_in_its_rectangle_1_sample
+             view.save_scene_round_trip view.drop_opens_model view.drop_bad_file_keeps_model)

@@ -76,3 +76,5 @@ set_tests_properties(view.shader_reload view.pbr_matches_render view.environment
 if(NOT VKPHONG_SHADER_RELOAD)
   set_tests_properties(view.shader_reload PROPERTIES DISABLED TRUE) # the build has no glslang library
 endif()
+vkphong_twin(view.shader_reload view.pbr_matches_render view.environment_matches_render
+             view.idle_draws_nothing view.idle_draws_nothing_with_panel view.idle_stops_on_sigterm)

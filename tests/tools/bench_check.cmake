@@ -94,7 +94,13 @@ if(MODE STREQUAL "headless")
       expect_number(0 upload_images_ms ${part} ${field})
     endforeach()
   endforeach()
-  # lavapipe has pipeline statistics: the frame rasterises triangles and shades fragments.
+  # Pipeline statistics are reported where the device has the query (lavapipe does, SwiftShader
+  # does not): the frame rasterises triangles and shades fragments.
+  string(JSON device GET "${report}" device)
+  string(JSON statistics ERROR_VARIABLE no_statistics GET "${report}" pipeline_statistics)
+  if(no_statistics AND NOT device MATCHES "^llvmpipe")
+    return()
+  endif()
   expect_number(1 pipeline_statistics rasterised_triangles)
   expect_number(1 pipeline_statistics fragment_invocations)
   expect_number(0.01 pipeline_statistics fragment_invocations_per_target_pixel)
