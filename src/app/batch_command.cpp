@@ -20,6 +20,7 @@
 #include "app/progress.h"
 #include "app/scene_options.h"
 #include "app/shard.h"
+#include "app/startup.h"
 #include "base/cpu_time.h"
 #include "base/input_error.h"
 #include "base/stop_signal.h"
@@ -87,12 +88,20 @@ public:
     // adds where the time went to `times`.
     bool run(const BatchJob& job, const std::vector<bool>& keep, Progress& progress, JobTimes& times) {
         FrameOutput output(job.options.output, job.options.frames, "output");
-        // Another sample count needs other pipelines and targets: a new session, which uploads
-        // the model again (the held one gave its pixels to the old session's GPU).
+        // Another sample count needs other pipelines and targets: a new session on the same
+        // device, which uploads the model again (the held one gave its pixels to the old session).
         const uint32_t samples = job.options.samples == 0 ? 1 : job.options.samples;
         if (session_ && uint32_t(session_->offscreen().samples()) != samples) {
+            context_ = session_->take_context();
             session_.reset();
             held_.reset();
+        }
+        // The first job's device is made while its model loads, as `render` does.
+        if (!session_ && !context_ && !device_) {
+            vk::ContextOptions options = context_options(job.options);
+            verbose_ = options.verbose;
+            options.verbose = false; // the listing is printed after the load's warnings
+            device_.emplace(std::move(options), stages_);
         }
         std::optional<ModelKey> key;
         scene::LoadOptions load_options;
@@ -125,8 +134,14 @@ public:
         const fs::path folder = fs::path(output.path(0)).parent_path();
         if (!folder.empty())
             fs::create_directories(folder);
+        if (device_) {
+            context_ = device_->get();
+            device_.reset();
+            if (verbose_)
+                std::cerr << context_->device_report;
+        }
         if (!session_)
-            session_.emplace(*next, context_options(job.options));
+            session_.emplace(*next, std::move(context_));
         else
             session_->set_scene(*next, reused);
         times.setup_ms += watch.lap_ms();
@@ -154,6 +169,10 @@ private:
     std::unique_ptr<LoadedScene> scene_; // the last job's scene; the session draws it
     std::optional<ModelKey> held_;       // the model scene_ holds, while it can be reused
     std::optional<float> last_shininess_;
+    StageLog stages_; // DeviceStart's; batch reports its own timings
+    std::optional<DeviceStart> device_;     // until the first session takes the context
+    bool verbose_ = false;
+    std::unique_ptr<vk::Context> context_; // between sessions
     std::optional<HeadlessSession> session_;
 };
 

@@ -31,6 +31,9 @@ public:
     void read_pixels(image::Rgba8Image& image) const;
 
     const render::OffscreenSession& offscreen() const { return offscreen_; }
+    // Batch, before a session of another sample count: the device this one draws on. Destroy the
+    // session next (it still frees its objects on the context), then give the context to the next.
+    std::unique_ptr<vk::Context> take_context() { return std::move(context_); }
     // What computing the last scene's environment maps took (0: it has none).
     double environment_ms() const { return environment_ms_; }
 
