@@ -1,6 +1,5 @@
 // `vkphong view`: the windowed viewer's command line (the viewer itself is app/viewer.cpp).
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -8,9 +7,33 @@
 
 #include "app/commands.h"
 #include "app/viewer.h"
+#include "app/viewer_hooks.h"
 #include "app/viewer_input.h"
 
 namespace app {
+
+namespace {
+
+// A repeatable hook option written as `format` (FRAME:WxH, FRAME:PATH): checked with `parse` on
+// the command line, stored as what it parses to.
+template <class Hook>
+CLI::Option* add_frame_hooks(CLI::App* command, const std::string& name, const std::string& format,
+                             const std::string& example, const std::string& description, std::vector<Hook>& hooks,
+                             std::optional<Hook> (*parse)(std::string_view)) {
+    const std::string expected = "expected " + format + ", e.g. " + example;
+    return command
+        ->add_option_function<std::vector<std::string>>(
+            name,
+            [&hooks, parse](const std::vector<std::string>& texts) {
+                for (const std::string& text : texts)
+                    hooks.push_back(*parse(text));
+            },
+            format + ": " + description)
+        ->check(CLI::Validator([parse, expected](std::string& text) { return parse(text) ? std::string() : expected; },
+                               format));
+}
+
+} // namespace
 
 void register_view_command(CLI::App& root, CommandAction& selected) {
     auto options = std::make_shared<ViewOptions>();
@@ -36,29 +59,19 @@ void register_view_command(CLI::App& root, CommandAction& selected) {
     command
         ->add_option("--screenshot", options->screenshot, "save the last presented frame (with --frames) as PNG")
         ->group(automation);
-    command
-        ->add_option("--resize-at", options->resize_at, "FRAME:WxH: resize the window after that frame")
-        ->check(CLI::Validator(
-            [](std::string& text) {
-                uint32_t at = 0, w = 0, h = 0;
-                char extra = 0;
-                return std::sscanf(text.c_str(), "%u:%ux%u%c", &at, &w, &h, &extra) == 3 && w > 0 && h > 0
-                           ? std::string()
-                           : std::string("expected FRAME:WxH, e.g. 3:800x600");
-            },
-            "FRAME:WxH"))
+    add_frame_hooks(command, "--resize-at", "FRAME:WxH", "3:800x600", "resize the window after that frame",
+                    options->resize_at, parse_resize_hook)
         ->group(automation);
-    command
-        ->add_option("--drop-at", options->drop_at,
-                     "FRAME:PATH: open PATH after that frame as if it were dropped on the window")
+    add_frame_hooks(command, "--drop-at", "FRAME:PATH", "2:model.gltf",
+                    "open PATH after that frame as if it were dropped on the window", options->drop_at,
+                    parse_path_hook)
         ->group(automation);
     command
         ->add_option("--panel-edits-at", options->panel_edits_at,
                      "after that frame, change lights and material through the panel's state")
         ->group(automation);
-    command
-        ->add_option("--save-scene-at", options->save_scene_at,
-                     "FRAME:PATH: the panel's Save scene to PATH after that frame")
+    add_frame_hooks(command, "--save-scene-at", "FRAME:PATH", "3:scene.json",
+                    "the panel's Save scene to PATH after that frame", options->save_scene_at, parse_path_hook)
         ->group(automation);
     command->add_option("--reload-shaders-at", options->reload_shaders_at, "Ctrl+R after that frame")
         ->group(automation);

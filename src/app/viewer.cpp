@@ -622,20 +622,19 @@ void Viewer::apply_test_hooks() {
         }
         state_.redraw = true;
     }
-    for (const std::string& hook : options_.resize_at) {
-        uint32_t at = 0, w = 0, h = 0;
-        if (std::sscanf(hook.c_str(), "%u:%ux%u", &at, &w, &h) == 3 && at == presented_)
-            glfwSetWindowSize(window_.get(), int(w), int(h));
+    for (const ResizeHook& hook : options_.resize_at) {
+        if (hook.frame == presented_)
+            glfwSetWindowSize(window_.get(), int(hook.width), int(hook.height));
     }
-    for (const std::string& hook : options_.drop_at) {
-        if (std::optional<std::string> path = hook_path(hook, presented_)) {
-            state_.dropped = *path;
+    for (const PathHook& hook : options_.drop_at) {
+        if (hook.frame == presented_) {
+            state_.dropped = hook.path;
             state_.redraw = true;
         }
     }
-    for (const std::string& hook : options_.save_scene_at) {
-        if (std::optional<std::string> path = hook_path(hook, presented_))
-            save_scene(*path);
+    for (const PathHook& hook : options_.save_scene_at) {
+        if (hook.frame == presented_)
+            save_scene(hook.path);
     }
     if (options_.reload_shaders_at && *options_.reload_shaders_at == presented_) {
         state_.shader_reload_requested = true;

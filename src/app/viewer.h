@@ -8,20 +8,34 @@
 
 namespace app {
 
+// Automation hooks counted in presented frames: after frame `frame`, resize the window, or act on
+// a path (--drop-at, --save-scene-at).
+struct ResizeHook {
+    uint32_t frame = 0;
+    uint32_t width = 0;
+    uint32_t height = 0;
+    bool operator==(const ResizeHook&) const = default;
+};
+struct PathHook {
+    uint32_t frame = 0;
+    std::string path;
+    bool operator==(const PathHook&) const = default;
+};
+
 struct ViewOptions {
     SceneOptions scene;
     std::string present_mode = "fifo";
     std::optional<uint32_t> frames;            // quit after N presented frames
     std::string screenshot;                    // save the last presented frame here
-    std::vector<std::string> resize_at;        // test hook: FRAME:WxH, resize the window after that frame
+    std::vector<ResizeHook> resize_at;         // test hook FRAME:WxH: resize the window after that frame
     std::optional<uint32_t> iconify_at;        // test hook: minimise after that frame, restore 0.5 s later
     std::optional<uint32_t> reload_shaders_at; // test hook: Ctrl+R after that frame
     std::optional<uint32_t> cycle_every;       // soak hook: every N frames the next of resize, minimise,
                                                // R, Ctrl+R and P
     bool panel = true;                         // start with the panel shown (G toggles it)
-    std::vector<std::string> drop_at;          // test hook FRAME:PATH: as if PATH were dropped after that frame
+    std::vector<PathHook> drop_at;             // test hook FRAME:PATH: as if PATH were dropped after that frame
     std::optional<uint32_t> panel_edits_at;    // test hook: the panel's test edits after that frame
-    std::vector<std::string> save_scene_at;    // test hook FRAME:PATH: "Save scene" to PATH after that frame
+    std::vector<PathHook> save_scene_at;       // test hook FRAME:PATH: "Save scene" to PATH after that frame
     std::vector<std::string> key_at;           // test hook SECONDS:KEY: KEY typed that long after the first frame
     std::optional<double> quit_after;          // test hook: close as Esc does that long after the first frame
     bool paused = false;                       // start with time frozen at --time (Space releases it)

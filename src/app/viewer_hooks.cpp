@@ -1,15 +1,37 @@
 #include "app/viewer_hooks.h"
 
 #include <algorithm>
-#include <cstdio>
+
+#include "base/decimal.h"
 
 namespace app {
 
-std::optional<std::string> hook_path(const std::string& hook, uint32_t presented) {
-    size_t colon = hook.find(':');
-    if (colon == std::string::npos || std::to_string(presented) != hook.substr(0, colon))
+namespace {
+
+constexpr size_t FRAME_DIGITS = 9;
+constexpr size_t SIDE_DIGITS = 5;
+
+} // namespace
+
+std::optional<ResizeHook> parse_resize_hook(std::string_view text) {
+    const size_t colon = text.find(':');
+    if (colon == std::string_view::npos)
         return std::nullopt;
-    return hook.substr(colon + 1);
+    const std::optional<uint32_t> frame = base::parse_digits(text.substr(0, colon), FRAME_DIGITS);
+    const auto size = base::parse_digit_pair(text.substr(colon + 1), 'x', SIDE_DIGITS);
+    if (!frame || !size || size->first == 0 || size->second == 0)
+        return std::nullopt;
+    return ResizeHook{*frame, size->first, size->second};
+}
+
+std::optional<PathHook> parse_path_hook(std::string_view text) {
+    const size_t colon = text.find(':');
+    if (colon == std::string_view::npos || colon + 1 == text.size())
+        return std::nullopt;
+    const std::optional<uint32_t> frame = base::parse_digits(text.substr(0, colon), FRAME_DIGITS);
+    if (!frame)
+        return std::nullopt;
+    return PathHook{*frame, std::string(text.substr(colon + 1))};
 }
 
 uint32_t frame_hooks_end(const ViewOptions& options) {
@@ -17,12 +39,11 @@ uint32_t frame_hooks_end(const ViewOptions& options) {
         return UINT32_MAX;
     uint32_t end = options.frames.value_or(0);
     auto after = [&end](uint32_t frame) { end = std::max(end, frame); };
-    for (const std::vector<std::string>* hooks : {&options.resize_at, &options.drop_at, &options.save_scene_at}) {
-        for (const std::string& hook : *hooks) {
-            uint32_t frame = 0;
-            if (std::sscanf(hook.c_str(), "%u:", &frame) == 1)
-                after(frame);
-        }
+    for (const ResizeHook& hook : options.resize_at)
+        after(hook.frame);
+    for (const std::vector<PathHook>* hooks : {&options.drop_at, &options.save_scene_at}) {
+        for (const PathHook& hook : *hooks)
+            after(hook.frame);
     }
     for (std::optional<uint32_t> frame : {options.reload_shaders_at, options.iconify_at})
         after(frame.value_or(0));

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/viewer.h"
@@ -11,8 +12,10 @@
 
 namespace app {
 
-// A FRAME:PATH hook's PATH when FRAME is `presented`.
-std::optional<std::string> hook_path(const std::string& hook, uint32_t presented);
+// The command line's FRAME:WxH (--resize-at) and FRAME:PATH (--drop-at, --save-scene-at): FRAME
+// and the sides in digits only, sides above 0, a path not empty; nullopt for anything else.
+std::optional<ResizeHook> parse_resize_hook(std::string_view text);
+std::optional<PathHook> parse_path_hook(std::string_view text);
 
 // The presented-frame count before which frame-counted hooks (--frames, --resize-at, ...) are still
 // to come; until then the viewer draws every frame, as those hooks count frames. 0 for none,

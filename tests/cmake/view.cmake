@@ -65,6 +65,11 @@ foreach(bad "2:F" "x:p" "-1:p" "2" "inf:p" "2:ctrl+")
   vkphong_cli_failure(view_key_at_${id} 2 "error: --key-at: expected SECONDS:KEY, e.g. 2.5:space"
     ${VKPHONG_EXE} view --key-at=${bad})
 endforeach()
+# A frame hook that does not parse is refused (it would never fire).
+vkphong_cli_failure(view_drop_at_without_frame 2 "error: --drop-at: expected FRAME:PATH, e.g. 2:model.gltf"
+  ${VKPHONG_EXE} view --drop-at=model.gltf)
+vkphong_cli_failure(view_resize_at_zero 2 "error: --resize-at: expected FRAME:WxH, e.g. 3:800x600"
+  ${VKPHONG_EXE} view --resize-at=2:0x100)
 vkphong_cli_failure(view_quit_after_negative 2 "--quit-after: Value -1 not in range"
   ${VKPHONG_EXE} view --quit-after=-1)
 # SIGTERM reaches a viewer asleep in its wait for events.

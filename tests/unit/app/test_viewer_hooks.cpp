@@ -12,10 +12,10 @@ TEST(ViewerHooks, FrameCountedHooksEndAtTheirLastFrame) {
     EXPECT_EQ(app::frame_hooks_end(options), 0u); // none: the viewer may rest from the start
     options.frames = 8;
     EXPECT_EQ(app::frame_hooks_end(options), 8u);
-    options.resize_at = {"3:200x120", "12:320x180"};
+    options.resize_at = {{3, 200, 120}, {12, 320, 180}};
     EXPECT_EQ(app::frame_hooks_end(options), 12u);
-    options.drop_at = {"20:model.gltf"};
-    options.save_scene_at = {"15:scene.json"};
+    options.drop_at = {{20, "model.gltf"}};
+    options.save_scene_at = {{15, "scene.json"}};
     options.reload_shaders_at = 9;
     options.iconify_at = 6;
     EXPECT_EQ(app::frame_hooks_end(options), 20u);
@@ -38,11 +38,18 @@ TEST(ViewerHooks, TimedKeysInTimeOrder) {
     EXPECT_DOUBLE_EQ(keys[3].at, 2.5);
 }
 
-TEST(ViewerHooks, HookPathMatchesItsFrameOnly) {
-    EXPECT_EQ(app::hook_path("3:a/b.gltf", 3), "a/b.gltf");
-    EXPECT_EQ(app::hook_path("3:c:/d.json", 3), "c:/d.json");
-    EXPECT_FALSE(app::hook_path("3:a.gltf", 4));
-    EXPECT_FALSE(app::hook_path("a.gltf", 3));
+TEST(ViewerHooks, FrameHooksParseDigitsOnly) {
+    using app::PathHook;
+    using app::ResizeHook;
+    EXPECT_EQ(app::parse_resize_hook("3:200x120"), (ResizeHook{3, 200, 120}));
+    EXPECT_EQ(app::parse_resize_hook("0:1x1"), (ResizeHook{0, 1, 1}));
+    for (const char* bad : {"3:0x120", "3:200x", "3:200x120x", "+3:200x120", " 3:200x120", "3:200 x120", "200x120",
+                            "3:", "1234567890:2x2", "3:123456x2"})
+        EXPECT_FALSE(app::parse_resize_hook(bad)) << bad;
+    EXPECT_EQ(app::parse_path_hook("3:a/b.gltf"), (PathHook{3, "a/b.gltf"}));
+    EXPECT_EQ(app::parse_path_hook("02:c:/d.json"), (PathHook{2, "c:/d.json"})); // the first colon ends FRAME
+    for (const char* bad : {"a.gltf", "3:", ":a.gltf", "-1:a.gltf", "x:a.gltf"})
+        EXPECT_FALSE(app::parse_path_hook(bad)) << bad;
 }
 
 } // namespace
