@@ -12,9 +12,11 @@ file(GLOB GOLDEN_DESCRIPTORS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene
 # case's cross-driver bound.
 function(golden_test test_name descriptor mode)
   set(driver_args)
+  set(work_dir ${GOLDEN_WORK}/${mode})
   if(ARGC GREATER 3)
     set(test_name ${ARGV3}.${test_name})
     set(driver_args -DCROSS_DRIVER=ON)
+    set(work_dir ${GOLDEN_WORK}/${ARGV3}/${mode})
   endif()
   file(READ ${descriptor} json)
   string(JSON model ERROR_VARIABLE no_model GET "${json}" model)
@@ -27,7 +29,7 @@ function(golden_test test_name descriptor mode)
   add_test(NAME ${test_name}
            COMMAND ${CMAKE_COMMAND} -DVKPHONG_EXE=${VKPHONG_EXE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                    -DCORPUS_DIR=${VKPHONG_CORPUS_DIR} -DDESCRIPTOR=${descriptor}
-                   -DWORK_DIR=${GOLDEN_WORK}/${ARGV3}${mode} -DMODE=${mode} ${driver_args} -P ${GOLDEN_CHECK})
+                   -DWORK_DIR=${work_dir} -DMODE=${mode} ${driver_args} -P ${GOLDEN_CHECK})
   # Each case is under a second on lavapipe; the margin is for loaded CI machines.
   set_tests_properties(${test_name} PROPERTIES TIMEOUT 120 LABELS golden)
   if(ARGC GREATER 3)
