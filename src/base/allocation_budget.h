@@ -8,8 +8,8 @@
 
 namespace base {
 
-// While one exists, every operator new (and new[]) on this thread counts against `bytes`; the
-// request that would go past it throws std::bad_alloc instead. One at a time per thread. Frees are not credited back: this bounds the work done, not the memory held.
+// While one exists, every operator new and new[] on this thread counts against `bytes`; the
+// request that would go past it throws std::bad_alloc instead (the nothrow forms return null). One at a time per thread. Frees are not credited back: this bounds the work done, not the memory held.
 class AllocationBudget {
 public:
     explicit AllocationBudget(uint64_t bytes);
@@ -19,10 +19,6 @@ public:
 
     // The first refused request's size; 0 while none was refused.
     uint64_t refused_bytes() const;
-
-    // False in a build whose operator new cannot be wrapped: clang's AddressSanitizer links its
-    // allocator into the executable, where a wrapper would pair its frees with the wrong one.
-    static bool enforced();
 };
 
 } // namespace base

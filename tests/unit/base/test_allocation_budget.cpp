@@ -11,16 +11,7 @@ namespace {
 
 using base::AllocationBudget;
 
-class Budget : public testing::Test {
-protected:
-    void SetUp() override {
-        if (!AllocationBudget::enforced()) {
-            GTEST_SKIP() << "this build's operator new is the sanitizer runtime's own";
-        }
-    }
-};
-
-TEST_F(Budget, RefusesTheRequestThatGoesPast) {
+TEST(AllocationBudget, RefusesTheRequestThatGoesPast) {
     AllocationBudget budget(1000);
     std::vector<char> first(600);
     EXPECT_EQ(budget.refused_bytes(), 0u);
@@ -28,10 +19,11 @@ TEST_F(Budget, RefusesTheRequestThatGoesPast) {
     EXPECT_EQ(budget.refused_bytes(), 401u);
     std::vector<char> fits(400); // what is left is still served
     EXPECT_THROW(std::make_unique<char[]>(1), std::bad_alloc); // new[] counts too
+    EXPECT_EQ(new (std::nothrow) char, nullptr);                // and the nothrow forms
     EXPECT_EQ(budget.refused_bytes(), 401u); // the first refusal is the one reported
 }
 
-TEST_F(Budget, FreesAreNotCreditedBack) {
+TEST(AllocationBudget, FreesAreNotCreditedBack) {
     AllocationBudget budget(1000);
     for (int i = 0; i < 2; ++i) {
         std::vector<char> block(500);
@@ -39,7 +31,7 @@ TEST_F(Budget, FreesAreNotCreditedBack) {
     EXPECT_THROW(std::vector<char>(1), std::bad_alloc);
 }
 
-TEST_F(Budget, OnlyItsThreadAndOnlyItsScope) {
+TEST(AllocationBudget, OnlyItsThreadAndOnlyItsScope) {
     {
         AllocationBudget budget(4096); // the thread's own start-up state is allocated here
         std::thread other([] { std::vector<char> big(1 << 20); });
