@@ -69,6 +69,7 @@ vkphong_cli_failure(missing_model 2 "missing.gltf"
 # reported, as when the load came first.
 vkphong_cli_failure(missing_model_and_device 2 "missing.gltf"
   ${VKPHONG_EXE} render ${CLI_OUT}/missing.gltf --device no-such-gpu -o ${CLI_OUT}/missing_model_and_device.png)
+vkphong_twin(cli.missing_model)
 # -v: the device listing after the load, then each start-up stage with its wall and CPU time and
 # the overlap of load and device.
 add_test(NAME cli.verbose_stages

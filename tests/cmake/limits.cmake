@@ -19,6 +19,8 @@ endfunction()
 function(vkphong_model_limit_test name model message)
   vkphong_limit_test(${name}.info "${message}" info ${model})
   vkphong_limit_test(${name}.render "${message}" render ${model} -o ${LIMITS_OUT}/${name}.render.png)
+  # render makes the device while the model loads: on every driver it is let go cleanly.
+  vkphong_twin(limits.${name}.render)
 endfunction()
 
 # 4e9 VEC3 floats (48 GB) over a 36-byte buffer.
