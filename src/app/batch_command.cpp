@@ -99,7 +99,6 @@ public:
         // The first job's device is made while its model loads, as `render` does.
         if (!session_ && !context_ && !device_) {
             vk::ContextOptions options = context_options(job.options);
-            verbose_ = options.verbose;
             options.verbose = false; // the listing is printed after the load's warnings
             device_.emplace(std::move(options), stages_);
         }
@@ -137,7 +136,7 @@ public:
         if (device_) {
             context_ = device_->get();
             device_.reset();
-            if (verbose_)
+            if (job.options.verbose) // --verbose is the batch's, the same in every job
                 std::cerr << context_->device_report;
         }
         if (!session_)
@@ -171,7 +170,6 @@ private:
     std::optional<float> last_shininess_;
     StageLog stages_; // DeviceStart's; batch reports its own timings
     std::optional<DeviceStart> device_;     // until the first session takes the context
-    bool verbose_ = false;
     std::unique_ptr<vk::Context> context_; // between sessions
     std::optional<HeadlessSession> session_;
 };

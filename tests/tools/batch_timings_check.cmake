@@ -10,12 +10,7 @@ file(REMOVE_RECURSE "${OUT}")
 
 # run(REPORT_VAR ARGS...): the batch's JSON report.
 function(run report_var)
-  execute_process(COMMAND "${VKPHONG}" batch "${JOBS}" --validation --json --quiet --output-dir "${OUT}" ${ARGN}
-                  RESULT_VARIABLE code OUTPUT_VARIABLE report ERROR_VARIABLE err)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "batch exited ${code}:\n${report}${err}")
-  endif()
-  fail_on_validation_messages("${report}${err}" "batch")
+  run_checked(batch report "${VKPHONG}" batch "${JOBS}" --validation --json --quiet --output-dir "${OUT}" ${ARGN})
   set(${report_var} "${report}" PARENT_SCOPE)
 endfunction()
 
